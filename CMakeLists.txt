@@ -1,0 +1,68 @@
+cmake_minimum_required(VERSION 3.16)
+project(ZooVolume VERSION 0.1.0 LANGUAGES C CXX)
+
+# ZooVolume: exact direct volume rendering of irregular "zoo" meshes, as external VTK modules.
+# Layout (see README, "Architecture"): Filters/ and Rendering/ are VTK modules, Module/ turns them
+# into an installable package (CMake config, Python package, headless GL preload, programs),
+# Testing/ holds the suites and baselines, Examples/ shows use from another project.
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(BUILD_SHARED_LIBS ON CACHE BOOL "Build shared libraries (required by VTK's Python wrapping)" FORCE)
+if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif ()
+
+include(GNUInstallDirs)
+include(CTest)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+
+# Installed programs and Python modules find the libraries beside them in any prefix.
+set(CMAKE_INSTALL_RPATH "\$ORIGIN/../${CMAKE_INSTALL_LIBDIR};\$ORIGIN/../../..")
+
+option(ZOO_WRAP_PYTHON "Build the Python package zoovolume" ON)
+set(ZOO_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" CACHE PATH
+  "Folder holding the large shared meshes (tests that need one report when it is absent)")
+
+# Debian's own Python is the one its VTK package is built for; another python3 on the PATH cannot
+# import vtk.
+if (EXISTS /usr/bin/python3 AND NOT Python3_EXECUTABLE)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python used for wrapping and tests")
+endif ()
+
+# VTK's Python targets refer to Python3::Module, so Python comes first.
+find_package(Python3 REQUIRED COMPONENTS Interpreter Development)
+find_package(VTK 9.1 REQUIRED COMPONENTS
+  CommonCore CommonDataModel CommonExecutionModel CommonMisc IOImage IOLegacy IOXML ImagingCore
+  RenderingCore RenderingOpenGL2 RenderingVolume RenderingVolumeOpenGL2 FiltersGeneral jsoncpp
+  TestingRendering InteractionStyle)
+find_package(OpenEXR REQUIRED CONFIG)
+find_library(ZOO_OSMESA_LIBRARY NAMES OSMesa REQUIRED)
+
+vtk_module_scan(
+  MODULE_FILES        "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module"
+                      "${CMAKE_CURRENT_SOURCE_DIR}/Rendering/vtk.module"
+  REQUEST_MODULES     ZooVolume::Filters ZooVolume::Rendering
+  PROVIDES_MODULES    zoo_modules
+  ENABLE_TESTS        "${BUILD_TESTING}")
+
+vtk_module_build(
+  MODULES             ${zoo_modules}
+  INSTALL_EXPORT      ZooVolume
+  ARCHIVE_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/zoovolume"
+  CMAKE_DESTINATION   "${CMAKE_INSTALL_LIBDIR}/cmake/ZooVolume"
+  LICENSE_DESTINATION "${CMAKE_INSTALL_DATAROOTDIR}/licenses/zoovolume"
+  HIERARCHY_DESTINATION "${CMAKE_INSTALL_LIBDIR}/vtk/hierarchy/ZooVolume"
+  VERSION             "${PROJECT_VERSION}"
+  SOVERSION           "1"
+  TEST_DIRECTORY_NAME "NONE")
+
+add_subdirectory(Module)
+
+if (BUILD_TESTING)
+  add_subdirectory(Testing)
+endif ()

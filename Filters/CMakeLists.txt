@@ -1,0 +1,14 @@
+set(classes
+  vtkZooEXRReader
+  vtkZooEXRWriter
+  vtkZooImageComparison)
+
+# Helpers shared by the classes (and by the tests, which include them from the source tree).
+set(private_headers
+  zooImageMetrics.h
+  zooImageRGBA.h)
+
+vtk_module_add_module(ZooVolume::Filters
+  CLASSES ${classes}
+  PRIVATE_HEADERS ${private_headers})
+vtk_module_link(ZooVolume::Filters PRIVATE OpenEXR::OpenEXR)

@@ -1,0 +1,40 @@
+// The command line of zoo-render: names, defaults and parsing (no VTK here, so it stays testable).
+#ifndef zooRenderOptions_h
+#define zooRenderOptions_h
+
+#include <string>
+#include <vector>
+
+struct ZooRenderOptions
+{
+  std::string Input;              // --input FILE (empty: the bundled default dataset)
+  std::string Array;              // --array NAME (empty: see zoo-render --help)
+  std::string Mapper = "vtk-zsweep"; // --mapper
+  int Width = 512;                // --size WxH
+  int Height = 512;
+  int Frames = 1;                 // --frames N
+  double Azimuth = 5.0;           // --azimuth DEG between frames
+  double Elevation = 25.0;        // --elevation DEG
+  double StartAzimuth = 30.0;     // --start-azimuth DEG (before the first frame)
+  double Zoom = 1.0;              // --zoom F
+  double Dolly = 1.0;             // --dolly F
+  bool Parallel = false;          // --parallel
+  double Background[3] = { 0.1, 0.1, 0.1 }; // --background R,G,B
+  std::string TransferFunction;   // --tf FILE
+  std::string Output = "zoo-render.png"; // --output FILE.png
+  std::string EXR = "zoo-render.exr";    // --exr FILE.exr
+  std::string Stats = "zoo-render.json"; // --stats FILE.json
+  std::string Window = "osmesa";  // --window osmesa|x
+  bool Help = false;              // --help
+};
+
+// The mapper names --mapper accepts, in the order --help lists them.
+const std::vector<std::string>& ZooRenderMapperNames();
+
+// Parses argv into options. Returns false with a one-line reason in `error` on a bad command line.
+bool ZooParseRenderOptions(int argc, char* argv[], ZooRenderOptions& options, std::string& error);
+
+// The --help text.
+std::string ZooRenderUsage();
+
+#endif

@@ -1,0 +1,96 @@
+#!/usr/bin/env python3
+"""The peer table: every shared dataset with every VTK peer through zoo-render.
+
+    python3 Testing/Benchmarks/peers.py [--data DIR] [--frames N] [--size WxH] [--out DIR]
+
+Runs build/bin/zoo-render once per (dataset, mapper), each in its own process (so peak RSS is that
+run's), and prints a Markdown table: median frame time over the frames after the first, first
+frame, peak RSS, rendered cells, or the reason a peer refused. Writes peers.json beside the stats
+files. This is a benchmark, not a test: times on a shared machine drift, compare within one run.
+"""
+import argparse
+import json
+import os
+import platform
+import subprocess
+import sys
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+DATASETS = [
+    ("vtk_post_tet.vtu", "Pressure"),
+    ("bluntfin_tet5.vtu", "Density"),
+    ("lox_post_tet6.vtu", "StagnationEnergy"),
+    ("bluntfin_hex.vtu", "Density"),
+    ("comb_hex.vtu", "Density"),
+    ("disk_out_ref_hex.vtu", "Temp"),
+    ("heating_coil_fluid_mixed.vtu", "Temperature"),
+    ("su2_knowles_beam_mixed.vtu", "Von_Mises_Stress"),
+    ("PentaHexa.vtk", "scalar2"),
+    ("Quadratic_CylinderQuadratic.vtk", "pressure"),
+]
+MAPPERS = ["vtk-pt", "vtk-bunyk", "vtk-bunyk-ppi", "vtk-zsweep"]
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--data", default=os.path.join(ROOT, "..", "shared", "data"))
+    parser.add_argument("--frames", type=int, default=5)
+    parser.add_argument("--size", default="512x512")
+    parser.add_argument("--out", default=os.path.join(ROOT, "build", "benchmarks", "peers"))
+    parser.add_argument("--only", help="comma-separated dataset file names")
+    args = parser.parse_args()
+    render = os.path.join(ROOT, "build", "bin", "zoo-render")
+    os.makedirs(args.out, exist_ok=True)
+    chosen = [d for d in DATASETS if not args.only or d[0] in args.only.split(",")]
+
+    results = []
+    for name, array in chosen:
+        path = os.path.join(args.data, name)
+        if not os.path.exists(path):
+            sys.exit("peers.py: error: %s not found (use --data)" % path)
+        for mapper in MAPPERS:
+            stem = "%s-%s" % (os.path.splitext(name)[0], mapper)
+            stats = os.path.join(args.out, stem + ".json")
+            command = [render, "--input", path, "--array", array, "--mapper", mapper,
+                       "--size", args.size, "--frames", str(args.frames),
+                       "--output", os.path.join(args.out, stem + ".png"), "--stats", stats]
+            started = time.time()
+            run = subprocess.run(command, capture_output=True, text=True,
+                                 env={k: v for k, v in os.environ.items() if k != "DISPLAY"})
+            row = {"dataset": name, "array": array, "mapper": mapper, "rc": run.returncode,
+                   "wall_s": time.time() - started}
+            if run.returncode == 0:
+                with open(stats) as f:
+                    row["stats"] = json.load(f)
+            else:
+                lines = [l for l in run.stderr.splitlines() if "error" in l]
+                row["error"] = lines[-1] if lines else run.stderr.strip()[-200:]
+            results.append(row)
+            print("%-34s %-14s %s" % (name, mapper, "ok" if run.returncode == 0 else
+                                       "refused: " + row["error"]), file=sys.stderr)
+
+    with open(os.path.join(args.out, "peers.json"), "w") as f:
+        json.dump({"machine": platform.node(), "cpus": os.cpu_count(), "date":
+                   time.strftime("%Y-%m-%d"), "size": args.size, "frames": args.frames,
+                   "results": results}, f, indent=1)
+
+    print("| dataset | cells (types) | mapper | rendered cells | median frame s | first frame s "
+          "| peak RSS MB |")
+    print("|---|---|---|---|---|---|---|")
+    for row in results:
+        if "stats" in row:
+            s = row["stats"]
+            types = ", ".join("%s %d" % (k, v) for k, v in sorted(s["cell_types"].items()))
+            cells = "%d (%s)" % (s["input_cells"], types)
+            note = " (tetrahedralized)" if s.get("tetrahedralized") else ""
+            print("| %s | %s | %s | %d%s | %.3f | %.3f | %.0f |" % (
+                row["dataset"], cells, row["mapper"], s["rendered_cells"], note,
+                s["median_frame_s"], s["first_frame_s"], s["peak_rss_mb"]))
+        else:
+            print("| %s | | %s | refused: %s | | | |" % (row["dataset"], row["mapper"],
+                                                      row["error"].replace("|", "/")))
+
+
+if __name__ == "__main__":
+    main()

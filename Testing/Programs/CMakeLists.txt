@@ -1,0 +1,187 @@
+# Tests of zoo-render as a program: it runs headless (DISPLAY is emptied, so no X server is used),
+# each run in its own folder under Testing/Temporary, checked by ZooRunProgram.cmake: exit status,
+# messages, output files and the stats JSON (every image must be non-blank). Bad inputs must give
+# exactly one "zoo-render: error: ..." line and a non-zero exit, never a crash.
+
+set(_zoo_runner "${CMAKE_CURRENT_SOURCE_DIR}/ZooRunProgram.cmake")
+set(_zoo_data "${PROJECT_SOURCE_DIR}/Testing/Data")
+set(_zoo_bad "${_zoo_data}/BadInput")
+set(_zoo_out "${CMAKE_BINARY_DIR}/Testing/Temporary/zoo-render")
+
+# zoo_render_test(<name> EXPECT success|failure [ARGS ...] [CHECKS -DKEY=VALUE ...] [NEEDS file])
+function (zoo_render_test name)
+  cmake_parse_arguments(PARSE_ARGV 1 _t "" "EXPECT;NEEDS" "ARGS;CHECKS")
+  string(REPLACE ";" "::" _args "${_t_ARGS}")
+  set(_extra "")
+  if (_t_NEEDS)
+    list(APPEND _extra "-DREQUIRE_FILE=${_t_NEEDS}")
+  endif ()
+  add_test(NAME "ZooVolume::Programs-zoo-render-${name}"
+    COMMAND "${CMAKE_COMMAND}"
+      "-DPROGRAM=$<TARGET_FILE:zoo-render>"
+      "-DARGS=${_args}"
+      "-DWORKDIR=${_zoo_out}/${name}"
+      "-DEXPECT=${_t_EXPECT}"
+      ${_t_CHECKS} ${_extra}
+      -P "${_zoo_runner}")
+  set_tests_properties("ZooVolume::Programs-zoo-render-${name}" PROPERTIES
+    ENVIRONMENT "DISPLAY="
+    SKIP_REGULAR_EXPRESSION "ZOO_SKIP:"
+    TIMEOUT 300)
+endfunction ()
+
+set(_stats --stats stats.json --output image.png --exr image.exr)
+set(_files "-DEXPECT_FILES=image.png::image.exr::stats.json" -DSTATS=stats.json)
+
+# --- runs that must succeed ---
+zoo_render_test(Help EXPECT success ARGS --help
+  CHECKS "-DEXPECT_STDOUT=--mapper NAME.*vtk-zsweep.*--window osmesa\\|x")
+
+# No arguments: the bundled mixed hex/wedge/pyramid beam through vtk-zsweep, default file names.
+zoo_render_test(Default EXPECT success
+  CHECKS "-DEXPECT_FILES=zoo-render.png::zoo-render.exr::zoo-render.json" -DSTATS=zoo-render.json
+    -DMAPPER=vtk-zsweep -DMIN_FRACTION=0.05 -DRENDERED_CELLS=11744 -DTETRAHEDRALIZED=false
+    -DCELL_TYPE=hexahedron=3680 -DFRAMES=1 "-DEXPECT_STDOUT=zoo-render: vtk-zsweep.*wrote")
+
+# Every peer on the same small tetrahedral mesh: nothing to convert, a clearly visible image.
+foreach (_mapper vtk-pt vtk-bunyk vtk-bunyk-ppi vtk-zsweep)
+  zoo_render_test(PostTet-${_mapper} EXPECT success
+    ARGS --input "${_zoo_data}/vtk_post_tet.vtu" --mapper ${_mapper} --size 256x256 ${_stats}
+    CHECKS ${_files} -DMAPPER=${_mapper} -DMIN_FRACTION=0.2 -DRENDERED_CELLS=8750
+      -DTETRAHEDRALIZED=false)
+endforeach ()
+
+# Hexahedra through the tetrahedra-only peers: split first, recorded in the stats.
+foreach (_mapper vtk-pt vtk-bunyk)
+  zoo_render_test(DiskHex-${_mapper} EXPECT success
+    ARGS --input "${_zoo_data}/disk_out_ref_hex.vtu" --mapper ${_mapper} --size 256x256 ${_stats}
+    CHECKS ${_files} -DMAPPER=${_mapper} -DMIN_FRACTION=0.05 -DMIN_RENDERED_CELLS=7472
+      -DTETRAHEDRALIZED=true -DCELL_TYPE=hexahedron=7472)
+endforeach ()
+zoo_render_test(DiskHex-vtk-zsweep EXPECT success
+  ARGS --input "${_zoo_data}/disk_out_ref_hex.vtu" --size 256x256 ${_stats}
+  CHECKS ${_files} -DMAPPER=vtk-zsweep -DMIN_FRACTION=0.05 -DRENDERED_CELLS=7472
+    -DTETRAHEDRALIZED=false)
+zoo_render_test(Beam-vtk-bunyk-ppi EXPECT success
+  ARGS --mapper vtk-bunyk-ppi --size 256x256 ${_stats}
+  CHECKS ${_files} -DMIN_FRACTION=0.05 -DTETRAHEDRALIZED=true -DMIN_RENDERED_CELLS=11744)
+
+# Cells beyond the four zoo types: pentagonal/hexagonal prisms and quadratic tetrahedra are split
+# into linear tetrahedra for every peer (vtk-zsweep would keep three points of each face).
+foreach (_mapper vtk-zsweep vtk-pt)
+  zoo_render_test(PentaHexa-${_mapper} EXPECT success
+    ARGS --input "${_zoo_data}/PentaHexa.vtk" --mapper ${_mapper} --size 256x256 ${_stats}
+    CHECKS ${_files} -DMIN_FRACTION=0.05 -DTETRAHEDRALIZED=true -DMIN_RENDERED_CELLS=210
+      -DCELL_TYPE=pentagonalprism=60)
+endforeach ()
+foreach (_mapper vtk-zsweep vtk-bunyk-ppi)
+  zoo_render_test(QuadraticTet-${_mapper} EXPECT success
+    ARGS --input "${_zoo_data}/Quadratic_CylinderQuadratic.vtk" --mapper ${_mapper}
+      --size 256x256 ${_stats}
+    CHECKS ${_files} -DMIN_FRACTION=0.05 -DTETRAHEDRALIZED=true -DMIN_RENDERED_CELLS=1522
+      -DCELL_TYPE=quadratictetra=1522)
+endforeach ()
+
+# Cell scalars are averaged to the points, with a warning.
+zoo_render_test(CellArray EXPECT success
+  ARGS --input "${_zoo_data}/PentaHexa.vtk" --array scalar1 --size 128x128 ${_stats}
+  CHECKS ${_files} -DMIN_FRACTION=0.05 "-DEXPECT_STDERR=warning: array scalar1 is cell data")
+
+# Three frames: three frame times, the median of the last two.
+zoo_render_test(Frames3 EXPECT success
+  ARGS --input "${_zoo_data}/vtk_post_tet.vtu" --mapper vtk-bunyk --frames 3 --azimuth 10
+    --size 128x128 ${_stats}
+  CHECKS ${_files} -DFRAMES=3 -DMIN_FRACTION=0.2)
+
+# Camera options: inside the mesh (dolly), parallel projection, zoom, elevation, background.
+zoo_render_test(DollyInside EXPECT success
+  ARGS --input "${_zoo_data}/vtk_post_tet.vtu" --mapper vtk-bunyk --dolly 3 --size 128x128
+    ${_stats}
+  CHECKS ${_files} -DMIN_FRACTION=0.2)
+zoo_render_test(ParallelZoom EXPECT success
+  ARGS --mapper vtk-pt --parallel --zoom 1.5 --elevation 40 --background 1,1,1 --size 128x96
+    ${_stats}
+  CHECKS ${_files} -DMIN_FRACTION=0.05 -DTETRAHEDRALIZED=true)
+
+# NaN and infinite scalars: counted, reported, drawn transparent.
+foreach (_mapper vtk-zsweep vtk-pt vtk-bunyk)
+  zoo_render_test(NaNScalars-${_mapper} EXPECT success
+    ARGS --input "${_zoo_bad}/nan_scalars.vtu" --mapper ${_mapper} --size 128x128 ${_stats}
+    CHECKS ${_files} -DMIN_FRACTION=0.05 -DNON_FINITE=2
+      "-DEXPECT_STDERR=zoo-render: warning: array s has 2 NaN or infinite values")
+endforeach ()
+
+# A transfer function from a file (a tent of opacity over the relative range).
+zoo_render_test(TransferFunctionFile EXPECT success
+  ARGS --input "${_zoo_data}/vtk_post_tet.vtu" --tf "${CMAKE_CURRENT_SOURCE_DIR}/tent_tf.json" --size 128x128 ${_stats}
+  CHECKS ${_files} -DMIN_FRACTION=0.05)
+
+# Larger shared meshes, when ZOO_DATA_DIR has them.
+get_filename_component(_zoo_shared "${ZOO_DATA_DIR}" ABSOLUTE BASE_DIR "${PROJECT_SOURCE_DIR}")
+zoo_render_test(BluntFinHex-vtk-pt EXPECT success NEEDS "${_zoo_shared}/bluntfin_hex.vtu"
+  ARGS --input "${_zoo_shared}/bluntfin_hex.vtu" --mapper vtk-pt --size 256x256 ${_stats}
+  CHECKS ${_files} -DMIN_FRACTION=0.05 -DTETRAHEDRALIZED=true -DMIN_RENDERED_CELLS=37479)
+zoo_render_test(HeatingCoil-vtk-bunyk EXPECT success
+  NEEDS "${_zoo_shared}/heating_coil_fluid_mixed.vtu"
+  ARGS --input "${_zoo_shared}/heating_coil_fluid_mixed.vtu" --mapper vtk-bunyk --size 256x256
+    ${_stats}
+  CHECKS ${_files} -DMIN_FRACTION=0.05 -DTETRAHEDRALIZED=true -DMIN_RENDERED_CELLS=93227)
+
+# --- bad input: one clear error line, non-zero exit ---
+set(_e "zoo-render: error: ")
+zoo_render_test(MissingFile EXPECT failure ARGS --input "${_zoo_bad}/does_not_exist.vtu"
+  CHECKS "-DEXPECT_STDERR=${_e}cannot open input file .*does_not_exist.vtu.: no such file")
+zoo_render_test(CorruptVTU EXPECT failure ARGS --input "${_zoo_bad}/corrupt.vtu"
+  CHECKS "-DEXPECT_STDERR=${_e}cannot read input file .*corrupt.vtu.: .*XML")
+zoo_render_test(CorruptVTK EXPECT failure ARGS --input "${_zoo_bad}/corrupt.vtk"
+  CHECKS "-DEXPECT_STDERR=${_e}cannot read input file .*corrupt.vtk.: not a legacy VTK file")
+zoo_render_test(TruncatedVTK EXPECT failure ARGS --input "${_zoo_bad}/truncated.vtk"
+  CHECKS "-DEXPECT_STDERR=${_e}.*truncated.vtk.* (is empty|cannot read)")
+zoo_render_test(UnsupportedExtension EXPECT failure ARGS --input "${_zoo_bad}/tf_bad_syntax.json"
+  CHECKS "-DEXPECT_STDERR=${_e}input file .* has an unsupported extension")
+zoo_render_test(EmptyMesh EXPECT failure ARGS --input "${_zoo_bad}/empty.vtk"
+  CHECKS "-DEXPECT_STDERR=${_e}the input mesh .*empty.vtk. is empty \\(0 points, 0 cells\\)")
+zoo_render_test(SurfaceOnly-vtk-zsweep EXPECT failure ARGS --input "${_zoo_bad}/surface_only.vtk"
+  CHECKS "-DEXPECT_STDERR=${_e}mapper vtk-zsweep cannot render: no 3D cells")
+zoo_render_test(SurfaceOnly-vtk-pt EXPECT failure
+  ARGS --input "${_zoo_bad}/surface_only.vtk" --mapper vtk-pt
+  CHECKS "-DEXPECT_STDERR=${_e}mapper vtk-pt cannot render: no 3D cells")
+zoo_render_test(NoScalars EXPECT failure ARGS --input "${_zoo_bad}/no_scalars.vtk"
+  CHECKS "-DEXPECT_STDERR=${_e}the input has no scalars at all")
+zoo_render_test(UnknownArray EXPECT failure ARGS --array Bogus
+  CHECKS "-DEXPECT_STDERR=${_e}unknown array 'Bogus' \\(available: point: .*Von_Mises_Stress")
+zoo_render_test(UnknownMapper EXPECT failure ARGS --mapper vtk-raycast
+  CHECKS "-DEXPECT_STDERR=${_e}unknown mapper 'vtk-raycast' \\(known: vtk-pt")
+zoo_render_test(BadSize EXPECT failure ARGS --size 512
+  CHECKS "-DEXPECT_STDERR=${_e}bad --size '512'")
+zoo_render_test(BadSizeZero EXPECT failure ARGS --size 0x512
+  CHECKS "-DEXPECT_STDERR=${_e}bad --size '0x512'")
+zoo_render_test(BadFrames EXPECT failure ARGS --frames 0
+  CHECKS "-DEXPECT_STDERR=${_e}bad --frames '0'")
+zoo_render_test(BadBackground EXPECT failure ARGS --background 1,2
+  CHECKS "-DEXPECT_STDERR=${_e}bad --background '1,2'")
+zoo_render_test(BadWindow EXPECT failure ARGS --window wayland
+  CHECKS "-DEXPECT_STDERR=${_e}bad --window 'wayland'")
+zoo_render_test(UnknownOption EXPECT failure ARGS --colour red
+  CHECKS "-DEXPECT_STDERR=${_e}unknown option '--colour'")
+zoo_render_test(MissingValue EXPECT failure ARGS --input
+  CHECKS "-DEXPECT_STDERR=${_e}option --input needs a value")
+zoo_render_test(TFMissing EXPECT failure ARGS --tf "${_zoo_bad}/no_such_tf.json"
+  CHECKS "-DEXPECT_STDERR=${_e}bad --tf: .*no_such_tf.json: cannot open")
+zoo_render_test(TFBadSyntax EXPECT failure ARGS --tf "${_zoo_bad}/tf_bad_syntax.json"
+  CHECKS "-DEXPECT_STDERR=${_e}bad --tf: .*tf_bad_syntax.json: not valid JSON")
+zoo_render_test(TFNotIncreasing EXPECT failure ARGS --tf "${_zoo_bad}/tf_not_increasing.json"
+  CHECKS "-DEXPECT_STDERR=${_e}bad --tf: .*\"opacity\" node positions must be strictly increasing")
+# A transfer function that is transparent everywhere draws nothing: an error, not a success.
+zoo_render_test(BlankImage EXPECT failure ARGS --tf "${_zoo_bad}/tf_transparent.json" ${_stats}
+  CHECKS "-DEXPECT_STDERR=${_e}the rendered image is blank")
+
+# The same picture through X (xvfb-run) and through OSMesa.
+if (ZOO_XVFB_RUN)
+  add_test(NAME ZooVolume::Programs-zoo-render-XMatchesOSMesa
+    COMMAND "${CMAKE_COMMAND}" "-DZOO_RENDER=$<TARGET_FILE:zoo-render>"
+      "-DZOO_COMPARE=$<TARGET_FILE:zoo-compare>" "-DXVFB_RUN=${ZOO_XVFB_RUN}"
+      "-DWORK_DIR=${CMAKE_BINARY_DIR}/Testing/Temporary/x-matches-osmesa"
+      "-DINPUT=${ZOO_TEST_DATA}/vtk_post_tet.vtu"
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/XMatchesOSMesa.cmake")
+endif ()
