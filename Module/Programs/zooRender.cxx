@@ -64,9 +64,12 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <csignal>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -161,6 +164,40 @@ std::vector<std::string> Warnings; // zoo-render's own warnings, for the stats
 {
   std::cerr << "zoo-render: error: " << message << std::endl;
   std::exit(1);
+}
+
+// A peer that crashes (VTK 9.1's partial pre-integration does on rays along degenerate faces)
+// still ends with zoo-render's one error line. The message is prepared before the risky stage, as
+// only write() and _exit() may run inside a signal handler.
+char CrashMessage[512] = "zoo-render: error: crashed\n";
+
+std::atomic_flag CrashReported = ATOMIC_FLAG_INIT;
+
+extern "C" void ZooOnCrash(int signal)
+{
+  if (CrashReported.test_and_set())
+  {
+    for (;;) // another thread of the mapper is already reporting and exiting
+    {
+      pause();
+    }
+  }
+  const size_t length = std::strlen(CrashMessage);
+  if (write(STDERR_FILENO, CrashMessage, length) < 0)
+  {
+    // nothing more can be done
+  }
+  _exit(128 + signal);
+}
+
+void ReportCrashesAs(const std::string& stage)
+{
+  std::snprintf(CrashMessage, sizeof(CrashMessage),
+    "zoo-render: error: crashed (fatal signal) while %s (a fault inside VTK)\n", stage.c_str());
+  for (int signal : { SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT })
+  {
+    std::signal(signal, ZooOnCrash);
+  }
 }
 
 void Warn(const std::string& message)
@@ -621,6 +658,7 @@ int main(int argc, char* argv[])
   vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
 
   // --- input ---
+  ReportCrashesAs("reading the input");
   std::string input = options.Input;
   if (input.empty())
   {
@@ -903,12 +941,14 @@ int main(int argc, char* argv[])
   renderer->ResetCameraClippingRange();
 
   // --- frames ---
-  // Observed here (VTK 9.1, OSMesa llvmpipe): vtkOpenGLProjectedTetrahedraMapper loses the first
-  // batch of 1000 tetrahedra in the very first render of a context (a mesh of fewer cells comes
-  // out blank; under X the same first render is complete). One untimed warm-up render at the first
-  // camera avoids it; its time is reported as "warmup_s".
+  ReportCrashesAs("rendering with " + options.Mapper);
+  // VTK 9.1's vtkOpenGLProjectedTetrahedraMapper sets up its vertex attributes only once its index
+  // buffer has been filled, so the first batch (the 1000 back-most tetrahedra) of its first render
+  // is drawn without attributes and vanishes, in any window (a mesh of fewer cells comes out
+  // blank). The peer is measured as VTK ships it, after one untimed warm-up render whose time is
+  // reported as "warmup_s".
   double warmupSeconds = -1.0;
-  if (options.Mapper == "vtk-pt" && osmesa)
+  if (options.Mapper == "vtk-pt")
   {
     renderer->ResetCameraClippingRange();
     const auto start = std::chrono::steady_clock::now();
@@ -916,8 +956,8 @@ int main(int argc, char* argv[])
     warmupSeconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     CheckVTKErrors("rendering with " + options.Mapper);
-    Warn("vtk-pt under OSMesa: one warm-up render before the first frame (its first render "
-         "drops tetrahedra)");
+    Warn("vtk-pt: one warm-up render before the first frame (VTK 9.1's first render drops the "
+         "first batch of tetrahedra)");
   }
   vtkNew<vtkZooRenderCapture> capture;
   std::vector<double> frameSeconds;

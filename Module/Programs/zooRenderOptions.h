@@ -9,7 +9,7 @@ struct ZooRenderOptions
 {
   std::string Input;              // --input FILE (empty: the bundled default dataset)
   std::string Array;              // --array NAME (empty: see zoo-render --help)
-  std::string Mapper = "vtk-zsweep"; // --mapper
+  std::string Mapper = "vtk-bunyk"; // --mapper
   int Width = 512;                // --size WxH
   int Height = 512;
   int Frames = 1;                 // --frames N

@@ -65,7 +65,10 @@ def main():
                     row["stats"] = json.load(f)
             else:
                 lines = [l for l in run.stderr.splitlines() if "error" in l]
-                row["error"] = lines[-1] if lines else run.stderr.strip()[-200:]
+                if run.returncode < 0:
+                    row["error"] = "crashed (signal %d)" % -run.returncode
+                else:
+                    row["error"] = lines[-1] if lines else run.stderr.strip()[-200:]
             results.append(row)
             print("%-34s %-14s %s" % (name, mapper, "ok" if run.returncode == 0 else
                                        "refused: " + row["error"]), file=sys.stderr)

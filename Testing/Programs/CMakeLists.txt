@@ -37,11 +37,12 @@ set(_files "-DEXPECT_FILES=image.png::image.exr::stats.json" -DSTATS=stats.json)
 zoo_render_test(Help EXPECT success ARGS --help
   CHECKS "-DEXPECT_STDOUT=--mapper NAME.*vtk-zsweep.*--window osmesa\\|x")
 
-# No arguments: the bundled mixed hex/wedge/pyramid beam through vtk-zsweep, default file names.
+# No arguments: the bundled mixed hex/wedge/pyramid beam through vtk-bunyk (tetrahedralized by
+# VTK's triangle filter), default file names.
 zoo_render_test(Default EXPECT success
   CHECKS "-DEXPECT_FILES=zoo-render.png::zoo-render.exr::zoo-render.json" -DSTATS=zoo-render.json
-    -DMAPPER=vtk-zsweep -DMIN_FRACTION=0.05 -DRENDERED_CELLS=11744 -DTETRAHEDRALIZED=false
-    -DCELL_TYPE=hexahedron=3680 -DFRAMES=1 "-DEXPECT_STDOUT=zoo-render: vtk-zsweep.*wrote")
+    -DMAPPER=vtk-bunyk -DMIN_FRACTION=0.05 -DRENDERED_CELLS=42336 -DTETRAHEDRALIZED=true
+    -DCELL_TYPE=hexahedron=3680 -DFRAMES=1 "-DEXPECT_STDOUT=zoo-render: vtk-bunyk.*wrote")
 
 # Every peer on the same small tetrahedral mesh: nothing to convert, a clearly visible image.
 foreach (_mapper vtk-pt vtk-bunyk vtk-bunyk-ppi vtk-zsweep)
@@ -59,7 +60,7 @@ foreach (_mapper vtk-pt vtk-bunyk)
       -DTETRAHEDRALIZED=true -DCELL_TYPE=hexahedron=7472)
 endforeach ()
 zoo_render_test(DiskHex-vtk-zsweep EXPECT success
-  ARGS --input "${_zoo_data}/disk_out_ref_hex.vtu" --size 256x256 ${_stats}
+  ARGS --input "${_zoo_data}/disk_out_ref_hex.vtu" --mapper vtk-zsweep --size 256x256 ${_stats}
   CHECKS ${_files} -DMAPPER=vtk-zsweep -DMIN_FRACTION=0.05 -DRENDERED_CELLS=7472
     -DTETRAHEDRALIZED=false)
 zoo_render_test(Beam-vtk-bunyk-ppi EXPECT success
@@ -141,7 +142,8 @@ zoo_render_test(UnsupportedExtension EXPECT failure ARGS --input "${_zoo_bad}/tf
   CHECKS "-DEXPECT_STDERR=${_e}input file .* has an unsupported extension")
 zoo_render_test(EmptyMesh EXPECT failure ARGS --input "${_zoo_bad}/empty.vtk"
   CHECKS "-DEXPECT_STDERR=${_e}the input mesh .*empty.vtk. is empty \\(0 points, 0 cells\\)")
-zoo_render_test(SurfaceOnly-vtk-zsweep EXPECT failure ARGS --input "${_zoo_bad}/surface_only.vtk"
+zoo_render_test(SurfaceOnly-vtk-zsweep EXPECT failure
+  ARGS --input "${_zoo_bad}/surface_only.vtk" --mapper vtk-zsweep
   CHECKS "-DEXPECT_STDERR=${_e}mapper vtk-zsweep cannot render: no 3D cells")
 zoo_render_test(SurfaceOnly-vtk-pt EXPECT failure
   ARGS --input "${_zoo_bad}/surface_only.vtk" --mapper vtk-pt
@@ -185,3 +187,10 @@ if (ZOO_XVFB_RUN)
       "-DINPUT=${ZOO_TEST_DATA}/vtk_post_tet.vtu"
       -P "${CMAKE_CURRENT_SOURCE_DIR}/XMatchesOSMesa.cmake")
 endif ()
+
+# A peer that crashes inside VTK (partial pre-integration on a slab seen head-on, where every side
+# face is edge-on) still ends with one error line and a non-zero exit.
+zoo_render_test(PeerCrashReported EXPECT failure
+  ARGS --input "${_zoo_data}/slab_hex.vtu" --mapper vtk-bunyk-ppi --parallel --start-azimuth 0
+    --elevation 0 --size 96x96
+  CHECKS "-DEXPECT_STDERR=${_e}crashed \\(fatal signal\\) while rendering with vtk-bunyk-ppi")

@@ -25,3 +25,5 @@ endfunction ()
 zoo_add_python_test(exr-compare test_exr_compare.py
   ENVIRONMENT "ZOO_COMPARE=$<TARGET_FILE:zoo-compare>")
 zoo_add_python_test(osmesa_window test_osmesa_window.py ENVIRONMENT "DISPLAY=")
+zoo_add_python_test(slab_accuracy test_slab_accuracy.py
+  ENVIRONMENT "ZOO_RENDER=$<TARGET_FILE:zoo-render>")
