@@ -2,7 +2,8 @@
 # zoo-render is linked normally; for --window osmesa (the default) it re-executes itself once with
 # the OSMesa preload in LD_PRELOAD (see ReexecWithOSMesaFirst), so one binary does OSMesa and X.
 
-add_executable(zoo-render zooRender.cxx zooRenderOptions.cxx)
+add_executable(zoo-render
+  zooRender.cxx zooRenderInput.cxx zooRenderOptions.cxx zooRenderPeers.cxx zooRenderReport.cxx)
 target_link_libraries(zoo-render PRIVATE
   ZooVolume::Rendering ZooVolume::Filters
   VTK::IOXML VTK::IOLegacy VTK::IOImage VTK::FiltersGeneral VTK::RenderingVolume

@@ -63,13 +63,17 @@ std::string ZooRenderUsage()
        "                      first 1-component point array, else the active/first cell array.\n"
        "                      Cell arrays are averaged to the points; vectors use their magnitude\n"
        "  --mapper NAME       vtk-pt         vtkProjectedTetrahedraMapper (OpenGL)\n"
-       "                      vtk-bunyk      vtkUnstructuredGridVolumeRayCastMapper, linear integrator\n"
+       "                      vtk-bunyk      "
+       "vtkUnstructuredGridVolumeRayCastMapper, linear integrator\n"
        "                      vtk-bunyk-ppi  the same with partial pre-integration\n"
-       "                      vtk-zsweep     vtkUnstructuredGridVolumeZSweepMapper, linear integrator\n"
+       "                      vtk-zsweep     "
+       "vtkUnstructuredGridVolumeZSweepMapper, linear integrator\n"
        "                      (default vtk-bunyk: exact ordering along each ray. vtk-pt and the\n"
-       "                      Bunyk mappers get tetrahedra from vtkDataSetTriangleFilter, recorded\n"
+       "                      Bunyk mappers get tetrahedra from vtkDataSetTriangleFilter, "
+       "recorded\n"
        "                      as \"tetrahedralized\" in the stats; vtk-zsweep takes hexahedra,\n"
-       "                      wedges and pyramids as they are but keeps three points of each face)\n"
+       "                      wedges and pyramids as they are but keeps three points of "
+       "each face)\n"
        "  --size WxH          image size (default 512x512)\n"
        "  --frames N          number of frames (default 1)\n"
        "  --azimuth DEG       camera azimuth step between frames (default 5)\n"
@@ -82,8 +86,10 @@ std::string ZooRenderUsage()
        "  --parallel          parallel projection\n"
        "  --background R,G,B  PNG background, each in [0,1] (default 0.1,0.1,0.1)\n"
        "  --tf FILE           transfer function JSON: {\"range\": \"relative\"|\"absolute\",\n"
-       "                      \"color\": [[s,r,g,b],...], \"opacity\": [[s,a],...], \"unit_distance\": u};\n"
-       "                      default: cool-to-warm colours, opacity ramp 0.05..0.6, unit distance\n"
+       "                      \"color\": [[s,r,g,b],...], \"opacity\": [[s,a],...], "
+       "\"unit_distance\": u};\n"
+       "                      default: cool-to-warm colours, opacity ramp 0.05..0.6, unit "
+       "distance\n"
        "                      1/50 of the bounding-box diagonal\n"
        "  --output FILE.png   image over the background (default zoo-render.png)\n"
        "  --exr FILE.exr      the volume alone, float premultiplied RGBA over transparent black\n"
@@ -94,7 +100,8 @@ std::string ZooRenderUsage()
        "  --help              this text\n"
        "The images are those of the first frame; with --frames N > 1 the stats give the median\n"
        "of frames 2..N as median_frame_s. NaN or infinite scalars are reported and drawn\n"
-       "transparent. Exit status 0 on success, 1 on any error (one line: \"zoo-render: error: ...\").\n";
+       "transparent. Exit status 0 on success, 1 on any error "
+       "(one line: \"zoo-render: error: ...\").\n";
   return s.str();
 }
 
@@ -122,9 +129,10 @@ bool ZooParseRenderOptions(int argc, char* argv[], ZooRenderOptions& o, std::str
       o.Parallel = true;
     }
     else if (arg == "--input" || arg == "--array" || arg == "--mapper" || arg == "--size" ||
-      arg == "--frames" || arg == "--azimuth" || arg == "--start-azimuth" || arg == "--elevation" || arg == "--zoom" ||
-      arg == "--dolly" || arg == "--background" || arg == "--tf" || arg == "--output" ||
-      arg == "--exr" || arg == "--stats" || arg == "--window")
+      arg == "--frames" || arg == "--azimuth" || arg == "--start-azimuth" ||
+      arg == "--elevation" || arg == "--zoom" || arg == "--dolly" || arg == "--background" ||
+      arg == "--tf" || arg == "--output" || arg == "--exr" || arg == "--stats" ||
+      arg == "--window")
     {
       if (!value(v))
       {
@@ -140,14 +148,15 @@ bool ZooParseRenderOptions(int argc, char* argv[], ZooRenderOptions& o, std::str
       }
       else if (arg == "--mapper")
       {
-        bool known = false;
-        for (const auto& name : ZooRenderMapperNames())
+        const auto& names = ZooRenderMapperNames();
+        if (std::find(names.begin(), names.end(), v) == names.end())
         {
-          known = known || name == v;
-        }
-        if (!known)
-        {
-          error = "unknown mapper '" + v + "' (known: vtk-pt, vtk-bunyk, vtk-bunyk-ppi, vtk-zsweep)";
+          std::string known;
+          for (const auto& name : names)
+          {
+            known += (known.empty() ? "" : ", ") + name;
+          }
+          error = "unknown mapper '" + v + "' (known: " + known + ")";
           return false;
         }
         o.Mapper = v;

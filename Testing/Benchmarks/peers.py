@@ -2,6 +2,7 @@
 """The peer table: every shared dataset with every VTK peer through zoo-render.
 
     python3 Testing/Benchmarks/peers.py [--data DIR] [--frames N] [--size WxH] [--out DIR]
+    python3 Testing/Benchmarks/peers.py --table build/benchmarks/peers/peers.json
 
 Runs build/bin/zoo-render once per (dataset, mapper), each in its own process (so peak RSS is that
 run's), and prints a Markdown table: median frame time over the frames after the first, first
@@ -78,22 +79,46 @@ def main():
                    time.strftime("%Y-%m-%d"), "size": args.size, "frames": args.frames,
                    "results": results}, f, indent=1)
 
-    print("| dataset | cells (types) | mapper | rendered cells | median frame s | first frame s "
-          "| peak RSS MB |")
-    print("|---|---|---|---|---|---|---|")
-    for row in results:
-        if "stats" in row:
-            s = row["stats"]
-            types = ", ".join("%s %d" % (k, v) for k, v in sorted(s["cell_types"].items()))
-            cells = "%d (%s)" % (s["input_cells"], types)
-            note = " (tetrahedralized)" if s.get("tetrahedralized") else ""
-            print("| %s | %s | %s | %d%s | %.3f | %.3f | %.0f |" % (
-                row["dataset"], cells, row["mapper"], s["rendered_cells"], note,
-                s["median_frame_s"], s["first_frame_s"], s["peak_rss_mb"]))
-        else:
-            print("| %s | | %s | refused: %s | | | |" % (row["dataset"], row["mapper"],
-                                                      row["error"].replace("|", "/")))
+    print_tables(results)
 
+
+def print_tables(results):
+    """Markdown: one row per dataset, one column per peer (median frame s / peak RSS MB)."""
+    by_cell = {(r["dataset"], r["mapper"]): r for r in results}
+    datasets = list(dict.fromkeys(r["dataset"] for r in results))
+    print("| dataset | cells | " + " | ".join(MAPPERS) + " |")
+    print("|---|---|" + "---|" * len(MAPPERS))
+    notes = []
+    for name in datasets:
+        cells = ""
+        row = []
+        for mapper in MAPPERS:
+            r = by_cell.get((name, mapper))
+            if r is None:
+                row.append("")
+            elif "stats" in r:
+                s = r["stats"]
+                types = ", ".join("%s %d" % (k, v) for k, v in sorted(s["cell_types"].items()))
+                cells = "%d (%s)" % (s["input_cells"], types)
+                tets = " (T)" if s.get("tetrahedralized") else ""
+                row.append("%.3f s / %.0f MB%s" % (s["median_frame_s"], s["peak_rss_mb"], tets))
+            else:
+                row.append("refused*")
+                notes.append("%s with %s: %s" % (name, mapper, r["error"]))
+        print("| %s | %s | %s |" % (name, cells, " | ".join(row)))
+    print()
+    print("(T): tetrahedralized by vtkDataSetTriangleFilter first (the peer takes only tetrahedra "
+          "or, for ZSweep, not these cells).")
+    for note in notes:
+        print("* " + note)
+
+
+def load_and_print(path):
+    with open(path) as f:
+        print_tables(json.load(f)["results"])
 
 if __name__ == "__main__":
-    main()
+    if len(sys.argv) == 3 and sys.argv[1] == "--table":
+        load_and_print(sys.argv[2])
+    else:
+        main()

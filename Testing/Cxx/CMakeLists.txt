@@ -15,6 +15,7 @@ vtk_test_cxx_executable(ZooVolumeFiltersCxxTests filters_tests)
 set(_vtk_build_test ZooVolume::Rendering)
 set(rendering_tests)
 vtk_add_test_cxx(ZooVolumeRenderingCxxTests rendering_tests
+  TestZooCaptureVolume.cxx
   TestZooOSMesaRenderWindow.cxx
   TestZooTransferFunction.cxx,NO_VALID)
 vtk_test_cxx_executable(ZooVolumeRenderingCxxTests rendering_tests

@@ -1,0 +1,192 @@
+#include "zooRenderReport.h"
+
+#include "vtkLogger.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkOutputWindow.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+#include <sstream>
+
+namespace
+{
+// Collects VTK's errors and warnings instead of printing them, so that they become zoo-render's
+// own one-line messages.
+class ZooOutputWindow : public vtkOutputWindow
+{
+public:
+  static ZooOutputWindow* New();
+  vtkTypeMacro(ZooOutputWindow, vtkOutputWindow);
+
+  void DisplayText(const char* text) override
+  {
+    const std::string message = Condense(text ? text : "");
+    switch (this->GetCurrentMessageType())
+    {
+      case MESSAGE_TYPE_ERROR:
+        this->Errors.push_back(message);
+        break;
+      case MESSAGE_TYPE_WARNING:
+      case MESSAGE_TYPE_GENERIC_WARNING:
+        this->Warnings.push_back(message);
+        break;
+      default:
+        break; // plain text and debug output are dropped
+    }
+  }
+
+  // VTK's messages read "ERROR: In <file>, line <n>\n<class> (<address>): <text>\n\n": keep the
+  // class and text, on one line.
+  static std::string Condense(const std::string& text)
+  {
+    std::istringstream in(text);
+    std::string line;
+    std::string out;
+    while (std::getline(in, line))
+    {
+      if (line.rfind("ERROR: In ", 0) == 0 || line.rfind("Warning: In ", 0) == 0 ||
+        line.rfind("Generic Warning: In ", 0) == 0)
+      {
+        continue;
+      }
+      // Drop the object address "(0x...)".
+      const auto open = line.find(" (0x");
+      if (open != std::string::npos)
+      {
+        const auto close = line.find(')', open);
+        if (close != std::string::npos)
+        {
+          line.erase(open, close - open + 1);
+        }
+      }
+      while (!line.empty() && (line.back() == '\r' || line.back() == ' '))
+      {
+        line.pop_back();
+      }
+      if (!line.empty())
+      {
+        out += (out.empty() ? "" : " ") + line;
+      }
+    }
+    return out;
+  }
+
+  std::vector<std::string> Errors;
+  std::vector<std::string> Warnings;
+};
+vtkStandardNewMacro(ZooOutputWindow);
+
+ZooOutputWindow* Output = nullptr; // owned by vtkOutputWindow's singleton
+std::vector<std::string> RecordedWarnings;
+
+// A peer that crashes (VTK 9.1's partial pre-integration does on rays along degenerate faces)
+// still ends with zoo-render's one error line. The message is prepared before the risky stage, as
+// only write() and _exit() may run inside a signal handler.
+char CrashMessage[512] = "zoo-render: error: crashed\n";
+
+std::atomic_flag CrashReported = ATOMIC_FLAG_INIT;
+
+extern "C" void ZooOnCrash(int signal)
+{
+  if (CrashReported.test_and_set())
+  {
+    for (;;) // another thread of the mapper is already reporting and exiting
+    {
+      pause();
+    }
+  }
+  const size_t length = std::strlen(CrashMessage);
+  if (write(STDERR_FILENO, CrashMessage, length) < 0)
+  {
+    // nothing more can be done
+  }
+  _exit(128 + signal);
+}
+}
+
+namespace ZooRender
+{
+void CaptureVTKMessages()
+{
+  vtkNew<ZooOutputWindow> window;
+  Output = window;
+  vtkOutputWindow::SetInstance(window);
+  vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
+}
+
+void Fail(const std::string& message)
+{
+  std::cerr << "zoo-render: error: " << message << std::endl;
+  std::exit(1);
+}
+
+void Warn(const std::string& message)
+{
+  std::cerr << "zoo-render: warning: " << message << std::endl;
+  RecordedWarnings.push_back(message);
+}
+
+void RecordWarning(const std::string& message)
+{
+  RecordedWarnings.push_back(message);
+}
+
+const std::vector<std::string>& Warnings()
+{
+  return RecordedWarnings;
+}
+
+void CheckVTKErrors(const std::string& stage)
+{
+  if (Output && !Output->Errors.empty())
+  {
+    std::string message = stage + ": " + Output->Errors.front();
+    if (Output->Errors.size() > 1)
+    {
+      message += " (and " + std::to_string(Output->Errors.size() - 1) + " more VTK errors)";
+    }
+    Fail(message);
+  }
+}
+
+std::string LastVTKError(const std::string& fallback)
+{
+  return Output && !Output->Errors.empty() ? Output->Errors.back() : fallback;
+}
+
+void FlushVTKWarnings()
+{
+  if (!Output)
+  {
+    return;
+  }
+  for (const auto& w : Output->Warnings)
+  {
+    const std::string message = "VTK: " + w;
+    if (std::find(RecordedWarnings.begin(), RecordedWarnings.end(), message) ==
+      RecordedWarnings.end())
+    {
+      Warn(message);
+    }
+  }
+  Output->Warnings.clear();
+}
+
+void ReportCrashesAs(const std::string& stage)
+{
+  std::snprintf(CrashMessage, sizeof(CrashMessage),
+    "zoo-render: error: crashed (fatal signal) while %s (a fault inside VTK)\n", stage.c_str());
+  for (int signal : { SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT })
+  {
+    std::signal(signal, ZooOnCrash);
+  }
+}
+}
