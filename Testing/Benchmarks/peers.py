@@ -103,7 +103,7 @@ def print_tables(results):
                 tets = " (T)" if s.get("tetrahedralized") else ""
                 row.append("%.3f s / %.0f MB%s" % (s["median_frame_s"], s["peak_rss_mb"], tets))
             else:
-                row.append("refused*")
+                row.append("crashed*" if "crashed" in r["error"] else "refused*")
                 notes.append("%s with %s: %s" % (name, mapper, r["error"]))
         print("| %s | %s | %s |" % (name, cells, " | ".join(row)))
     print()
