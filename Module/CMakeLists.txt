@@ -1,7 +1,8 @@
 # Module/: what turns the VTK modules of Filters/ and Rendering/ into an installable product.
 #   OSMesaPreload/  the small library that puts OSMesa first in the GL symbol lookup order
 #   Python/         the `zoovolume` Python package (wrapped classes + headless switch)
-#   Programs/       the command-line programs (zoo-render, zoo-compare)
+#   Reference/      zooReference, the algorithm of zoo-reference (the exact CPU reference renderer)
+#   Programs/       the command-line programs (zoo-render, zoo-reference, zoo-compare)
 #   CMake/          the find_package(ZooVolume) configuration
 
 set(ZOO_PYTHON_SITE "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages")
@@ -13,6 +14,7 @@ set(ZOO_PYTHON_SITE "${ZOO_PYTHON_SITE}" PARENT_SCOPE)
 
 add_subdirectory(OSMesaPreload)
 include(CMake/ZooVolumeOSMesa.cmake)
+add_subdirectory(Reference)
 add_subdirectory(Programs)
 if (ZOO_WRAP_PYTHON)
   add_subdirectory(Python)

@@ -2,7 +2,12 @@
 
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLState.h"
+// VTK 9.1 and 9.2 load GL through GLEW; later versions through glad (and need no GLEW fix-up).
+#if __has_include("vtk_glad.h")
+#include "vtk_glad.h"
+#else
 #include "vtk_glew.h"
+#endif
 
 // GLEW's header leaves GLAPI undefined; osmesa.h (read here for its types and constants only)
 // needs it.

@@ -25,6 +25,7 @@ find_program(ZOO_XVFB_RUN xvfb-run)
 add_subdirectory(Cxx)
 add_subdirectory(Python)
 add_subdirectory(Programs)
+add_subdirectory(Reference)
 
 # The installed package, consumed by a separate project (Examples/) and by Python.
 add_test(NAME ZooVolume::Install-FindPackageAndPython

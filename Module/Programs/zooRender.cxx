@@ -5,7 +5,8 @@
 // VTK's own errors are caught by an output window and turned into such a line.
 //
 // main() runs the stages in order: input (zooRenderInput), cells and volume for the peer
-// (zooRenderPeers), window and camera, frames, outputs; messages go through zooRenderReport.
+// (zooRenderPeers), window and camera, frames, outputs; messages go through zooProgramReport
+// (shared with zoo-reference, as is zooMeshInput under zooRenderInput).
 //
 // Choices (see --help):
 // - Default mapper vtk-bunyk (exact ordering along each ray). vtk-zsweep is the only peer that
@@ -23,10 +24,11 @@
 //   function a node, for the ray integrators), so those points are drawn transparent.
 // - The images are those of the first frame; later frames are timed only.
 
+#include "zooProgramCamera.h"
+#include "zooProgramReport.h"
 #include "zooRenderInput.h"
 #include "zooRenderOptions.h"
 #include "zooRenderPeers.h"
-#include "zooRenderReport.h"
 
 #include "vtkZooOSMesaRenderWindow.h"
 #include "vtkZooRenderCapture.h"
@@ -43,7 +45,6 @@
 #include "vtk_jsoncpp.h"
 
 #include <dlfcn.h>
-#include <sys/resource.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -56,9 +57,9 @@
 #include <string>
 #include <vector>
 
-using ZooRender::CheckVTKErrors;
-using ZooRender::Fail;
-using ZooRender::Warn;
+using zoo::CheckVTKErrors;
+using zoo::Fail;
+using zoo::Warn;
 
 namespace
 {
@@ -110,16 +111,6 @@ double Median(std::vector<double> v)
   std::sort(v.begin(), v.end());
   const std::size_t n = v.size();
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-double PeakRSSMegabytes()
-{
-  struct rusage usage;
-  if (getrusage(RUSAGE_SELF, &usage) != 0)
-  {
-    return 0.0;
-  }
-  return static_cast<double>(usage.ru_maxrss) / 1024.0; // ru_maxrss is in KiB on Linux
 }
 
 std::string RendererString(vtkRenderWindow* window, bool osmesa)
@@ -194,14 +185,7 @@ ZooRenderView BuildView(const ZooRenderOptions& options, vtkVolume* volume)
   view.Window->AddRenderer(view.Renderer);
   view.Renderer->AddVolume(volume);
 
-  vtkCamera* camera = view.Renderer->GetActiveCamera();
-  camera->SetParallelProjection(options.Parallel);
-  view.Renderer->ResetCamera(volume->GetBounds());
-  camera->Azimuth(options.StartAzimuth);
-  camera->Elevation(options.Elevation);
-  camera->OrthogonalizeViewUp();
-  camera->Zoom(options.Zoom);
-  camera->Dolly(options.Dolly);
+  zoo::SetUpCamera(view.Renderer, options, volume->GetBounds());
   return view;
 }
 
@@ -233,7 +217,7 @@ double TimedRender(const ZooRenderView& view, const std::string& mapper)
 void RenderFrames(
   const ZooRenderOptions& options, const ZooRenderView& view, ZooRenderFrames& frames)
 {
-  ZooRender::ReportCrashesAs("rendering with " + options.Mapper);
+  zoo::ReportCrashesAs("rendering with " + options.Mapper);
   // VTK 9.1's vtkOpenGLProjectedTetrahedraMapper sets up its vertex attributes only once its index
   // buffer has been filled, so the first batch (the 1000 back-most tetrahedra) of its first render
   // is drawn without attributes and vanishes, in any window (a mesh of fewer cells comes out
@@ -264,7 +248,7 @@ void RenderFrames(
       }
     }
   }
-  ZooRender::FlushVTKWarnings();
+  zoo::FlushVTKWarnings();
   frames.RendererName = RendererString(view.Window, view.OSMesa);
   frames.NonBackground = vtkZooRenderCapture::NonBackgroundFraction(frames.Image, 0.5 / 255.0);
   frames.FirstSeconds = frames.Seconds.front();
@@ -297,7 +281,7 @@ void WriteImages(
   {
     if (!frames.Capture->WriteEXR(options.EXR.c_str()))
     {
-      Fail("writing " + options.EXR + ": " + ZooRender::LastVTKError("failed"));
+      Fail("writing " + options.EXR + ": " + zoo::LastVTKError("failed"));
     }
     written.push_back(options.EXR);
   }
@@ -332,7 +316,7 @@ void WriteStats(const ZooRenderOptions& options, const ZooRenderInput& input,
   Json::Value types(Json::objectValue);
   for (const auto& tc : input.TypeCounts)
   {
-    types[ZooCellTypeName(tc.first)] = static_cast<Json::Int64>(tc.second);
+    types[zoo::CellTypeName(tc.first)] = static_cast<Json::Int64>(tc.second);
   }
   stats["cell_types"] = types;
   stats["tetrahedralized"] = cells.Tetrahedralized;
@@ -353,9 +337,9 @@ void WriteStats(const ZooRenderOptions& options, const ZooRenderInput& input,
   {
     stats["frame_s"].append(s);
   }
-  stats["peak_rss_mb"] = PeakRSSMegabytes();
+  stats["peak_rss_mb"] = zoo::PeakRSSMegabytes();
   stats["warnings"] = Json::Value(Json::arrayValue);
-  for (const auto& w : ZooRender::Warnings())
+  for (const auto& w : zoo::Warnings())
   {
     stats["warnings"].append(w);
   }
@@ -378,6 +362,7 @@ void WriteStats(const ZooRenderOptions& options, const ZooRenderInput& input,
 
 int main(int argc, char* argv[])
 {
+  zoo::SetProgramName("zoo-render");
   ZooRenderOptions options;
   std::string error;
   if (!ZooParseRenderOptions(argc, argv, options, error))
@@ -393,9 +378,9 @@ int main(int argc, char* argv[])
   {
     ReexecWithOSMesaFirst(argv);
   }
-  ZooRender::CaptureVTKMessages();
+  zoo::CaptureVTKMessages();
 
-  ZooRender::ReportCrashesAs("reading the input");
+  zoo::ReportCrashesAs("reading the input");
   const ZooRenderInput input = ZooReadRenderInput(options.Input, options.Mapper);
   ZooRenderScalars scalars = ZooChooseRenderScalars(input.Grid, options.Array);
   const ZooRenderCells cells = ZooPrepareCellsForPeer(input, scalars, options.Mapper);
@@ -411,7 +396,7 @@ int main(int argc, char* argv[])
   // A blank image is recorded in the stats, which are still written, and then fails the run.
   if (frames.NonBackground <= 0.0)
   {
-    ZooRender::RecordWarning("the rendered image is blank");
+    zoo::RecordWarning("the rendered image is blank");
   }
   WriteStats(options, input, scalars, cells, volume, frames, written);
   if (frames.NonBackground <= 0.0)

@@ -1,7 +1,7 @@
 #include "zooRenderPeers.h"
 
+#include "zooProgramReport.h"
 #include "zooRenderInput.h"
-#include "zooRenderReport.h"
 
 #include "vtkZooTransferFunction.h"
 
@@ -22,9 +22,9 @@
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
-using ZooRender::CheckVTKErrors;
-using ZooRender::Fail;
-using ZooRender::Warn;
+using zoo::CheckVTKErrors;
+using zoo::Fail;
+using zoo::Warn;
 
 namespace
 {
@@ -40,7 +40,7 @@ vtkSmartPointer<vtkUnstructuredGrid> Only3DCells(vtkUnstructuredGrid* grid)
   for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c)
   {
     const int type = grid->GetCellType(c);
-    if (ZooCellDimension(type) != 3)
+    if (zoo::CellDimension(type) != 3)
     {
       continue;
     }
@@ -56,28 +56,6 @@ vtkSmartPointer<vtkUnstructuredGrid> Only3DCells(vtkUnstructuredGrid* grid)
     out->GetCellData()->CopyData(grid->GetCellData(), c, nc);
   }
   return out;
-}
-
-// The transfer function of --tf (or the default), with the default unit distance for `bounds`.
-vtkSmartPointer<vtkZooTransferFunction> ReadTransferFunction(
-  const std::string& tfFile, const double bounds[6])
-{
-  auto tf = vtkSmartPointer<vtkZooTransferFunction>::New();
-  if (!tfFile.empty() && !tf->ReadJSONFile(tfFile.c_str()))
-  {
-    std::string why = ZooRender::LastVTKError("invalid");
-    const std::string prefix = "vtkZooTransferFunction: ";
-    if (why.rfind(prefix, 0) == 0)
-    {
-      why = why.substr(prefix.size());
-    }
-    Fail("bad --tf: " + why);
-  }
-  if (!tf->GetUnitDistanceGiven())
-  {
-    tf->SetUnitDistance(vtkZooTransferFunction::DefaultUnitDistance(bounds));
-  }
-  return tf;
 }
 
 // Keeps the replaced NaN and infinity transparent: below the transfer function's lowest node
@@ -189,7 +167,7 @@ ZooRenderVolume ZooBuildPeerVolume(const std::string& mapper, const std::string&
 {
   double bounds[6];
   cells.Grid->GetBounds(bounds);
-  vtkSmartPointer<vtkZooTransferFunction> tf = ReadTransferFunction(tfFile, bounds);
+  vtkSmartPointer<vtkZooTransferFunction> tf = zoo::ReadTransferFunction(tfFile, bounds);
   vtkNew<vtkVolumeProperty> property;
   const bool rayIntegrator = mapper != "vtk-pt"; // colour nodes at the opacity nodes
   tf->Apply(property, scalars.Range, rayIntegrator);

@@ -1,10 +1,11 @@
-#include "zooRenderReport.h"
+#include "zooProgramReport.h"
 
 #include "vtkLogger.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkOutputWindow.h"
 
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -18,7 +19,7 @@
 
 namespace
 {
-// Collects VTK's errors and warnings instead of printing them, so that they become zoo-render's
+// Collects VTK's errors and warnings instead of printing them, so that they become the program's
 // own one-line messages.
 class ZooOutputWindow : public vtkOutputWindow
 {
@@ -86,11 +87,12 @@ vtkStandardNewMacro(ZooOutputWindow);
 
 ZooOutputWindow* Output = nullptr; // owned by vtkOutputWindow's singleton
 std::vector<std::string> RecordedWarnings;
+std::string ProgramName = "zoo";
 
 // A peer that crashes (VTK 9.1's partial pre-integration does on rays along degenerate faces)
-// still ends with zoo-render's one error line. The message is prepared before the risky stage, as
+// still ends with the program's one error line. The message is prepared before the risky stage, as
 // only write() and _exit() may run inside a signal handler.
-char CrashMessage[512] = "zoo-render: error: crashed\n";
+char CrashMessage[512] = "zoo: error: crashed\n";
 
 std::atomic_flag CrashReported = ATOMIC_FLAG_INIT;
 
@@ -112,8 +114,14 @@ extern "C" void ZooOnCrash(int signal)
 }
 }
 
-namespace ZooRender
+namespace zoo
 {
+void SetProgramName(const std::string& name)
+{
+  ProgramName = name;
+  std::snprintf(CrashMessage, sizeof(CrashMessage), "%s: error: crashed\n", name.c_str());
+}
+
 void CaptureVTKMessages()
 {
   vtkNew<ZooOutputWindow> window;
@@ -124,13 +132,13 @@ void CaptureVTKMessages()
 
 void Fail(const std::string& message)
 {
-  std::cerr << "zoo-render: error: " << message << std::endl;
+  std::cerr << ProgramName << ": error: " << message << std::endl;
   std::exit(1);
 }
 
 void Warn(const std::string& message)
 {
-  std::cerr << "zoo-render: warning: " << message << std::endl;
+  std::cerr << ProgramName << ": warning: " << message << std::endl;
   RecordedWarnings.push_back(message);
 }
 
@@ -183,10 +191,21 @@ void FlushVTKWarnings()
 void ReportCrashesAs(const std::string& stage)
 {
   std::snprintf(CrashMessage, sizeof(CrashMessage),
-    "zoo-render: error: crashed (fatal signal) while %s (a fault inside VTK)\n", stage.c_str());
+    "%s: error: crashed (fatal signal) while %s (a fault inside VTK)\n", ProgramName.c_str(),
+    stage.c_str());
   for (int signal : { SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT })
   {
     std::signal(signal, ZooOnCrash);
   }
+}
+
+double PeakRSSMegabytes()
+{
+  struct rusage usage;
+  if (getrusage(RUSAGE_SELF, &usage) != 0)
+  {
+    return 0.0;
+  }
+  return static_cast<double>(usage.ru_maxrss) / 1024.0; // ru_maxrss is in KiB on Linux
 }
 }

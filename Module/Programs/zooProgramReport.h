@@ -1,0 +1,48 @@
+// How the programs (zoo-render, zoo-reference) report: one line per failure ("<program>: error:
+// ...", exit status 1), warnings on stderr and in the stats, VTK's own errors and warnings captured
+// rather than printed, and crashes inside VTK turned into an error line as well. This is
+// process-wide state by nature (VTK's output window is a singleton, a signal handler can only see
+// globals), so it lives here; the program's name is set once, first thing in main().
+#ifndef zooProgramReport_h
+#define zooProgramReport_h
+
+#include <string>
+#include <vector>
+
+namespace zoo
+{
+// The name every message starts with ("zoo" until set). Call once, first thing in main().
+void SetProgramName(const std::string& name);
+
+// Routes VTK's messages to the program (call once, before any VTK work) and silences vtkLogger.
+void CaptureVTKMessages();
+
+// Prints "<program>: error: <message>" and exits with status 1.
+[[noreturn]] void Fail(const std::string& message);
+
+// Prints "<program>: warning: <message>" and records it for the stats.
+void Warn(const std::string& message);
+
+// Records a warning for the stats without printing it (one that a failure line will follow).
+void RecordWarning(const std::string& message);
+
+// The warnings recorded so far, in order.
+const std::vector<std::string>& Warnings();
+
+// Turns any VTK error collected so far into a failure naming the stage.
+void CheckVTKErrors(const std::string& stage);
+
+// The last VTK error collected, or `fallback` if there is none, for an API that returned false.
+std::string LastVTKError(const std::string& fallback);
+
+// VTK warnings become the program's warnings (each distinct one once).
+void FlushVTKWarnings();
+
+// From now on a fatal signal prints "crashed (fatal signal) while <stage>" as the program's error.
+void ReportCrashesAs(const std::string& stage);
+
+// The peak resident set size of the process so far, in MiB (0 if unknown).
+double PeakRSSMegabytes();
+}
+
+#endif

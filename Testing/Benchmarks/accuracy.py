@@ -1,0 +1,125 @@
+#!/usr/bin/env python3
+"""The accuracy table: every VTK peer against zoo-reference on the shared datasets, three views.
+
+    python3 Testing/Benchmarks/accuracy.py [--data DIR] [--size WxH] [--out DIR] [--only a,b]
+    python3 Testing/Benchmarks/accuracy.py --table build/benchmarks/accuracy/accuracy.json
+
+For each dataset and view it renders the exact reference image with build/bin/zoo-reference, then
+each peer with build/bin/zoo-render (same camera options, same transfer function, float EXR), and
+compares each peer's EXR with the reference through zoo-compare: RMSE, max absolute error and
+pixels off by more than 1/255, over premultiplied RGBA. Prints a Markdown table (per dataset and
+peer: the mean RMSE of the views, the largest max error, the mean share of pixels off) and writes
+accuracy.json with every number. A benchmark, not a test.
+"""
+import argparse
+import json
+import os
+import platform
+import subprocess
+import sys
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from peers import DATASETS, MAPPERS  # noqa: E402  (one list of datasets and peers)
+
+VIEWS = {
+    "A": ["--start-azimuth", "30", "--elevation", "25"],
+    "B": ["--start-azimuth", "150", "--elevation", "-35"],
+    "C": ["--start-azimuth", "260", "--elevation", "70"],
+}
+
+
+def run(command):
+    env = {k: v for k, v in os.environ.items() if k != "DISPLAY"}
+    return subprocess.run(command, capture_output=True, text=True, env=env)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--data", default=os.path.join(ROOT, "..", "shared", "data"))
+    parser.add_argument("--size", default="256x256")
+    parser.add_argument("--bin", default=os.path.join(ROOT, "build", "bin"))
+    parser.add_argument("--out", default=os.path.join(ROOT, "build", "benchmarks", "accuracy"))
+    parser.add_argument("--only", help="comma-separated dataset file names")
+    args = parser.parse_args()
+    os.makedirs(args.out, exist_ok=True)
+    chosen = [d for d in DATASETS if not args.only or d[0] in args.only.split(",")]
+    results = []
+    for name, array in chosen:
+        path = os.path.join(args.data, name)
+        if not os.path.exists(path):
+            sys.exit("accuracy.py: error: %s not found (use --data)" % path)
+        for view, camera in VIEWS.items():
+            stem = os.path.join(args.out, "%s-%s" % (os.path.splitext(name)[0], view))
+            common = ["--input", path, "--array", array, "--size", args.size] + camera
+            ref = run([os.path.join(args.bin, "zoo-reference")] + common +
+                      ["--exr", stem + "-reference.exr", "--stats", stem + "-reference.json"])
+            if ref.returncode != 0:
+                print("%s %s: reference failed: %s" % (name, view, ref.stderr.strip()),
+                      file=sys.stderr)
+                results.append({"dataset": name, "view": view, "mapper": "reference",
+                                 "error": ref.stderr.strip()})
+                continue
+            with open(stem + "-reference.json") as f:
+                ref_stats = json.load(f)
+            for mapper in MAPPERS:
+                exr = "%s-%s.exr" % (stem, mapper)
+                peer = run([os.path.join(args.bin, "zoo-render")] + common +
+                           ["--mapper", mapper, "--exr", exr, "--output", exr[:-4] + ".png",
+                            "--stats", exr[:-4] + ".json"])
+                row = {"dataset": name, "view": view, "mapper": mapper,
+                       "reference_s": ref_stats.get("render_s"),
+                       "convergence_estimate": ref_stats.get("convergence_estimate")}
+                if peer.returncode != 0:
+                    lines = [l for l in peer.stderr.splitlines() if "error" in l]
+                    row["error"] = lines[-1] if lines else "exit %d" % peer.returncode
+                else:
+                    compare = run([os.path.join(args.bin, "zoo-compare"), exr,
+                                   stem + "-reference.exr", "--json", exr[:-4] + "-cmp.json",
+                                   "--diff", exr[:-4] + "-diff.exr"])
+                    if compare.returncode != 0:
+                        row["error"] = compare.stderr.strip()
+                    else:
+                        with open(exr[:-4] + "-cmp.json") as f:
+                            row["compare"] = json.load(f)
+                results.append(row)
+                print("%-32s %s %-14s %s" % (name, view, mapper, "error: " + row["error"]
+                      if "error" in row else "rmse %.4g max %.4g" % (
+                          row["compare"]["rmse"], row["compare"]["max_abs"])), file=sys.stderr)
+    with open(os.path.join(args.out, "accuracy.json"), "w") as f:
+        json.dump({"machine": platform.node(), "cpus": os.cpu_count(),
+                   "date": time.strftime("%Y-%m-%d"), "size": args.size, "views": VIEWS,
+                   "results": results}, f, indent=1)
+    print_table(results)
+
+
+def print_table(results):
+    datasets = list(dict.fromkeys(r["dataset"] for r in results))
+    print("| dataset | " + " | ".join(MAPPERS) + " |")
+    print("|---|" + "---|" * len(MAPPERS))
+    for name in datasets:
+        cells = []
+        for mapper in MAPPERS:
+            rows = [r for r in results if r["dataset"] == name and r["mapper"] == mapper]
+            good = [r["compare"] for r in rows if "compare" in r]
+            if not good:
+                cells.append("failed" if rows else "")
+                continue
+            rmse = sum(c["rmse"] for c in good) / len(good)
+            worst = max(c["max_abs"] for c in good)
+            off = sum(c["pixels_off"] / c["pixels"] for c in good) / len(good)
+            note = "" if len(good) == len(rows) else " (%d of %d views)" % (len(good), len(rows))
+            cells.append("%.4f / %.3f / %.1f%%%s" % (rmse, worst, 100 * off, note))
+        print("| %s | %s |" % (name, " | ".join(cells)))
+    print()
+    print("Each cell: mean RMSE over the views / largest max abs error / mean share of pixels off "
+          "by more than 1/255.")
+
+
+if __name__ == "__main__":
+    if len(sys.argv) == 3 and sys.argv[1] == "--table":
+        with open(sys.argv[2]) as f:
+            print_table(json.load(f)["results"])
+    else:
+        main()

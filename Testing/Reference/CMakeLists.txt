@@ -1,0 +1,62 @@
+# Tests of zoo-reference: its pieces against closed forms (TestZooReferencePieces), and the
+# program itself: options, errors, and agreement with the vtk-bunyk peer (RunReference.cmake).
+add_executable(TestZooReferencePieces TestZooReferencePieces.cxx)
+target_link_libraries(TestZooReferencePieces PRIVATE zooReference VTK::RenderingCore)
+add_test(NAME ZooVolume::Reference-Pieces COMMAND TestZooReferencePieces)
+set_tests_properties(ZooVolume::Reference-Pieces PROPERTIES TIMEOUT 300)
+
+set(_zoo_ref_runner "${CMAKE_CURRENT_SOURCE_DIR}/RunReference.cmake")
+set(_zoo_ref_out "${CMAKE_BINARY_DIR}/Testing/Temporary/zoo-reference")
+set(_zoo_ref_data "${PROJECT_SOURCE_DIR}/Testing/Data")
+
+# zoo_reference_test(<name> [ARGS ...] [CHECKS -DKEY=VALUE ...])
+function (zoo_reference_test name)
+  cmake_parse_arguments(PARSE_ARGV 1 _t "" "" "ARGS;CHECKS")
+  string(REPLACE ";" "::" _args "${_t_ARGS}")
+  add_test(NAME "ZooVolume::Reference-${name}"
+    COMMAND "${CMAKE_COMMAND}"
+      "-DREFERENCE=$<TARGET_FILE:zoo-reference>"
+      "-DRENDER=$<TARGET_FILE:zoo-render>"
+      "-DCOMPARE=$<TARGET_FILE:zoo-compare>"
+      "-DARGS=${_args}"
+      "-DWORKDIR=${_zoo_ref_out}/${name}"
+      ${_t_CHECKS}
+      -P "${_zoo_ref_runner}")
+  set_tests_properties("ZooVolume::Reference-${name}" PROPERTIES
+    ENVIRONMENT "DISPLAY=" SKIP_REGULAR_EXPRESSION "ZOO_SKIP:" TIMEOUT 600)
+endfunction ()
+
+zoo_reference_test(Help ARGS --help CHECKS "-DEXPECT_STDOUT=--tolerance T.*--threads N")
+zoo_reference_test(RejectsMapper ARGS --mapper vtk-bunyk
+  CHECKS -DEXPECT=failure "-DEXPECT_STDERR=zoo-reference: error: option --mapper")
+zoo_reference_test(RejectsBadTolerance ARGS --tolerance -1
+  CHECKS -DEXPECT=failure "-DEXPECT_STDERR=zoo-reference: error: bad --tolerance")
+zoo_reference_test(MissingInput ARGS --input no-such-file.vtu
+  CHECKS -DEXPECT=failure "-DEXPECT_STDERR=zoo-reference: error: cannot open input file")
+
+# The bundled default (hexahedra, wedges, pyramids), defaults everywhere.
+zoo_reference_test(Default CHECKS -DSTATS=zoo-reference.json -DEXR=zoo-reference.exr
+  -DMIN_PIXELS_HIT=5000)
+
+# Camera inside the mesh (dolly 8 puts the eye in disk_out_ref's hexahedra): not blank.
+zoo_reference_test(CameraInside
+  ARGS --input "${_zoo_ref_data}/disk_out_ref_hex.vtu" --size 64x64 --dolly 8
+    --exr inside.exr --stats inside.json
+  CHECKS -DSTATS=inside.json -DEXR=inside.exr -DMIN_PIXELS_HIT=1000 -DMIN_BEHIND_EYE=1)
+
+# Pentagonal and hexagonal prisms (native, no tetrahedra).
+zoo_reference_test(PentaHexa
+  ARGS --input "${_zoo_ref_data}/PentaHexa.vtk" --size 64x64 --exr p.exr --stats p.json
+  CHECKS -DSTATS=p.json -DEXR=p.exr -DMIN_PIXELS_HIT=500)
+
+# Agreement with vtk-bunyk on vtk_post_tet.vtu at 128x128 (same camera, default TF).
+# Measured (this machine, VTK 9.1, tolerance 1e-7): RMSE 0.0272, max 0.663 (4491 of 16384
+# pixels off by more than 1/255). The large maximum is at the silhouette: the Bunyk caster appears
+# to sample its rays at pixel corners, not centres (shifting zoo-reference's rays by half a pixel
+# lowers the RMSE to 0.0187; the rest is not explained yet) and composites in 8 bits; vtk-bunyk-ppi agrees with vtk-bunyk to 1/255, while
+# vtk-pt (rasterized at pixel centres) agrees with zoo-reference to RMSE 0.0074, max 0.151.
+# Bounds a little above what was measured.
+zoo_reference_test(AgreesWithBunyk
+  ARGS --input "${_zoo_ref_data}/vtk_post_tet.vtu" --size 128x128 --exr ref.exr --stats ref.json
+  CHECKS -DSTATS=ref.json -DEXR=ref.exr -DMIN_PIXELS_HIT=5000 -DPEER=vtk-bunyk
+    -DMAX_RMSE=0.03 -DMAX_ABS=0.70)
