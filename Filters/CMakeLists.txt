@@ -1,10 +1,13 @@
 set(classes
   vtkZooEXRReader
   vtkZooEXRWriter
-  vtkZooImageComparison)
+  vtkZooImageComparison
+  vtkZooCellDecomposition)
 
 # Helpers shared by the classes (and by the tests, which include them from the source tree).
 set(private_headers
+  zooCellTopology.h
+  zooFaceConformity.h
   zooImageMetrics.h
   zooImageRGBA.h)
 

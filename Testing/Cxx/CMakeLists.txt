@@ -8,7 +8,9 @@ vtk_add_test_cxx(ZooVolumeFiltersCxxTests filters_tests
   NO_VALID
   TestZooEXRRoundTrip.cxx
   TestZooEXRErrors.cxx
-  TestZooImageComparison.cxx)
+  TestZooImageComparison.cxx
+  TestZooCellDecomposition.cxx
+  TestZooCellDecompositionMeshes.cxx)
 vtk_test_cxx_executable(ZooVolumeFiltersCxxTests filters_tests)
 
 # --- ZooVolume::Rendering (headless through OSMesa) ---
@@ -46,3 +48,7 @@ if (ZOO_XVFB_RUN)
   add_test(NAME ZooVolume::RenderingCxx-XWindowSmoke
     COMMAND "${ZOO_XVFB_RUN}" -a $<TARGET_FILE:ZooXWindowSmoke>)
 endif ()
+
+# The decomposition's dataset test also reads the large shared meshes, from ZOO_DATA_DIR.
+set_property(TEST ZooVolume::FiltersCxx-TestZooCellDecompositionMeshes APPEND PROPERTY
+  ENVIRONMENT "ZOO_DATA_DIR=${ZOO_DATA_DIR_ABS}")

@@ -1,0 +1,953 @@
+#include "vtkZooCellDecomposition.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkCellTypes.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkGenericCell.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkSMPThreadLocal.h"
+#include "vtkSMPTools.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkUnstructuredGrid.h"
+
+#include "zooCellTopology.h"
+
+#include <array>
+#include <cmath>
+#include <map>
+#include <sstream>
+#include <unordered_map>
+
+vtkStandardNewMacro(vtkZooCellDecomposition);
+
+namespace
+{
+enum CellStatus : unsigned char
+{
+  StatusKeep,
+  StatusSplit,
+  StatusQuadratic,
+  StatusDegenerate,
+  StatusUnsupported
+};
+
+using QuadKey = std::array<vtkIdType, 4>;
+struct QuadKeyHash
+{
+  std::size_t operator()(const QuadKey& k) const
+  {
+    std::size_t h = 1469598103934665603ull;
+    for (vtkIdType v : k)
+    {
+      h = (h ^ static_cast<std::size_t>(v)) * 1099511628211ull;
+    }
+    return h;
+  }
+};
+using PolyKey = std::array<vtkIdType, 6>;
+struct PolyKeyHash
+{
+  std::size_t operator()(const PolyKey& k) const
+  {
+    std::size_t h = 1469598103934665603ull;
+    for (vtkIdType v : k)
+    {
+      h = (h ^ static_cast<std::size_t>(v)) * 1099511628211ull;
+    }
+    return h;
+  }
+};
+
+QuadKey MakeQuadKey(const vtkIdType* ids, const int* face)
+{
+  QuadKey k = { ids[face[0]], ids[face[1]], ids[face[2]], ids[face[3]] };
+  std::sort(k.begin(), k.end());
+  return k;
+}
+
+PolyKey MakePolyKey(const vtkIdType* ids, const int* face, int n)
+{
+  PolyKey k;
+  k.fill(-1);
+  for (int i = 0; i < n; ++i)
+  {
+    k[i] = ids[face[i]];
+  }
+  std::sort(k.begin(), k.begin() + n);
+  return k;
+}
+
+// The mesh as plain arrays: coordinates, a writable copy of the connectivity (cells are
+// reordered in place), offsets, cell types (voxels become hexahedra) and per-cell status.
+struct MeshArrays
+{
+  std::vector<double> X;
+  std::vector<vtkIdType> Conn;
+  std::vector<vtkIdType> Offsets;
+  std::vector<unsigned char> Types;
+  std::vector<unsigned char> Status;
+  std::vector<unsigned char> Inverted;
+  const double* P(vtkIdType id) const { return X.data() + 3 * id; }
+};
+
+double CellSize(const MeshArrays& m, const vtkIdType* ids, int n)
+{
+  double lo[3] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
+  double hi[3] = { -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+  for (int i = 0; i < n; ++i)
+  {
+    const double* p = m.P(ids[i]);
+    for (int k = 0; k < 3; ++k)
+    {
+      lo[k] = std::min(lo[k], p[k]);
+      hi[k] = std::max(hi[k], p[k]);
+    }
+  }
+  double d[3];
+  zoo::Sub(hi, lo, d);
+  return zoo::Norm(d);
+}
+
+// Volume of the cell with its faces triangulated by the lowest-id rule.
+double CellVolume(const MeshArrays& m, const vtkIdType* ids, const zoo::CellFaceTable& t)
+{
+  const double* ref = m.P(ids[0]);
+  double v = 0.0;
+  for (int f = 0; f < t.NumberOfFaces; ++f)
+  {
+    const int n = t.FaceSize[f];
+    const int* face = t.Faces[f];
+    const int l = zoo::LowestCorner(ids, face, n);
+    for (int i = 1; i + 1 < n; ++i)
+    {
+      // Outward triangle (a, b, c) and ref inside: the tet (a, c, b, ref) is positive.
+      v += zoo::TetVolume(m.P(ids[face[l]]), m.P(ids[face[(l + i + 1) % n]]),
+        m.P(ids[face[(l + i) % n]]), ref);
+    }
+  }
+  return v;
+}
+
+// Non-planarity of face f relative to its size (see zoo::QuadNonPlanarity).
+double FaceNonPlanarity(const MeshArrays& m, const vtkIdType* ids, const int* face, int n)
+{
+  if (n == 3)
+  {
+    return 0.0;
+  }
+  if (n == 4)
+  {
+    return zoo::QuadNonPlanarity(
+      m.P(ids[face[0]]), m.P(ids[face[1]]), m.P(ids[face[2]]), m.P(ids[face[3]]));
+  }
+  const double* p[6];
+  for (int i = 0; i < n; ++i)
+  {
+    p[i] = m.P(ids[face[i]]);
+  }
+  double normal[3], centre[3];
+  zoo::PolygonPlane(p, n, normal, centre);
+  const double nn = zoo::Norm(normal);
+  double extent = 0.0;
+  for (int i = 0; i < n; ++i)
+  {
+    for (int j = i + 1; j < n; ++j)
+    {
+      double d[3];
+      zoo::Sub(p[i], p[j], d);
+      extent = std::max(extent, zoo::Norm(d));
+    }
+  }
+  if (nn <= 0.0 || extent <= 0.0)
+  {
+    return 0.0;
+  }
+  double worst = 0.0;
+  for (int i = 0; i < n; ++i)
+  {
+    double d[3];
+    zoo::Sub(p[i], centre, d);
+    worst = std::max(worst, std::fabs(zoo::Dot(d, normal)) / nn);
+  }
+  return worst / extent;
+}
+
+struct ClassifyCounts
+{
+  vtkIdType QuadFaces = 0;
+  vtkIdType NonPlanarQuadFaces = 0;
+  vtkIdType Problem = 0;
+  vtkIdType NonConvex = 0;
+};
+
+// Per-cell classification (parallel): normalizes, orients, and decides keep/split/drop.
+struct Classifier
+{
+  MeshArrays& M;
+  const std::vector<vtkIdType>* Canon;
+  double PlanarityTolerance;
+  double DegenerateTolerance;
+  bool SplitAll;
+  const std::vector<double>& Values;
+  vtkDataArray* Scalars;
+  vtkSMPThreadLocal<ClassifyCounts> Counts;
+
+  Classifier(MeshArrays& m, const std::vector<vtkIdType>* canon, double planarity,
+    double degenerate, bool splitAll, const std::vector<double>& values, vtkDataArray* scalars)
+    : M(m)
+    , Canon(canon)
+    , PlanarityTolerance(planarity)
+    , DegenerateTolerance(degenerate)
+    , SplitAll(splitAll)
+    , Values(values)
+    , Scalars(scalars)
+  {
+  }
+
+  void Initialize() {}
+
+  void operator()(vtkIdType begin, vtkIdType end)
+  {
+    ClassifyCounts& counts = this->Counts.Local();
+    zoo::CellFaceTable t;
+    for (vtkIdType c = begin; c < end; ++c)
+    {
+      this->Classify(c, t, counts);
+    }
+  }
+
+  void Classify(vtkIdType c, zoo::CellFaceTable& t, ClassifyCounts& counts)
+  {
+    MeshArrays& m = this->M;
+    int type = m.Types[c];
+    const int n = static_cast<int>(m.Offsets[c + 1] - m.Offsets[c]);
+    vtkIdType* ids = m.Conn.data() + m.Offsets[c];
+    m.Status[c] = StatusUnsupported;
+    if (this->Canon)
+    {
+      for (int i = 0; i < n; ++i)
+      {
+        ids[i] = (*this->Canon)[ids[i]];
+      }
+    }
+    if (type == VTK_VOXEL && n == 8)
+    {
+      std::swap(ids[2], ids[3]);
+      std::swap(ids[6], ids[7]);
+      type = VTK_HEXAHEDRON;
+      m.Types[c] = VTK_HEXAHEDRON;
+    }
+    if (!zoo::GetCellFaceTable(type, t))
+    {
+      return;
+    }
+    const bool quadratic = type == VTK_QUADRATIC_TETRA;
+    if (n != (quadratic ? 10 : t.NumberOfPoints))
+    {
+      return;
+    }
+    m.Status[c] = StatusDegenerate;
+    for (int i = 0; i < n; ++i)
+    {
+      for (int j = i + 1; j < n; ++j)
+      {
+        if (ids[i] == ids[j])
+        {
+          return;
+        }
+      }
+    }
+    const double size = CellSize(m, ids, t.NumberOfPoints);
+    double volume = CellVolume(m, ids, t);
+    if (!(std::fabs(volume) > this->DegenerateTolerance * size * size * size))
+    {
+      return;
+    }
+    if (volume < 0.0)
+    {
+      zoo::MirrorCell(type, ids);
+      m.Inverted[c] = 1;
+    }
+    if (quadratic)
+    {
+      m.Status[c] = StatusQuadratic;
+      return;
+    }
+    m.Status[c] = StatusKeep;
+    if (type == VTK_TETRA)
+    {
+      return;
+    }
+    bool nonPlanar = false;
+    for (int f = 0; f < t.NumberOfFaces; ++f)
+    {
+      const int fn = t.FaceSize[f];
+      if (fn == 3)
+      {
+        continue;
+      }
+      const bool bad = FaceNonPlanarity(m, ids, t.Faces[f], fn) > this->PlanarityTolerance;
+      if (fn == 4)
+      {
+        ++counts.QuadFaces;
+        counts.NonPlanarQuadFaces += bad ? 1 : 0;
+      }
+      nonPlanar = nonPlanar || bad;
+    }
+    bool nonConvex = false;
+    if (!nonPlanar)
+    {
+      for (int f = 0; f < t.NumberOfFaces && !nonConvex; ++f)
+      {
+        const int fn = t.FaceSize[f];
+        const double* p[6];
+        for (int i = 0; i < fn; ++i)
+        {
+          p[i] = m.P(ids[t.Faces[f][i]]);
+        }
+        double normal[3], centre[3];
+        zoo::PolygonPlane(p, fn, normal, centre);
+        const double nn = zoo::Norm(normal);
+        for (int k = 0; k < t.NumberOfPoints && nn > 0.0; ++k)
+        {
+          double d[3];
+          zoo::Sub(m.P(ids[k]), centre, d);
+          if (zoo::Dot(d, normal) / nn > this->PlanarityTolerance * size)
+          {
+            nonConvex = true;
+            break;
+          }
+        }
+      }
+    }
+    bool split = this->SplitAll || nonPlanar || nonConvex;
+    if (nonPlanar || nonConvex)
+    {
+      ++counts.Problem;
+      counts.NonConvex += nonConvex ? 1 : 0;
+    }
+    if (!split && this->Scalars && !this->Values.empty())
+    {
+      double lo = VTK_DOUBLE_MAX, hi = -VTK_DOUBLE_MAX;
+      for (int i = 0; i < n; ++i)
+      {
+        const double s = this->Scalars->GetComponent(ids[i], 0);
+        lo = std::min(lo, s);
+        hi = std::max(hi, s);
+      }
+      for (double v : this->Values)
+      {
+        if (v > lo && v < hi)
+        {
+          split = true;
+          break;
+        }
+      }
+    }
+    m.Status[c] = split ? StatusSplit : StatusKeep;
+  }
+
+  void Reduce() {}
+};
+
+// One child cell of a split cell.
+struct Child
+{
+  int Type;
+  int Size;
+  vtkIdType Ids[5];
+};
+
+// Children of a split cell coned from apex (a corner's global id, or a new centre point id)
+// over every face not containing it. Returns false if the cone is not allowed from this corner.
+bool ConeChildren(const vtkIdType* ids, const zoo::CellFaceTable& t, const std::vector<char>& whole,
+  int apexLocal, vtkIdType apex, std::vector<Child>& children)
+{
+  children.clear();
+  for (int f = 0; f < t.NumberOfFaces; ++f)
+  {
+    const int n = t.FaceSize[f];
+    const int* face = t.Faces[f];
+    int at = -1;
+    for (int i = 0; i < n; ++i)
+    {
+      if (face[i] == apexLocal)
+      {
+        at = i;
+      }
+    }
+    const int l = zoo::LowestCorner(ids, face, n);
+    if (at >= 0)
+    {
+      // The face must be a triangle or split through the apex: the cone's other children cut a
+      // face containing the apex along the diagonal through it, so a quad kept whole for its
+      // neighbour must not contain the apex.
+      if (n == 4 && (whole[f] || (at != l && at != (l + 2) % 4)))
+      {
+        return false;
+      }
+      if (n > 4 && at != l)
+      {
+        return false;
+      }
+      continue;
+    }
+    if (n == 4 && whole[f])
+    {
+      Child p{ VTK_PYRAMID, 5,
+        { ids[face[0]], ids[face[3]], ids[face[2]], ids[face[1]], apex } };
+      children.push_back(p);
+      continue;
+    }
+    for (int i = 1; i + 1 < n; ++i)
+    {
+      Child c{ VTK_TETRA, 4,
+        { ids[face[l]], ids[face[(l + i + 1) % n]], ids[face[(l + i) % n]], apex, -1 } };
+      children.push_back(c);
+    }
+  }
+  return true;
+}
+
+bool ChildrenValid(const std::vector<Child>& children, const double* x, double minVolume)
+{
+  auto P = [x](vtkIdType id) { return x + 3 * id; };
+  for (const Child& c : children)
+  {
+    if (c.Type == VTK_TETRA)
+    {
+      if (!(zoo::TetVolume(P(c.Ids[0]), P(c.Ids[1]), P(c.Ids[2]), P(c.Ids[3])) > minVolume))
+      {
+        return false;
+      }
+    }
+    else
+    {
+      // Pyramid: both halves of its base, with the apex.
+      if (!(zoo::TetVolume(P(c.Ids[0]), P(c.Ids[1]), P(c.Ids[2]), P(c.Ids[4])) > minVolume) ||
+        !(zoo::TetVolume(P(c.Ids[0]), P(c.Ids[2]), P(c.Ids[3]), P(c.Ids[4])) > minVolume))
+      {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+void AddStatistic(vtkFieldData* fd, const char* name, vtkIdType value)
+{
+  vtkNew<vtkIdTypeArray> a;
+  a->SetName(name);
+  a->InsertNextValue(value);
+  fd->AddArray(a);
+}
+}
+
+//------------------------------------------------------------------------------
+vtkZooCellDecomposition::vtkZooCellDecomposition()
+{
+  this->ResetStatistics();
+}
+
+//------------------------------------------------------------------------------
+vtkZooCellDecomposition::~vtkZooCellDecomposition() = default;
+
+//------------------------------------------------------------------------------
+void vtkZooCellDecomposition::AddSplitValue(double value)
+{
+  this->SplitValues.push_back(value);
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+void vtkZooCellDecomposition::RemoveAllSplitValues()
+{
+  if (!this->SplitValues.empty())
+  {
+    this->SplitValues.clear();
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+double vtkZooCellDecomposition::GetSplitValue(int i) const
+{
+  return i >= 0 && i < static_cast<int>(this->SplitValues.size()) ? this->SplitValues[i] : 0.0;
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkZooCellDecomposition::GetNumberOfInputCellsOfType(int type) const
+{
+  return type >= 0 && type < VTK_NUMBER_OF_CELL_TYPES ? this->InputCellsOfType[type] : 0;
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkZooCellDecomposition::GetNumberOfOutputCellsOfType(int type) const
+{
+  return type >= 0 && type < VTK_NUMBER_OF_CELL_TYPES ? this->OutputCellsOfType[type] : 0;
+}
+
+//------------------------------------------------------------------------------
+void vtkZooCellDecomposition::ResetStatistics()
+{
+  this->InputCellsOfType.assign(VTK_NUMBER_OF_CELL_TYPES, 0);
+  this->OutputCellsOfType.assign(VTK_NUMBER_OF_CELL_TYPES, 0);
+  this->NumberOfInputCells = 0;
+  this->NumberOfOutputCells = 0;
+  this->NumberOfProblemCells = 0;
+  this->NumberOfNonConvexCells = 0;
+  this->NumberOfCellsSplit = 0;
+  this->NumberOfPointsAdded = 0;
+  this->NumberOfInvertedCellsRepaired = 0;
+  this->NumberOfDegenerateCellsDropped = 0;
+  this->NumberOfUnsupportedCellsDropped = 0;
+  this->NumberOfDuplicatePoints = 0;
+  this->NumberOfQuadraticCellsPassed = 0;
+  this->NumberOfQuadFaces = 0;
+  this->NumberOfNonPlanarQuadFaces = 0;
+  this->NumberOfPyramidsOnKeptFaces = 0;
+  this->NumberOfInvalidChildren = 0;
+}
+
+//------------------------------------------------------------------------------
+int vtkZooCellDecomposition::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  this->ResetStatistics();
+  vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0]);
+  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
+  output->Initialize();
+  if (!input || !input->GetPoints() || input->GetNumberOfPoints() == 0)
+  {
+    return 1;
+  }
+  const vtkIdType numPts = input->GetNumberOfPoints();
+  const vtkIdType numCells = input->GetNumberOfCells();
+  this->NumberOfInputCells = numCells;
+
+  // Coordinates as doubles; a NaN or infinity stops everything.
+  MeshArrays m;
+  m.X.resize(3 * static_cast<std::size_t>(numPts));
+  vtkPoints* inPoints = input->GetPoints();
+  for (vtkIdType i = 0; i < numPts; ++i)
+  {
+    double* p = m.X.data() + 3 * i;
+    inPoints->GetPoint(i, p);
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+    {
+      vtkErrorMacro("Point " << i << " has a non-finite coordinate (" << p[0] << ", " << p[1]
+                             << ", " << p[2] << "); no output.");
+      return 1;
+    }
+  }
+
+  // Duplicate points: counted, merged only on request.
+  std::vector<vtkIdType> canon;
+  {
+    std::vector<vtkIdType> order(numPts);
+    for (vtkIdType i = 0; i < numPts; ++i)
+    {
+      order[i] = i;
+    }
+    const double* x = m.X.data();
+    vtkSMPTools::Sort(order.begin(), order.end(), [x](vtkIdType a, vtkIdType b) {
+      const double* p = x + 3 * a;
+      const double* q = x + 3 * b;
+      if (p[0] != q[0])
+        return p[0] < q[0];
+      if (p[1] != q[1])
+        return p[1] < q[1];
+      if (p[2] != q[2])
+        return p[2] < q[2];
+      return a < b;
+    });
+    if (this->MergeDuplicatePoints)
+    {
+      canon.resize(numPts);
+    }
+    vtkIdType first = numPts > 0 ? order[0] : 0;
+    for (vtkIdType k = 0; k < numPts; ++k)
+    {
+      const vtkIdType id = order[k];
+      if (k > 0)
+      {
+        const double* p = x + 3 * id;
+        const double* q = x + 3 * order[k - 1];
+        if (p[0] == q[0] && p[1] == q[1] && p[2] == q[2])
+        {
+          ++this->NumberOfDuplicatePoints;
+        }
+        else
+        {
+          first = id;
+        }
+      }
+      if (this->MergeDuplicatePoints)
+      {
+        canon[id] = first;
+      }
+    }
+    if (this->NumberOfDuplicatePoints > 0)
+    {
+      vtkWarningMacro(<< this->NumberOfDuplicatePoints
+                      << " points duplicate the coordinates of another point (an internal seam?); "
+                      << (this->MergeDuplicatePoints ? "merged." : "not merged."));
+    }
+  }
+
+  // Connectivity as plain arrays.
+  vtkCellArray* inCells = input->GetCells();
+  m.Offsets.resize(numCells + 1);
+  m.Types.resize(numCells);
+  m.Status.assign(numCells, StatusUnsupported);
+  m.Inverted.assign(numCells, 0);
+  m.Offsets[0] = 0;
+  for (vtkIdType c = 0; c < numCells; ++c)
+  {
+    vtkIdType npts;
+    const vtkIdType* pts;
+    inCells->GetCellAtId(c, npts, pts);
+    m.Offsets[c + 1] = m.Offsets[c] + npts;
+    m.Conn.insert(m.Conn.end(), pts, pts + npts);
+    const int type = input->GetCellType(c);
+    m.Types[c] = static_cast<unsigned char>(type);
+    ++this->InputCellsOfType[type];
+  }
+
+  // Classification, in parallel, in about 5% steps for progress and abort.
+  vtkDataArray* scalars = input->GetPointData()->GetScalars();
+  Classifier classifier(m, this->MergeDuplicatePoints ? &canon : nullptr, this->PlanarityTolerance,
+    this->DegenerateVolumeTolerance, this->SplitAllCells, this->SplitValues, scalars);
+  const vtkIdType step = numCells / 20 + 1;
+  bool abort = false;
+  for (vtkIdType begin = 0; begin < numCells && !abort; begin += step)
+  {
+    vtkSMPTools::For(begin, std::min(numCells, begin + step), classifier);
+    this->UpdateProgress(0.4 * static_cast<double>(begin + step) / numCells);
+    abort = this->GetAbortExecute() != 0;
+  }
+  if (abort)
+  {
+    output->Initialize();
+    return 1;
+  }
+  for (const ClassifyCounts& c : classifier.Counts)
+  {
+    this->NumberOfQuadFaces += c.QuadFaces;
+    this->NumberOfNonPlanarQuadFaces += c.NonPlanarQuadFaces;
+    this->NumberOfProblemCells += c.Problem;
+    this->NumberOfNonConvexCells += c.NonConvex;
+  }
+  std::map<int, vtkIdType> unsupported;
+  for (vtkIdType c = 0; c < numCells; ++c)
+  {
+    if (m.Status[c] == StatusUnsupported)
+    {
+      ++unsupported[input->GetCellType(c)];
+    }
+    else if (m.Status[c] == StatusDegenerate)
+    {
+      ++this->NumberOfDegenerateCellsDropped;
+    }
+    else
+    {
+      this->NumberOfInvertedCellsRepaired += m.Inverted[c];
+    }
+  }
+  if (!unsupported.empty())
+  {
+    std::ostringstream text;
+    const char* sep = "";
+    for (const auto& entry : unsupported)
+    {
+      this->NumberOfUnsupportedCellsDropped += entry.second;
+      const char* name = vtkCellTypes::GetClassNameFromTypeId(entry.first);
+      text << sep << entry.second << " " << (name ? name : "unknown") << " (type " << entry.first
+           << ")";
+      sep = ", ";
+    }
+    vtkWarningMacro("Dropped " << this->NumberOfUnsupportedCellsDropped
+                               << " cells of types this filter does not decompose: " << text.str()
+                               << ".");
+  }
+
+  // Prisms sharing a (split) polygon face with a split cell are split too.
+  zoo::CellFaceTable t;
+  bool changed = true;
+  while (changed)
+  {
+    changed = false;
+    std::unordered_map<PolyKey, char, PolyKeyHash> splitPolygons;
+    for (vtkIdType c = 0; c < numCells; ++c)
+    {
+      const int type = m.Types[c];
+      if (m.Status[c] == StatusSplit &&
+        (type == VTK_PENTAGONAL_PRISM || type == VTK_HEXAGONAL_PRISM))
+      {
+        zoo::GetCellFaceTable(type, t);
+        for (int f = 0; f < 2; ++f)
+        {
+          splitPolygons[MakePolyKey(m.Conn.data() + m.Offsets[c], t.Faces[f], t.FaceSize[f])] = 1;
+        }
+      }
+    }
+    if (splitPolygons.empty())
+    {
+      break;
+    }
+    for (vtkIdType c = 0; c < numCells; ++c)
+    {
+      const int type = m.Types[c];
+      if (m.Status[c] == StatusKeep &&
+        (type == VTK_PENTAGONAL_PRISM || type == VTK_HEXAGONAL_PRISM))
+      {
+        zoo::GetCellFaceTable(type, t);
+        for (int f = 0; f < 2; ++f)
+        {
+          if (splitPolygons.count(
+                MakePolyKey(m.Conn.data() + m.Offsets[c], t.Faces[f], t.FaceSize[f])))
+          {
+            m.Status[c] = StatusSplit;
+            changed = true;
+          }
+        }
+      }
+    }
+  }
+
+  // Planar quads of split cells that a kept cell shares stay whole (value 1).
+  std::unordered_map<QuadKey, char, QuadKeyHash> planarQuads;
+  for (vtkIdType c = 0; c < numCells; ++c)
+  {
+    if (m.Status[c] != StatusSplit)
+    {
+      continue;
+    }
+    ++this->NumberOfCellsSplit;
+    const vtkIdType* ids = m.Conn.data() + m.Offsets[c];
+    zoo::GetCellFaceTable(m.Types[c], t);
+    for (int f = 0; f < t.NumberOfFaces; ++f)
+    {
+      if (t.FaceSize[f] == 4 &&
+        FaceNonPlanarity(m, ids, t.Faces[f], 4) <= this->PlanarityTolerance)
+      {
+        planarQuads.emplace(MakeQuadKey(ids, t.Faces[f]), 0);
+      }
+    }
+  }
+  if (!planarQuads.empty())
+  {
+    for (vtkIdType c = 0; c < numCells; ++c)
+    {
+      if (m.Status[c] != StatusKeep || m.Types[c] == VTK_TETRA)
+      {
+        continue;
+      }
+      const vtkIdType* ids = m.Conn.data() + m.Offsets[c];
+      zoo::GetCellFaceTable(m.Types[c], t);
+      for (int f = 0; f < t.NumberOfFaces; ++f)
+      {
+        if (t.FaceSize[f] == 4)
+        {
+          auto it = planarQuads.find(MakeQuadKey(ids, t.Faces[f]));
+          if (it != planarQuads.end())
+          {
+            it->second = 1;
+          }
+        }
+      }
+    }
+  }
+  this->UpdateProgress(0.5);
+
+  // Output.
+  vtkNew<vtkPoints> outPoints;
+  outPoints->SetDataType(inPoints->GetDataType());
+  outPoints->DeepCopy(inPoints);
+  vtkPointData* inPD = input->GetPointData();
+  vtkPointData* outPD = output->GetPointData();
+  outPD->InterpolateAllocate(inPD, numPts);
+  outPD->CopyData(inPD, 0, numPts, 0);
+  vtkCellData* inCD = input->GetCellData();
+  vtkCellData* outCD = output->GetCellData();
+  outCD->CopyAllocate(inCD, numCells);
+  vtkNew<vtkCellArray> outCells;
+  outCells->AllocateEstimate(numCells, 4);
+  vtkNew<vtkUnsignedCharArray> outTypes;
+  outTypes->Allocate(numCells);
+  vtkNew<vtkIdTypeArray> originalIds;
+  originalIds->SetName("vtkOriginalCellIds");
+  originalIds->Allocate(numCells);
+
+  auto emit = [&](vtkIdType c, int type, int n, const vtkIdType* ids) {
+    const vtkIdType id = outCells->InsertNextCell(n, ids);
+    outTypes->InsertNextValue(static_cast<unsigned char>(type));
+    originalIds->InsertNextValue(c);
+    outCD->CopyData(inCD, c, id);
+    ++this->OutputCellsOfType[type];
+  };
+
+  vtkNew<vtkGenericCell> cell;
+  std::vector<Child> children;
+  std::vector<char> whole;
+  std::vector<std::pair<vtkIdType, int>> corners;
+  std::vector<double> weights(16);
+  vtkNew<vtkIdList> weightIds;
+  for (vtkIdType c = 0; c < numCells && !abort; ++c)
+  {
+    if (c % step == 0)
+    {
+      this->UpdateProgress(0.5 + 0.5 * static_cast<double>(c) / numCells);
+      abort = this->GetAbortExecute() != 0;
+    }
+    const int type = m.Types[c];
+    const int n = static_cast<int>(m.Offsets[c + 1] - m.Offsets[c]);
+    vtkIdType* ids = m.Conn.data() + m.Offsets[c];
+    const unsigned char status = m.Status[c];
+    if (status == StatusKeep || status == StatusQuadratic)
+    {
+      emit(c, type, n, ids);
+      this->NumberOfQuadraticCellsPassed += status == StatusQuadratic ? 1 : 0;
+      continue;
+    }
+    if (status != StatusSplit)
+    {
+      continue;
+    }
+    zoo::GetCellFaceTable(type, t);
+    whole.assign(t.NumberOfFaces, 0);
+    for (int f = 0; f < t.NumberOfFaces; ++f)
+    {
+      if (t.FaceSize[f] == 4)
+      {
+        auto it = planarQuads.find(MakeQuadKey(ids, t.Faces[f]));
+        whole[f] = it != planarQuads.end() && it->second == 1;
+      }
+    }
+    const double size = CellSize(m, ids, n);
+    const double minVolume = this->DegenerateVolumeTolerance * size * size * size;
+    corners.clear();
+    for (int i = 0; i < n; ++i)
+    {
+      corners.emplace_back(ids[i], i);
+    }
+    std::sort(corners.begin(), corners.end());
+    bool done = false;
+    for (const auto& corner : corners)
+    {
+      if (ConeChildren(ids, t, whole, corner.second, corner.first, children) &&
+        ChildrenValid(children, m.X.data(), minVolume))
+      {
+        done = true;
+        break;
+      }
+    }
+    if (!done)
+    {
+      // A Steiner point at the parametric centre, point data from the cell's own functions.
+      input->GetCell(c, cell);
+      double pc[3], x[3];
+      cell->GetParametricCenter(pc);
+      int subId = 0;
+      weights.assign(std::max<vtkIdType>(16, cell->GetNumberOfPoints()), 0.0);
+      cell->EvaluateLocation(subId, pc, x, weights.data());
+      const vtkIdType centre = outPoints->InsertNextPoint(x);
+      m.X.insert(m.X.end(), x, x + 3);
+      outPD->InterpolatePoint(inPD, centre, cell->GetPointIds(), weights.data());
+      ++this->NumberOfPointsAdded;
+      ConeChildren(ids, t, whole, -1, centre, children);
+      if (!ChildrenValid(children, m.X.data(), 0.0))
+      {
+        ++this->NumberOfInvalidChildren;
+      }
+    }
+    for (const Child& child : children)
+    {
+      emit(c, child.Type, child.Size, child.Ids);
+      this->NumberOfPyramidsOnKeptFaces += child.Type == VTK_PYRAMID ? 1 : 0;
+    }
+  }
+  if (abort)
+  {
+    output->Initialize();
+    return 1;
+  }
+  if (this->NumberOfInvalidChildren > 0)
+  {
+    vtkWarningMacro(<< this->NumberOfInvalidChildren
+                    << " split cells are not star-shaped from their centre either; some of their "
+                       "tetrahedra are inverted or flat.");
+  }
+
+  output->SetPoints(outPoints);
+  output->SetCells(outTypes, outCells);
+  outCD->AddArray(originalIds);
+  this->NumberOfOutputCells = output->GetNumberOfCells();
+
+  vtkFieldData* fd = output->GetFieldData();
+  AddStatistic(fd, "NumberOfInputCells", this->NumberOfInputCells);
+  AddStatistic(fd, "NumberOfOutputCells", this->NumberOfOutputCells);
+  AddStatistic(fd, "NumberOfProblemCells", this->NumberOfProblemCells);
+  AddStatistic(fd, "NumberOfNonConvexCells", this->NumberOfNonConvexCells);
+  AddStatistic(fd, "NumberOfCellsSplit", this->NumberOfCellsSplit);
+  AddStatistic(fd, "NumberOfPointsAdded", this->NumberOfPointsAdded);
+  AddStatistic(fd, "NumberOfInvertedCellsRepaired", this->NumberOfInvertedCellsRepaired);
+  AddStatistic(fd, "NumberOfDegenerateCellsDropped", this->NumberOfDegenerateCellsDropped);
+  AddStatistic(fd, "NumberOfUnsupportedCellsDropped", this->NumberOfUnsupportedCellsDropped);
+  AddStatistic(fd, "NumberOfDuplicatePoints", this->NumberOfDuplicatePoints);
+  AddStatistic(fd, "NumberOfQuadraticCellsPassed", this->NumberOfQuadraticCellsPassed);
+  AddStatistic(fd, "NumberOfQuadFaces", this->NumberOfQuadFaces);
+  AddStatistic(fd, "NumberOfNonPlanarQuadFaces", this->NumberOfNonPlanarQuadFaces);
+  AddStatistic(fd, "NumberOfPyramidsOnKeptFaces", this->NumberOfPyramidsOnKeptFaces);
+  AddStatistic(fd, "NumberOfInvalidChildren", this->NumberOfInvalidChildren);
+  for (int which = 0; which < 2; ++which)
+  {
+    vtkNew<vtkIdTypeArray> a;
+    a->SetName(which == 0 ? "InputCellsOfType" : "OutputCellsOfType");
+    const std::vector<vtkIdType>& v = which == 0 ? this->InputCellsOfType : this->OutputCellsOfType;
+    a->SetNumberOfValues(static_cast<vtkIdType>(v.size()));
+    for (std::size_t i = 0; i < v.size(); ++i)
+    {
+      a->SetValue(static_cast<vtkIdType>(i), v[i]);
+    }
+    fd->AddArray(a);
+  }
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkZooCellDecomposition::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "PlanarityTolerance: " << this->PlanarityTolerance << "\n";
+  os << indent << "DegenerateVolumeTolerance: " << this->DegenerateVolumeTolerance << "\n";
+  os << indent << "SplitAllCells: " << (this->SplitAllCells ? "On" : "Off") << "\n";
+  os << indent << "MergeDuplicatePoints: " << (this->MergeDuplicatePoints ? "On" : "Off") << "\n";
+  os << indent << "SplitValues:";
+  for (double v : this->SplitValues)
+  {
+    os << " " << v;
+  }
+  os << "\n";
+  os << indent << "NumberOfInputCells: " << this->NumberOfInputCells << "\n";
+  os << indent << "NumberOfOutputCells: " << this->NumberOfOutputCells << "\n";
+  os << indent << "NumberOfProblemCells: " << this->NumberOfProblemCells << "\n";
+  os << indent << "NumberOfCellsSplit: " << this->NumberOfCellsSplit << "\n";
+  os << indent << "NumberOfPointsAdded: " << this->NumberOfPointsAdded << "\n";
+  os << indent << "NumberOfInvertedCellsRepaired: " << this->NumberOfInvertedCellsRepaired << "\n";
+  os << indent << "NumberOfDegenerateCellsDropped: " << this->NumberOfDegenerateCellsDropped
+     << "\n";
+  os << indent << "NumberOfUnsupportedCellsDropped: " << this->NumberOfUnsupportedCellsDropped
+     << "\n";
+  os << indent << "NumberOfDuplicatePoints: " << this->NumberOfDuplicatePoints << "\n";
+  os << indent << "NumberOfQuadraticCellsPassed: " << this->NumberOfQuadraticCellsPassed << "\n";
+}

@@ -1,0 +1,514 @@
+// vtkZooCellDecomposition on hand-made cells: every cell type alone, planar and non-planar, with
+// the expected output; the lowest-id diagonal on a face shared by two cells; kept faces against
+// split neighbours; inverted, degenerate, NaN, empty and unsupported input; point and cell data;
+// duplicate points; SplitAllCells and split values. Keeps going after a failure and reports all.
+
+#include "vtkCellData.h"
+#include "vtkCommand.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkZooCellDecomposition.h"
+
+#include "zooFaceConformity.h"
+
+#include <cmath>
+#include <iostream>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace
+{
+int Failures = 0;
+
+void Check(bool ok, const std::string& what)
+{
+  if (!ok)
+  {
+    ++Failures;
+    std::cerr << "FAILED: " << what << "\n";
+  }
+}
+
+// Counts errors and warnings of the filter so they are not printed.
+class MessageCounter : public vtkCommand
+{
+public:
+  static MessageCounter* New() { return new MessageCounter; }
+  void Execute(vtkObject*, unsigned long event, void* data) override
+  {
+    (event == vtkCommand::ErrorEvent ? this->Errors : this->Warnings)++;
+    this->Last = data ? static_cast<const char*>(data) : "";
+  }
+  int Errors = 0;
+  int Warnings = 0;
+  std::string Last;
+};
+
+struct Run
+{
+  vtkNew<vtkZooCellDecomposition> Filter;
+  vtkNew<MessageCounter> Messages;
+  Run()
+  {
+    this->Filter->AddObserver(vtkCommand::ErrorEvent, this->Messages);
+    this->Filter->AddObserver(vtkCommand::WarningEvent, this->Messages);
+  }
+  vtkUnstructuredGrid* Execute(vtkUnstructuredGrid* input)
+  {
+    this->Filter->SetInputData(input);
+    this->Filter->Update();
+    return this->Filter->GetOutput();
+  }
+};
+
+vtkNew<vtkUnstructuredGrid> MakeGrid(const std::vector<double>& xyz)
+{
+  vtkNew<vtkUnstructuredGrid> g;
+  vtkNew<vtkPoints> p;
+  p->SetDataTypeToDouble();
+  for (std::size_t i = 0; i < xyz.size(); i += 3)
+  {
+    p->InsertNextPoint(xyz[i], xyz[i + 1], xyz[i + 2]);
+  }
+  g->SetPoints(p);
+  g->Allocate(4);
+  return g;
+}
+
+void AddCell(vtkUnstructuredGrid* g, int type, std::vector<vtkIdType> ids)
+{
+  g->InsertNextCell(type, static_cast<vtkIdType>(ids.size()), ids.data());
+}
+
+// Unit-cube corners in VTK hexahedron order, then 4 more on top (z = 2) for a second hex.
+std::vector<double> TwoCubes(double lift)
+{
+  return { 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 1, 1, 1, 0, 1, 1, 0, 0, 2, 1, 0,
+    2, 1, 1, 2 + lift, 0, 1, 2 };
+}
+
+bool Conforming(vtkUnstructuredGrid* out, const std::string& what)
+{
+  const zoo::FaceConformityReport r = zoo::CheckFaceConformity(out);
+  const bool ok = r.Mismatches() == 0 && r.UnsupportedCells == 0;
+  Check(ok, what + ": conforming (mismatches " + std::to_string(r.Mismatches()) + ")");
+  return ok;
+}
+
+void CheckVolume(vtkUnstructuredGrid* in, vtkUnstructuredGrid* out, const std::string& what,
+  bool positive = true)
+{
+  double minOut = 0.0;
+  const double vin = zoo::GridVolume(in);
+  const double vout = zoo::GridVolume(out, &minOut);
+  Check(std::fabs(vin - vout) <= 1e-12 * std::fabs(vin), what + ": volume preserved");
+  Check(!positive || minOut > 0.0, what + ": every output cell has positive volume");
+}
+
+void TestSingleCells()
+{
+  struct Case
+  {
+    const char* Name;
+    int Type;
+    std::vector<double> X;
+    int OutType;
+    vtkIdType OutCells;
+  };
+  const double s = std::sqrt(3.0) / 2.0;
+  std::vector<double> penta, hexa;
+  for (int z = 0; z < 2; ++z)
+  {
+    for (int i = 0; i < 5; ++i)
+    {
+      penta.insert(penta.end(), { std::cos(2 * M_PI * i / 5), std::sin(2 * M_PI * i / 5), 1.0 * z });
+    }
+    for (int i = 0; i < 6; ++i)
+    {
+      hexa.insert(hexa.end(), { std::cos(2 * M_PI * i / 6), std::sin(2 * M_PI * i / 6), 1.0 * z });
+    }
+  }
+  const std::vector<double> cube = { 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 1, 1, 1,
+    0, 1, 1 };
+  const std::vector<double> voxel = { 0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0, 0, 0, 1, 1, 0, 1, 0, 1, 1,
+    1, 1, 1 };
+  const std::vector<double> wedge = { 0, 0, 0, 0, 1, 0, 1, 0, 0, 0, 0, 1, 0, 1, 1, 1, 0, 1 };
+  const std::vector<double> pyramid = { 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0.5, 0.5, 1 };
+  const std::vector<double> tet = { 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1 };
+  (void)s;
+  std::vector<Case> cases = {
+    { "tetra", VTK_TETRA, tet, VTK_TETRA, 1 },
+    { "hexahedron", VTK_HEXAHEDRON, cube, VTK_HEXAHEDRON, 1 },
+    { "voxel", VTK_VOXEL, voxel, VTK_HEXAHEDRON, 1 },
+    { "wedge", VTK_WEDGE, wedge, VTK_WEDGE, 1 },
+    { "pyramid", VTK_PYRAMID, pyramid, VTK_PYRAMID, 1 },
+    { "pentagonal prism", VTK_PENTAGONAL_PRISM, penta, VTK_PENTAGONAL_PRISM, 1 },
+    { "hexagonal prism", VTK_HEXAGONAL_PRISM, hexa, VTK_HEXAGONAL_PRISM, 1 },
+  };
+  // Non-planar versions: lift the last point (a corner of a quad face) by 0.1.
+  // Expected: coned from corner 0 over the faces not containing it.
+  const std::vector<std::pair<int, vtkIdType>> nonPlanar = { { VTK_HEXAHEDRON, 6 },
+    { VTK_HEXAHEDRON, 6 }, { VTK_WEDGE, 3 }, { VTK_PYRAMID, 2 }, { VTK_PENTAGONAL_PRISM, 9 },
+    { VTK_HEXAGONAL_PRISM, 12 } };
+  for (std::size_t k = 0; k < cases.size(); ++k)
+  {
+    for (int bent = 0; bent < 2; ++bent)
+    {
+      Case c = cases[k];
+      if (bent && k == 0)
+      {
+        continue; // a tetrahedron is always planar
+      }
+      if (bent)
+      {
+        // Move a corner out of its quad faces (for the pyramid, a base corner).
+        const std::size_t corner = c.Type == VTK_PYRAMID ? 2 : c.X.size() / 3 - 1;
+        // (A wedge's last corner moves sideways: its faces there are vertical.)
+        c.X[3 * corner + (c.Type == VTK_WEDGE ? 0 : 2)] += 0.1;
+        c.OutType = VTK_TETRA;
+        c.OutCells = nonPlanar[k - 1].second;
+      }
+      vtkNew<vtkUnstructuredGrid> g = MakeGrid(c.X);
+      std::vector<vtkIdType> ids(c.X.size() / 3);
+      for (std::size_t i = 0; i < ids.size(); ++i)
+      {
+        ids[i] = static_cast<vtkIdType>(i);
+      }
+      AddCell(g, c.Type, ids);
+      Run run;
+      vtkUnstructuredGrid* out = run.Execute(g);
+      const std::string what = std::string(c.Name) + (bent ? " non-planar" : " planar");
+      Check(out->GetNumberOfCells() == c.OutCells,
+        what + ": " + std::to_string(out->GetNumberOfCells()) + " cells out, expected " +
+          std::to_string(c.OutCells));
+      Check(run.Filter->GetNumberOfOutputCellsOfType(c.OutType) == c.OutCells,
+        what + ": output type");
+      Check(run.Filter->GetNumberOfInputCellsOfType(c.Type) == 1, what + ": input type count");
+      Check(run.Filter->GetNumberOfProblemCells() == bent, what + ": problem cells");
+      Check(run.Filter->GetNumberOfCellsSplit() == bent, what + ": cells split");
+      Check(run.Filter->GetNumberOfPointsAdded() == 0, what + ": no point added");
+      Check(run.Filter->GetNumberOfInvertedCellsRepaired() == 0, what + ": not inverted");
+      Check(run.Messages->Errors == 0 && run.Messages->Warnings == 0, what + ": no messages");
+      CheckVolume(g, out, what);
+      Conforming(out, what);
+    }
+  }
+}
+
+// Two hexahedra sharing the face (4,5,6,7).
+void TestSharedFaces()
+{
+  // 1. The bottom hex has a non-planar corner 0 (lifted): it is split, coned from corner 0; the
+  //    shared face (planar) stays whole for the kept top hex, so the split hex carries a pyramid
+  //    on it, plus two tets on each of the faces (1,2,6,5) and (2,3,7,6).
+  {
+    std::vector<double> x = TwoCubes(0.0);
+    x[2] = 0.2;
+    vtkNew<vtkUnstructuredGrid> g = MakeGrid(x);
+    AddCell(g, VTK_HEXAHEDRON, { 0, 1, 2, 3, 4, 5, 6, 7 });
+    AddCell(g, VTK_HEXAHEDRON, { 4, 5, 6, 7, 8, 9, 10, 11 });
+    Run run;
+    vtkUnstructuredGrid* out = run.Execute(g);
+    Check(run.Filter->GetNumberOfOutputCellsOfType(VTK_HEXAHEDRON) == 1, "shared: one hex kept");
+    Check(run.Filter->GetNumberOfCellsSplit() == 1, "shared: one hex split");
+    Check(run.Filter->GetNumberOfOutputCellsOfType(VTK_PYRAMID) == 1, "shared: one pyramid");
+    Check(run.Filter->GetNumberOfOutputCellsOfType(VTK_TETRA) == 4, "shared: 4 tets");
+    CheckVolume(g, out, "shared kept face");
+    Conforming(out, "shared kept face");
+  }
+  // 2. Shared face twisted: both hexes are problem cells, the shared face is split along the
+  //    diagonal from its lowest id in both, checked directly on the output triangles.
+  for (int renumber = 0; renumber < 2; ++renumber)
+  {
+    std::vector<double> x = TwoCubes(0.0);
+    x[3 * 6 + 2] += 0.15; // point 6 is on the shared face
+    vtkNew<vtkUnstructuredGrid> g = MakeGrid(x);
+    // With renumber, give the shared face a different lowest corner by listing the cells so
+    // that the face's points are 5,6,7,4 -> lowest id still 4; instead permute ids: swap 4 and 7.
+    std::vector<vtkIdType> a = { 0, 1, 2, 3, 4, 5, 6, 7 };
+    std::vector<vtkIdType> b = { 4, 5, 6, 7, 8, 9, 10, 11 };
+    vtkIdType low = 4;
+    vtkIdType opposite = 6;
+    if (renumber)
+    {
+      // Rotate the cells so that the shared face starts elsewhere; the rule depends only on ids.
+      a = { 1, 2, 3, 0, 5, 6, 7, 4 };
+      b = { 5, 6, 7, 4, 9, 10, 11, 8 };
+    }
+    AddCell(g, VTK_HEXAHEDRON, a);
+    AddCell(g, VTK_HEXAHEDRON, b);
+    Run run;
+    vtkUnstructuredGrid* out = run.Execute(g);
+    Check(run.Filter->GetNumberOfProblemCells() == 2, "twisted shared face: two problem cells");
+    std::set<std::set<vtkIdType>> onFace;
+    const std::set<vtkIdType> face = { 4, 5, 6, 7 };
+    for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+    {
+      vtkNew<vtkIdList> ids;
+      out->GetCellPoints(c, ids);
+      std::set<vtkIdType> on;
+      for (vtkIdType i = 0; i < ids->GetNumberOfIds(); ++i)
+      {
+        if (face.count(ids->GetId(i)))
+        {
+          on.insert(ids->GetId(i));
+        }
+      }
+      if (on.size() == 3)
+      {
+        onFace.insert(on);
+      }
+    }
+    const std::set<std::set<vtkIdType>> expected = { { low, 5, opposite }, { low, opposite, 7 } };
+    Check(onFace == expected, "twisted shared face split along the diagonal from its lowest id");
+    CheckVolume(g, out, "twisted shared face");
+    Conforming(out, "twisted shared face");
+  }
+  // 3. SplitAllCells on two planar hexes: all tetrahedra, conforming.
+  {
+    vtkNew<vtkUnstructuredGrid> g = MakeGrid(TwoCubes(0.0));
+    AddCell(g, VTK_HEXAHEDRON, { 0, 1, 2, 3, 4, 5, 6, 7 });
+    AddCell(g, VTK_HEXAHEDRON, { 4, 5, 6, 7, 8, 9, 10, 11 });
+    Run run;
+    run.Filter->SplitAllCellsOn();
+    vtkUnstructuredGrid* out = run.Execute(g);
+    Check(out->GetNumberOfCells() == 12 &&
+        run.Filter->GetNumberOfOutputCellsOfType(VTK_TETRA) == 12,
+      "SplitAllCells: 12 tets");
+    Check(run.Filter->GetNumberOfProblemCells() == 0, "SplitAllCells: no problem cells");
+    CheckVolume(g, out, "SplitAllCells");
+    Conforming(out, "SplitAllCells");
+  }
+  // 4. Split values: point scalar z; value 1.5 lies inside the top hex only.
+  {
+    vtkNew<vtkUnstructuredGrid> g = MakeGrid(TwoCubes(0.0));
+    AddCell(g, VTK_HEXAHEDRON, { 0, 1, 2, 3, 4, 5, 6, 7 });
+    AddCell(g, VTK_HEXAHEDRON, { 4, 5, 6, 7, 8, 9, 10, 11 });
+    vtkNew<vtkDoubleArray> z;
+    z->SetName("z");
+    for (vtkIdType i = 0; i < 12; ++i)
+    {
+      z->InsertNextValue(g->GetPoint(i)[2]);
+    }
+    g->GetPointData()->SetScalars(z);
+    Run run;
+    run.Filter->AddSplitValue(1.5);
+    run.Filter->AddSplitValue(1.0); // at a vertex value: splits nothing
+    vtkUnstructuredGrid* out = run.Execute(g);
+    Check(run.Filter->GetNumberOfCellsSplit() == 1, "split values: one cell split");
+    Check(run.Filter->GetNumberOfOutputCellsOfType(VTK_HEXAHEDRON) == 1, "split values: one kept");
+    // The shared face stays whole for the kept hex and holds 4 corners; no other corner sees
+    // all its faces split through it, so a centre point is added: 1 pyramid, 5 x 2 tets.
+    Check(run.Filter->GetNumberOfPointsAdded() == 1, "split values: a centre point");
+    Check(run.Filter->GetNumberOfOutputCellsOfType(VTK_PYRAMID) == 1 &&
+        run.Filter->GetNumberOfOutputCellsOfType(VTK_TETRA) == 10,
+      "split values: a pyramid on the kept face and 10 tets");
+    CheckVolume(g, out, "split values");
+    Conforming(out, "split values");
+  }
+}
+
+void TestData()
+{
+  vtkNew<vtkUnstructuredGrid> g = MakeGrid(TwoCubes(0.3));
+  AddCell(g, VTK_HEXAHEDRON, { 0, 1, 2, 3, 4, 5, 6, 7 });
+  AddCell(g, VTK_HEXAHEDRON, { 4, 5, 6, 7, 8, 9, 10, 11 });
+  vtkNew<vtkDoubleArray> f;
+  f->SetName("f");
+  for (vtkIdType i = 0; i < 12; ++i)
+  {
+    const double* p = g->GetPoint(i);
+    f->InsertNextValue(p[0] + 2 * p[1] + 3 * p[2]);
+  }
+  g->GetPointData()->SetScalars(f);
+  vtkNew<vtkDoubleArray> cd;
+  cd->SetName("cellValue");
+  cd->InsertNextValue(10.0);
+  cd->InsertNextValue(20.0);
+  g->GetCellData()->AddArray(cd);
+  Run run;
+  vtkUnstructuredGrid* out = run.Execute(g);
+  vtkDataArray* of = out->GetPointData()->GetArray("f");
+  vtkDataArray* oc = out->GetCellData()->GetArray("cellValue");
+  auto* orig = vtkIdTypeArray::SafeDownCast(out->GetCellData()->GetArray("vtkOriginalCellIds"));
+  Check(of && of->GetNumberOfTuples() == out->GetNumberOfPoints(), "data: point array kept");
+  Check(oc && orig, "data: cell arrays present");
+  if (of)
+  {
+    bool same = true;
+    for (vtkIdType i = 0; i < 12; ++i)
+    {
+      same = same && of->GetComponent(i, 0) == f->GetValue(i);
+    }
+    Check(same, "data: point values unchanged");
+  }
+  if (oc && orig)
+  {
+    bool ok = true;
+    for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+    {
+      ok = ok && oc->GetComponent(c, 0) == cd->GetValue(orig->GetValue(c));
+    }
+    Check(ok, "data: cell values copied to every child, original ids right");
+  }
+  // Statistics as field data.
+  auto* stat = vtkIdTypeArray::SafeDownCast(out->GetFieldData()->GetArray("NumberOfCellsSplit"));
+  Check(stat && stat->GetValue(0) == run.Filter->GetNumberOfCellsSplit(), "field data stats");
+  auto* types = vtkIdTypeArray::SafeDownCast(out->GetFieldData()->GetArray("InputCellsOfType"));
+  Check(types && types->GetValue(VTK_HEXAHEDRON) == 2, "field data per-type stats");
+}
+
+void TestCentrePoint()
+{
+  // A hexahedron whose top face is pushed deep into the cell: not star-shaped from any corner,
+  // so a point is added at the parametric centre; the point data there is the trilinear value.
+  std::vector<double> x = { 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 1, 1, 1, 0, 1,
+    1 };
+  x[3 * 6 + 2] = 0.2; // corner 6 (far from corner 0) pushed down towards the base
+  x[3 * 4 + 2] = 0.2;
+  vtkNew<vtkUnstructuredGrid> g = MakeGrid(x);
+  AddCell(g, VTK_HEXAHEDRON, { 0, 1, 2, 3, 4, 5, 6, 7 });
+  vtkNew<vtkDoubleArray> f;
+  f->SetName("f");
+  for (vtkIdType i = 0; i < 8; ++i)
+  {
+    f->InsertNextValue(static_cast<double>(i));
+  }
+  g->GetPointData()->SetScalars(f);
+  Run run;
+  vtkUnstructuredGrid* out = run.Execute(g);
+  Check(run.Filter->GetNumberOfCellsSplit() == 1, "centre: split");
+  const vtkIdType added = run.Filter->GetNumberOfPointsAdded();
+  Check(out->GetNumberOfPoints() == 8 + added, "centre: points added are appended");
+  if (added == 1)
+  {
+    const double v = out->GetPointData()->GetArray("f")->GetComponent(8, 0);
+    Check(std::fabs(v - 3.5) < 1e-12, "centre: point data interpolated (mean 3.5)");
+  }
+  CheckVolume(g, out, "centre or cone split", run.Filter->GetNumberOfInvalidChildren() == 0);
+  Conforming(out, "centre or cone split");
+  std::cout << "centre case: " << added << " point(s) added, " << out->GetNumberOfCells()
+            << " cells\n";
+}
+
+void TestBadInput()
+{
+  // Inverted: a tet and a hex listed with the wrong winding.
+  {
+    vtkNew<vtkUnstructuredGrid> g = MakeGrid(TwoCubes(0.0));
+    AddCell(g, VTK_HEXAHEDRON, { 4, 5, 6, 7, 0, 1, 2, 3 });
+    AddCell(g, VTK_TETRA, { 8, 9, 10, 4 });
+    Run run;
+    vtkUnstructuredGrid* out = run.Execute(g);
+    Check(run.Filter->GetNumberOfInvertedCellsRepaired() == 2, "inverted: two repaired");
+    double minVolume = 0.0;
+    zoo::GridVolume(out, &minVolume);
+    Check(out->GetNumberOfCells() == 2 && minVolume > 0.0, "inverted: positive after repair");
+    Check(run.Filter->GetNumberOfOutputCellsOfType(VTK_HEXAHEDRON) == 1, "inverted hex kept");
+  }
+  // Degenerate: a repeated id, a flat tet, a flat hex; one good tet stays.
+  {
+    vtkNew<vtkUnstructuredGrid> g = MakeGrid(TwoCubes(0.0));
+    AddCell(g, VTK_TETRA, { 0, 1, 1, 4 });
+    AddCell(g, VTK_TETRA, { 0, 1, 2, 3 });
+    AddCell(g, VTK_HEXAHEDRON, { 0, 1, 2, 3, 0, 1, 2, 3 });
+    AddCell(g, VTK_TETRA, { 0, 1, 3, 4 });
+    Run run;
+    vtkUnstructuredGrid* out = run.Execute(g);
+    Check(run.Filter->GetNumberOfDegenerateCellsDropped() == 3, "degenerate: three dropped");
+    Check(out->GetNumberOfCells() == 1, "degenerate: one cell left");
+    auto* orig = vtkIdTypeArray::SafeDownCast(out->GetCellData()->GetArray("vtkOriginalCellIds"));
+    Check(orig && orig->GetValue(0) == 3, "degenerate: the survivor is input cell 3");
+  }
+  // NaN: an error naming the point, empty output.
+  {
+    std::vector<double> x = TwoCubes(0.0);
+    x[3 * 5 + 1] = std::nan("");
+    vtkNew<vtkUnstructuredGrid> g = MakeGrid(x);
+    AddCell(g, VTK_HEXAHEDRON, { 0, 1, 2, 3, 4, 5, 6, 7 });
+    Run run;
+    vtkUnstructuredGrid* out = run.Execute(g);
+    Check(run.Messages->Errors == 1, "NaN: one error");
+    Check(run.Messages->Last.find("Point 5 ") != std::string::npos, "NaN: names point 5");
+    Check(out->GetNumberOfCells() == 0 && out->GetNumberOfPoints() == 0, "NaN: empty output");
+  }
+  // Infinity too.
+  {
+    std::vector<double> x = TwoCubes(0.0);
+    x[3 * 2] = HUGE_VAL;
+    vtkNew<vtkUnstructuredGrid> g = MakeGrid(x);
+    AddCell(g, VTK_HEXAHEDRON, { 0, 1, 2, 3, 4, 5, 6, 7 });
+    Run run;
+    vtkUnstructuredGrid* out = run.Execute(g);
+    Check(run.Messages->Errors == 1 && run.Messages->Last.find("Point 2 ") != std::string::npos,
+      "infinity: one error naming point 2");
+    Check(out->GetNumberOfCells() == 0, "infinity: empty output");
+  }
+  // Empty input: nothing, silently.
+  {
+    vtkNew<vtkUnstructuredGrid> g;
+    Run run;
+    vtkUnstructuredGrid* out = run.Execute(g);
+    Check(out->GetNumberOfCells() == 0 && run.Messages->Errors == 0 &&
+        run.Messages->Warnings == 0,
+      "empty input: empty output, no message");
+  }
+  // Unsupported types: one warning naming them; quadratic tet passed through and counted.
+  {
+    std::vector<double> x = TwoCubes(0.0);
+    vtkNew<vtkUnstructuredGrid> g = MakeGrid(x);
+    AddCell(g, VTK_TRIANGLE, { 0, 1, 2 });
+    AddCell(g, VTK_TRIANGLE, { 0, 2, 3 });
+    AddCell(g, VTK_QUAD, { 0, 1, 2, 3 });
+    AddCell(g, VTK_HEXAHEDRON, { 0, 1, 2, 3, 4, 5, 6, 7 });
+    AddCell(g, VTK_QUADRATIC_TETRA, { 0, 1, 3, 4, 8, 9, 10, 11, 5, 6 });
+    Run run;
+    vtkUnstructuredGrid* out = run.Execute(g);
+    Check(run.Filter->GetNumberOfUnsupportedCellsDropped() == 3, "unsupported: three dropped");
+    Check(run.Messages->Warnings == 1, "unsupported: one warning");
+    Check(run.Messages->Last.find("vtkTriangle") != std::string::npos &&
+        run.Messages->Last.find("vtkQuad") != std::string::npos,
+      "unsupported: the warning names the types");
+    Check(run.Filter->GetNumberOfQuadraticCellsPassed() == 1 &&
+        run.Filter->GetNumberOfOutputCellsOfType(VTK_QUADRATIC_TETRA) == 1,
+      "quadratic tet passed and counted");
+    Check(out->GetNumberOfCells() == 2, "unsupported: two cells left");
+  }
+  // Duplicate points: reported once; merged on request (then the two tets share a face).
+  for (int merge = 0; merge < 2; ++merge)
+  {
+    vtkNew<vtkUnstructuredGrid> g =
+      MakeGrid({ 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, -1 });
+    AddCell(g, VTK_TETRA, { 0, 1, 2, 3 });
+    AddCell(g, VTK_TETRA, { 4, 6, 5, 7 });
+    Run run;
+    run.Filter->SetMergeDuplicatePoints(merge != 0);
+    vtkUnstructuredGrid* out = run.Execute(g);
+    Check(run.Filter->GetNumberOfDuplicatePoints() == 3, "duplicates: three counted");
+    Check(run.Messages->Warnings == 1, "duplicates: one warning");
+    const zoo::FaceConformityReport r = zoo::CheckFaceConformity(out);
+    Check(r.InteriorFaces == (merge ? 1 : 0), "duplicates: merged only on request");
+  }
+}
+}
+
+int TestZooCellDecomposition(int, char*[])
+{
+  TestSingleCells();
+  TestSharedFaces();
+  TestData();
+  TestCentrePoint();
+  TestBadInput();
+  if (Failures)
+  {
+    std::cerr << Failures << " check(s) failed\n";
+    return EXIT_FAILURE;
+  }
+  return EXIT_SUCCESS;
+}
