@@ -26,6 +26,10 @@ add_subdirectory(Cxx)
 add_subdirectory(Python)
 add_subdirectory(Programs)
 add_subdirectory(Reference)
+if (TARGET ZooVolume::FiltersTetGen)
+  add_subdirectory(TetGen)
+endif ()
+add_subdirectory(Benchmarks)
 
 # The installed package, consumed by a separate project (Examples/) and by Python.
 add_test(NAME ZooVolume::Install-FindPackageAndPython
