@@ -6,6 +6,7 @@
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkGenericCell.h"
+#include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -23,6 +24,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <unordered_map>
 
@@ -745,6 +747,19 @@ int vtkZooCellDecomposition::RequestData(
   }
   if (!planarQuads.empty())
   {
+    // Only a quad whose four corners all belong to split cells can be in the table: mark those
+    // points first, so that most kept cells need no hashing at all.
+    std::vector<char> onSplitCell(numPts, 0);
+    for (vtkIdType c = 0; c < numCells; ++c)
+    {
+      if (m.Status[c] == StatusSplit)
+      {
+        for (vtkIdType k = m.Offsets[c]; k < m.Offsets[c + 1]; ++k)
+        {
+          onSplitCell[m.Conn[k]] = 1;
+        }
+      }
+    }
     for (vtkIdType c = 0; c < numCells; ++c)
     {
       if (m.Status[c] != StatusKeep || m.Types[c] == VTK_TETRA)
@@ -755,7 +770,9 @@ int vtkZooCellDecomposition::RequestData(
       zoo::GetCellFaceTable(m.Types[c], t);
       for (int f = 0; f < t.NumberOfFaces; ++f)
       {
-        if (t.FaceSize[f] == 4)
+        const int* face = t.Faces[f];
+        if (t.FaceSize[f] == 4 && onSplitCell[ids[face[0]]] && onSplitCell[ids[face[1]]] &&
+          onSplitCell[ids[face[2]]] && onSplitCell[ids[face[3]]])
         {
           auto it = planarQuads.find(MakeQuadKey(ids, t.Faces[f]));
           if (it != planarQuads.end())
@@ -769,16 +786,19 @@ int vtkZooCellDecomposition::RequestData(
   this->UpdateProgress(0.5);
 
   // Output.
-  vtkNew<vtkPoints> outPoints;
-  outPoints->SetDataType(inPoints->GetDataType());
-  outPoints->DeepCopy(inPoints);
+  // Centre points are collected first: when there are none, the output shares the input's points
+  // and point data instead of copying them.
+  struct CentrePoint
+  {
+    double X[3];
+    vtkNew<vtkIdList> Ids;
+    std::vector<double> Weights;
+  };
+  std::vector<std::unique_ptr<CentrePoint>> centres;
   vtkPointData* inPD = input->GetPointData();
   vtkPointData* outPD = output->GetPointData();
-  outPD->InterpolateAllocate(inPD, numPts);
-  outPD->CopyData(inPD, 0, numPts, 0);
   vtkCellData* inCD = input->GetCellData();
   vtkCellData* outCD = output->GetCellData();
-  outCD->CopyAllocate(inCD, numCells);
   vtkNew<vtkCellArray> outCells;
   outCells->AllocateEstimate(numCells, 4);
   vtkNew<vtkUnsignedCharArray> outTypes;
@@ -788,10 +808,9 @@ int vtkZooCellDecomposition::RequestData(
   originalIds->Allocate(numCells);
 
   auto emit = [&](vtkIdType c, int type, int n, const vtkIdType* ids) {
-    const vtkIdType id = outCells->InsertNextCell(n, ids);
+    outCells->InsertNextCell(n, ids);
     outTypes->InsertNextValue(static_cast<unsigned char>(type));
     originalIds->InsertNextValue(c);
-    outCD->CopyData(inCD, c, id);
     ++this->OutputCellsOfType[type];
   };
 
@@ -859,9 +878,12 @@ int vtkZooCellDecomposition::RequestData(
       int subId = 0;
       weights.assign(std::max<vtkIdType>(16, cell->GetNumberOfPoints()), 0.0);
       cell->EvaluateLocation(subId, pc, x, weights.data());
-      const vtkIdType centre = outPoints->InsertNextPoint(x);
+      const vtkIdType centre = numPts + static_cast<vtkIdType>(centres.size());
+      centres.emplace_back(new CentrePoint);
+      std::copy(x, x + 3, centres.back()->X);
+      centres.back()->Ids->DeepCopy(cell->GetPointIds());
+      centres.back()->Weights.assign(weights.begin(), weights.begin() + cell->GetNumberOfPoints());
       m.X.insert(m.X.end(), x, x + 3);
-      outPD->InterpolatePoint(inPD, centre, cell->GetPointIds(), weights.data());
       ++this->NumberOfPointsAdded;
       ConeChildren(ids, t, whole, -1, centre, children);
       if (!ChildrenValid(children, m.X.data(), 0.0))
@@ -887,8 +909,52 @@ int vtkZooCellDecomposition::RequestData(
                        "tetrahedra are inverted or flat.");
   }
 
-  output->SetPoints(outPoints);
+  if (centres.empty())
+  {
+    output->SetPoints(inPoints);
+    outPD->PassData(inPD);
+  }
+  else
+  {
+    vtkNew<vtkPoints> outPoints;
+    outPoints->SetDataType(inPoints->GetDataType());
+    outPoints->DeepCopy(inPoints);
+    const vtkIdType total = numPts + static_cast<vtkIdType>(centres.size());
+    outPD->InterpolateAllocate(inPD, total);
+    outPD->CopyData(inPD, 0, numPts, 0);
+    for (std::size_t k = 0; k < centres.size(); ++k)
+    {
+      const vtkIdType id = outPoints->InsertNextPoint(centres[k]->X);
+      outPD->InterpolatePoint(inPD, id, centres[k]->Ids, centres[k]->Weights.data());
+    }
+    output->SetPoints(outPoints);
+  }
   output->SetCells(outTypes, outCells);
+  // Cell data: passed through when every input cell came out once, as it was; else one bulk copy.
+  const vtkIdType numOut = originalIds->GetNumberOfTuples();
+  bool identity = numOut == numCells;
+  for (vtkIdType i = 0; identity && i < numOut; ++i)
+  {
+    identity = originalIds->GetValue(i) == i;
+  }
+  if (identity)
+  {
+    outCD->PassData(inCD);
+  }
+  else
+  {
+    outCD->CopyAllocate(inCD, numOut);
+    vtkNew<vtkIdList> from;
+    from->SetArray(originalIds->GetPointer(0), numOut);
+    vtkNew<vtkIdList> to;
+    to->SetNumberOfIds(numOut);
+    for (vtkIdType i = 0; i < numOut; ++i)
+    {
+      to->SetId(i, i);
+    }
+    outCD->CopyData(inCD, from, to);
+    from->Release(); // the ids belong to originalIds
+  }
   outCD->AddArray(originalIds);
   this->NumberOfOutputCells = output->GetNumberOfCells();
 
