@@ -42,10 +42,36 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
 find_package(OpenEXR REQUIRED CONFIG)
 find_library(ZOO_OSMESA_LIBRARY NAMES OSMesa REQUIRED)
 
+# The optional TetGen-backed mesh generator (ZooVolume::FiltersTetGen and zoo-mesh). TetGen is
+# AGPL-3.0: only that module links it, never the core modules.
+find_path(ZOO_TETGEN_INCLUDE_DIR tetgen.h)
+find_library(ZOO_TETGEN_LIBRARY NAMES tet tetgen)
+if (ZOO_TETGEN_INCLUDE_DIR AND ZOO_TETGEN_LIBRARY)
+  set(_zoo_tetgen_found ON)
+else ()
+  set(_zoo_tetgen_found OFF)
+endif ()
+option(ZOO_ENABLE_TETGEN "Build the TetGen mesh generator (links TetGen, AGPL-3.0)"
+  ${_zoo_tetgen_found})
+set(_zoo_optional_module_files "")
+set(_zoo_optional_modules "")
+if (ZOO_ENABLE_TETGEN)
+  if (NOT _zoo_tetgen_found)
+    message(FATAL_ERROR "ZOO_ENABLE_TETGEN is ON but tetgen.h or libtet was not found "
+      "(install libtet1.5-dev, or set ZOO_TETGEN_INCLUDE_DIR and ZOO_TETGEN_LIBRARY)")
+  endif ()
+  message(STATUS "ZooVolume: TetGen mesh generator enabled (${ZOO_TETGEN_LIBRARY}, AGPL-3.0)")
+  list(APPEND _zoo_optional_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Filters/TetGen/vtk.module")
+  list(APPEND _zoo_optional_modules ZooVolume::FiltersTetGen)
+else ()
+  message(STATUS "ZooVolume: TetGen mesh generator disabled (ZOO_ENABLE_TETGEN=OFF)")
+endif ()
+
 vtk_module_scan(
   MODULE_FILES        "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module"
                       "${CMAKE_CURRENT_SOURCE_DIR}/Rendering/vtk.module"
-  REQUEST_MODULES     ZooVolume::Filters ZooVolume::Rendering
+                      ${_zoo_optional_module_files}
+  REQUEST_MODULES     ZooVolume::Filters ZooVolume::Rendering ${_zoo_optional_modules}
   PROVIDES_MODULES    zoo_modules
   ENABLE_TESTS        "${BUILD_TESTING}")
 

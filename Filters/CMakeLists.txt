@@ -2,11 +2,14 @@ set(classes
   vtkZooEXRReader
   vtkZooEXRWriter
   vtkZooImageComparison
-  vtkZooCellDecomposition)
+  vtkZooCellDecomposition
+  vtkZooVisibilitySort
+  vtkZooVisibilitySortFilter)
 
 # Helpers shared by the classes (and by the tests, which include them from the source tree).
 set(private_headers
   zooCellTopology.h
+  zooFaceAdjacency.h
   zooFaceConformity.h
   zooImageMetrics.h
   zooImageRGBA.h)

@@ -20,6 +20,7 @@
 #include "vtkCellArray.h"        // For vtkCellArray
 #include "vtkUnstructuredGrid.h" // For vtkUnstructuredGrid
 #include "zooCellTopology.h"     // For the face tables
+#include "zooFaceAdjacency.h"     // For the face keys and the face enumeration
 
 #include <array>
 #include <unordered_map>
@@ -52,21 +53,6 @@ struct FaceConformityReport
 
 namespace detail
 {
-using FaceKey = std::array<vtkIdType, 7>; // size, then up to 6 sorted ids
-
-struct FaceKeyHash
-{
-  std::size_t operator()(const FaceKey& k) const
-  {
-    std::size_t h = 1469598103934665603ull;
-    for (int i = 0; i <= k[0]; ++i)
-    {
-      h = (h ^ static_cast<std::size_t>(k[i])) * 1099511628211ull;
-    }
-    return h;
-  }
-};
-
 struct FaceUse
 {
   int Count = 0;
@@ -74,28 +60,10 @@ struct FaceUse
   std::array<vtkIdType, 6> Ids = {};
 };
 
-inline FaceKey MakeKey(const vtkIdType* ids, int n)
-{
-  FaceKey k;
-  k.fill(-1);
-  k[0] = n;
-  std::copy(ids, ids + n, k.begin() + 1);
-  std::sort(k.begin() + 1, k.begin() + 1 + n);
-  return k;
-}
-
 // +1 or -1: the direction in which the cycle leaves its lowest id.
 inline int Orientation(const vtkIdType* ids, int n)
 {
-  int m = 0;
-  for (int i = 1; i < n; ++i)
-  {
-    if (ids[i] < ids[m])
-    {
-      m = i;
-    }
-  }
-  return ids[(m + 1) % n] < ids[(m + n - 1) % n] ? 1 : -1;
+  return CycleOrientation(ids, n);
 }
 }
 
@@ -108,59 +76,23 @@ inline FaceConformityReport CheckFaceConformity(vtkUnstructuredGrid* grid)
   {
     return r;
   }
-  vtkCellArray* cells = grid->GetCells();
   const vtkIdType numCells = grid->GetNumberOfCells();
   faces.reserve(static_cast<std::size_t>(numCells) * 4);
   r.Cells = numCells;
-  CellFaceTable table;
-  for (vtkIdType c = 0; c < numCells; ++c)
-  {
-    vtkIdType npts;
-    const vtkIdType* pts;
-    cells->GetCellAtId(c, npts, pts);
-    int type = grid->GetCellType(c);
-    std::array<vtkIdType, 12> local;
-    if (type == VTK_VOXEL && npts == 8)
+  r.UnsupportedCells = ForEachCellFace(grid, [&](vtkIdType, const vtkIdType* ids, int n) {
+    FaceUse& use = faces[MakeKey(ids, n)];
+    const int o = Orientation(ids, n);
+    if (use.Count == 0)
     {
-      static const int order[8] = { 0, 1, 3, 2, 4, 5, 7, 6 };
-      for (int i = 0; i < 8; ++i)
-      {
-        local[i] = pts[order[i]];
-      }
-      type = VTK_HEXAHEDRON;
+      use.Orientation = o;
+      std::copy(ids, ids + n, use.Ids.begin());
     }
-    else if (GetCellFaceTable(type, table) && npts >= table.NumberOfPoints && npts <= 12)
+    else if (use.Count == 1 && use.Orientation == o)
     {
-      std::copy(pts, pts + npts, local.begin());
+      ++r.SameOrientationPairs;
     }
-    else
-    {
-      ++r.UnsupportedCells;
-      continue;
-    }
-    GetCellFaceTable(type, table);
-    for (int f = 0; f < table.NumberOfFaces; ++f)
-    {
-      const int n = table.FaceSize[f];
-      vtkIdType ids[6];
-      for (int i = 0; i < n; ++i)
-      {
-        ids[i] = local[table.Faces[f][i]];
-      }
-      FaceUse& use = faces[MakeKey(ids, n)];
-      const int o = Orientation(ids, n);
-      if (use.Count == 0)
-      {
-        use.Orientation = o;
-        std::copy(ids, ids + n, use.Ids.begin());
-      }
-      else if (use.Count == 1 && use.Orientation == o)
-      {
-        ++r.SameOrientationPairs;
-      }
-      ++use.Count;
-    }
-  }
+    ++use.Count;
+  });
   r.Faces = static_cast<vtkIdType>(faces.size());
   auto boundaryTriangle = [&faces](vtkIdType a, vtkIdType b, vtkIdType c) {
     const vtkIdType ids[3] = { a, b, c };

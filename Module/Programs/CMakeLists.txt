@@ -50,3 +50,20 @@ add_executable(zoo-reference zooReference.cxx)
 target_link_libraries(zoo-reference PRIVATE zooReference zooPrograms
   ZooVolume::Rendering ZooVolume::Filters VTK::RenderingCore VTK::CommonDataModel VTK::jsoncpp)
 install(TARGETS zoo-reference RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+
+# zoo-mesh: non-convex tetrahedral meshes of a target size, made by TetGen. Built only with the
+# optional module ZooVolume::FiltersTetGen (ZOO_ENABLE_TETGEN), the one part that links TetGen.
+if (TARGET ZooVolume::FiltersTetGen)
+  add_executable(zoo-mesh zooMesh.cxx)
+  target_link_libraries(zoo-mesh PRIVATE zooPrograms ZooVolume::FiltersTetGen
+    VTK::IOXML VTK::IOGeometry VTK::CommonDataModel VTK::CommonExecutionModel VTK::jsoncpp)
+  install(TARGETS zoo-mesh RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+endif ()
+
+# zoo-sortcheck: a visibility sort (vtkZooVisibilitySort's modes or VTK's vtkCellCenterDepthSort)
+# judged by exact per-pixel ray orders from zoo-reference's pieces (zooReference); input, camera
+# and reporting are zooPrograms, as zoo-reference's. No OpenGL.
+add_executable(zoo-sortcheck zooSortCheck.cxx)
+target_link_libraries(zoo-sortcheck PRIVATE zooReference zooPrograms
+  ZooVolume::Filters VTK::RenderingCore VTK::CommonDataModel VTK::jsoncpp)
+install(TARGETS zoo-sortcheck RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -10,7 +10,8 @@ vtk_add_test_cxx(ZooVolumeFiltersCxxTests filters_tests
   TestZooEXRErrors.cxx
   TestZooImageComparison.cxx
   TestZooCellDecomposition.cxx
-  TestZooCellDecompositionMeshes.cxx)
+  TestZooCellDecompositionMeshes.cxx
+  TestZooVisibilitySort.cxx)
 vtk_test_cxx_executable(ZooVolumeFiltersCxxTests filters_tests)
 
 # --- ZooVolume::Rendering (headless through OSMesa) ---

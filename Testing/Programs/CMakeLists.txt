@@ -194,3 +194,42 @@ zoo_render_test(PeerCrashReported EXPECT failure
   ARGS --input "${_zoo_data}/slab_hex.vtu" --mapper vtk-bunyk-ppi --parallel --start-azimuth 0
     --elevation 0 --size 96x96
   CHECKS "-DEXPECT_STDERR=${_e}crashed \\(fatal signal\\) while rendering with vtk-bunyk-ppi")
+
+# zoo-sortcheck: the exact visibility sort (auto: MPVO on a convex mesh, SXMPVO otherwise) must put
+# no pair of cells out of order on any pixel's ray, from several views, perspective and parallel,
+# the camera outside and inside; VTK's centroid sort runs alongside and reports its violations.
+set(_zoo_sortcheck_out "${CMAKE_BINARY_DIR}/Testing/Temporary/zoo-sortcheck")
+file(MAKE_DIRECTORY "${_zoo_sortcheck_out}")
+set(_zoo_sortcheck_views
+  "Front::--start-azimuth::30::--elevation::25"
+  "Parallel::--parallel::--start-azimuth::110::--elevation::-35"
+  "Below::--start-azimuth::200::--elevation::-70"
+  "ParallelTop::--parallel::--start-azimuth::0::--elevation::89"
+  "Inside::--dolly::6")
+foreach (_mesh vtk_post_tet su2_knowles_beam_mixed disk_out_ref_hex)
+  foreach (_view IN LISTS _zoo_sortcheck_views)
+    string(REPLACE "::" ";" _view_args "${_view}")
+    list(POP_FRONT _view_args _view_name)
+    foreach (_sort auto centroid)
+      set(_name "ZooVolume::Programs-zoo-sortcheck-${_mesh}-${_view_name}-${_sort}")
+      set(_limit "")
+      if (_sort STREQUAL "auto")
+        set(_limit --max-violating-pixels 0)
+      endif ()
+      add_test(NAME "${_name}"
+        COMMAND zoo-sortcheck --input "${_zoo_data}/${_mesh}.vtu" --sort ${_sort} --size 128x96
+          --threads 2 ${_view_args} ${_limit}
+          --json "${_zoo_sortcheck_out}/${_mesh}-${_view_name}-${_sort}.json")
+      set_tests_properties("${_name}" PROPERTIES
+        PASS_REGULAR_EXPRESSION "zoo-sortcheck: ${_sort} .*violating_pixels [0-9]+ of [1-9]"
+        FAIL_REGULAR_EXPRESSION "error:|more than the"
+        TIMEOUT 300)
+    endforeach ()
+  endforeach ()
+endforeach ()
+add_test(NAME ZooVolume::Programs-zoo-sortcheck-Help COMMAND zoo-sortcheck --help)
+set_tests_properties(ZooVolume::Programs-zoo-sortcheck-Help PROPERTIES
+  PASS_REGULAR_EXPRESSION "--sort NAME.*centroid")
+add_test(NAME ZooVolume::Programs-zoo-sortcheck-UnknownSort COMMAND zoo-sortcheck --sort bsp)
+set_tests_properties(ZooVolume::Programs-zoo-sortcheck-UnknownSort PROPERTIES
+  PASS_REGULAR_EXPRESSION "zoo-sortcheck: error: unknown sort 'bsp'")

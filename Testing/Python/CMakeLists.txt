@@ -28,3 +28,4 @@ zoo_add_python_test(osmesa_window test_osmesa_window.py ENVIRONMENT "DISPLAY=")
 zoo_add_python_test(slab_accuracy test_slab_accuracy.py
   ENVIRONMENT "ZOO_RENDER=$<TARGET_FILE:zoo-render>")
 zoo_add_python_test(cell_decomposition test_cell_decomposition.py)
+zoo_add_python_test(visibility_sort test_visibility_sort.py)

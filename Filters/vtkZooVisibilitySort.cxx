@@ -1,0 +1,931 @@
+#include "vtkZooVisibilitySort.h"
+
+#include "zooFaceAdjacency.h"
+
+#include "vtkCamera.h"
+#include "vtkDataArray.h"
+#include "vtkDataSet.h"
+#include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
+#include "vtkIdTypeArray.h"
+#include "vtkMatrix4x4.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointSet.h"
+#include "vtkPoints.h"
+#include "vtkSMPTools.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <queue>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+vtkStandardNewMacro(vtkZooVisibilitySort);
+
+using Index = zoo::FaceAdjacency::Index;
+
+namespace
+{
+// Coordinates of the input's points, read through raw float or double pointers when possible.
+class PointReader
+{
+public:
+  explicit PointReader(vtkDataSet* data)
+    : Data(data)
+  {
+    auto* ps = vtkPointSet::SafeDownCast(data);
+    vtkDataArray* a = ps && ps->GetPoints() ? ps->GetPoints()->GetData() : nullptr;
+    if (auto* f = vtkFloatArray::FastDownCast(a))
+    {
+      this->Float = f->GetPointer(0);
+    }
+    else if (auto* d = vtkDoubleArray::FastDownCast(a))
+    {
+      this->Double = d->GetPointer(0);
+    }
+  }
+  void Get(vtkIdType id, double x[3]) const
+  {
+    if (this->Float)
+    {
+      const float* p = this->Float + 3 * id;
+      x[0] = p[0];
+      x[1] = p[1];
+      x[2] = p[2];
+    }
+    else if (this->Double)
+    {
+      const double* p = this->Double + 3 * id;
+      x[0] = p[0];
+      x[1] = p[1];
+      x[2] = p[2];
+    }
+    else
+    {
+      this->Data->GetPoint(id, x);
+    }
+  }
+
+private:
+  vtkDataSet* Data;
+  const float* Float = nullptr;
+  const double* Double = nullptr;
+};
+
+double Seconds(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+}
+
+struct vtkZooVisibilitySort::vtkInternals
+{
+  zoo::FaceAdjacency Adjacency;
+  vtkDataSet* AdjacencyInput = nullptr;
+  vtkTimeStamp AdjacencyTime;
+  bool HaveAdjacency = false;
+  bool BoundaryConvex = true;
+  bool BadInputWarned = false;
+  bool NoViewportWarned = false;
+  bool NoCameraWarned = false;
+
+  // The order of the last sort (back to front, or reversed for front to back).
+  vtkNew<vtkIdTypeArray> Order;
+  vtkNew<vtkIdTypeArray> Block;
+  vtkIdType Position = 0;
+  vtkTimeStamp SortTime;
+  vtkMTimeType SortedCameraTime = 0;
+  vtkMTimeType SortedModelTime = 0;
+  vtkDataSet* SortedInput = nullptr;
+
+  // Per view.
+  std::vector<std::uint8_t> AToB;          // interior face i: edge A -> B (else B -> A)
+  std::vector<Index> ExtraOffsets;         // SXMPVO edges, CSR by source cell
+  std::vector<Index> ExtraTargets;
+
+  void CheckConvexity(vtkDataSet* data);
+  void AddSxmpvoEdges(vtkDataSet* data, const double composite[16], const double eyeModel[3],
+    const double viewModel[3], bool parallel, int width, int height);
+  void Sort(vtkIdType numCells, vtkIdType& cellsInCycles, vtkIdType& cyclesBroken);
+  vtkIdType CountCellsInCycles(const std::vector<Index>& remaining,
+    const std::vector<char>& emitted) const;
+
+  template <typename F>
+  void ForEachSuccessor(Index c, F&& f) const
+  {
+    const zoo::FaceAdjacency& adj = this->Adjacency;
+    for (Index k = adj.CellOffsets[c]; k < adj.CellOffsets[c + 1]; ++k)
+    {
+      const Index face = adj.CellFaces[k];
+      const Index a = adj.InteriorCells[2 * face];
+      const Index b = adj.InteriorCells[2 * face + 1];
+      const Index source = this->AToB[face] ? a : b;
+      if (source == c && a != b)
+      {
+        f(this->AToB[face] ? b : a);
+      }
+    }
+    if (!this->ExtraOffsets.empty())
+    {
+      for (Index k = this->ExtraOffsets[c]; k < this->ExtraOffsets[c + 1]; ++k)
+      {
+        f(this->ExtraTargets[k]);
+      }
+    }
+  }
+};
+
+//------------------------------------------------------------------------------
+vtkZooVisibilitySort::vtkZooVisibilitySort()
+  : Internals(new vtkInternals)
+{
+}
+
+vtkZooVisibilitySort::~vtkZooVisibilitySort() = default;
+
+//------------------------------------------------------------------------------
+bool vtkZooVisibilitySort::BuildAdjacency()
+{
+  vtkInternals& in = *this->Internals;
+  if (!this->Input)
+  {
+    return false;
+  }
+  if (in.HaveAdjacency && in.AdjacencyInput == this->Input &&
+    in.AdjacencyTime > this->Input->GetMTime())
+  {
+    return true;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  zoo::BuildFaceAdjacency(this->Input, in.Adjacency);
+  const zoo::FaceAdjacency& adj = in.Adjacency;
+  in.AdjacencyInput = this->Input;
+  in.HaveAdjacency = true;
+  in.AdjacencyTime.Modified();
+  in.BadInputWarned = false;
+  in.SortedInput = nullptr; // the order must be recomputed
+  if (adj.TooLarge)
+  {
+    vtkErrorMacro("the input has 2^31 cells or points or more; cells are handed out by id");
+  }
+  in.CheckConvexity(this->Input);
+  this->AdjacencySeconds = Seconds(start);
+
+  std::string problems;
+  auto note = [&problems](vtkIdType n, const char* what) {
+    if (n > 0)
+    {
+      problems += (problems.empty() ? "" : ", ") + std::to_string(n) + " " + what;
+    }
+  };
+  note(adj.NonManifoldFaces, "faces shared by more than two cells (treated as exterior faces)");
+  note(adj.DegenerateFaces, "interior faces of zero area (ordered by cell id)");
+  note(adj.SameOrientationPairs, "interior faces whose two cells are on the same side");
+  note(adj.UnsupportedCells, "cells without zoo-cell faces (unordered)");
+  if (!problems.empty())
+  {
+    vtkWarningMacro("the input is not a face-conforming mesh of zoo cells: "
+      << problems << "; the visibility order may be wrong there");
+    in.BadInputWarned = true;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkZooVisibilitySort::vtkInternals::CheckConvexity(vtkDataSet* data)
+{
+  const zoo::FaceAdjacency& adj = this->Adjacency;
+  this->BoundaryConvex = true;
+  const Index numFaces = static_cast<Index>(adj.ExteriorCell.size());
+  if (numFaces == 0)
+  {
+    return;
+  }
+  PointReader points(data);
+  double bounds[6];
+  data->GetBounds(bounds);
+  const double diagonal = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
+    (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
+    (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
+  const double tolerance = 1e-6 * diagonal;
+
+  // Unit outward normals and a corner of each exterior face.
+  std::vector<double> planes(4 * static_cast<std::size_t>(numFaces));
+  for (Index e = 0; e < numFaces; ++e)
+  {
+    double x[6][3];
+    const double* p[6];
+    const Index n = adj.ExteriorOffsets[e + 1] - adj.ExteriorOffsets[e];
+    for (Index i = 0; i < n; ++i)
+    {
+      points.Get(adj.ExteriorPoints[adj.ExteriorOffsets[e] + i], x[i]);
+      p[i] = x[i];
+    }
+    double normal[3], centre[3];
+    zoo::PolygonPlane(p, static_cast<int>(n), normal, centre);
+    const double length = zoo::Norm(normal);
+    if (length > 0.0)
+    {
+      normal[0] /= length;
+      normal[1] /= length;
+      normal[2] /= length;
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      planes[4 * e + k] = normal[k];
+    }
+    planes[4 * e + 3] = -zoo::Dot(normal, centre);
+  }
+
+  // Boundary edges -> the (at most two) exterior faces using them.
+  std::unordered_map<std::uint64_t, std::pair<Index, Index>> edges;
+  edges.reserve(3 * static_cast<std::size_t>(numFaces) / 2 + 1);
+  bool manifold = true;
+  for (Index e = 0; e < numFaces && manifold; ++e)
+  {
+    const Index begin = adj.ExteriorOffsets[e];
+    const Index n = adj.ExteriorOffsets[e + 1] - begin;
+    for (Index i = 0; i < n; ++i)
+    {
+      std::uint64_t a = static_cast<std::uint32_t>(adj.ExteriorPoints[begin + i]);
+      std::uint64_t b = static_cast<std::uint32_t>(adj.ExteriorPoints[begin + (i + 1) % n]);
+      if (a > b)
+      {
+        std::swap(a, b);
+      }
+      auto it = edges.emplace((a << 32) | b, std::make_pair(e, Index(-1)));
+      if (!it.second)
+      {
+        if (it.first->second.second >= 0)
+        {
+          manifold = false; // three faces on one edge
+          break;
+        }
+        it.first->second.second = e;
+      }
+    }
+  }
+  if (!manifold)
+  {
+    this->BoundaryConvex = false;
+    return;
+  }
+  // Union-find for connectedness; the local convexity test at every edge.
+  std::vector<Index> parent(numFaces);
+  for (Index e = 0; e < numFaces; ++e)
+  {
+    parent[e] = e;
+  }
+  std::function<Index(Index)> findRoot = [&parent](Index e) {
+    while (parent[e] != e)
+    {
+      parent[e] = parent[parent[e]];
+      e = parent[e];
+    }
+    return e;
+  };
+  auto beyond = [&](Index f, Index g) {
+    // Whether a corner of g lies outside the plane of f.
+    const double* plane = &planes[4 * f];
+    for (Index k = adj.ExteriorOffsets[g]; k < adj.ExteriorOffsets[g + 1]; ++k)
+    {
+      double x[3];
+      points.Get(adj.ExteriorPoints[k], x);
+      if (zoo::Dot(plane, x) + plane[3] > tolerance)
+      {
+        return true;
+      }
+    }
+    return false;
+  };
+  for (const auto& entry : edges)
+  {
+    const Index f = entry.second.first;
+    const Index g = entry.second.second;
+    if (g < 0 || beyond(f, g) || beyond(g, f))
+    {
+      this->BoundaryConvex = false;
+      return;
+    }
+    parent[findRoot(f)] = findRoot(g);
+  }
+  const Index root = findRoot(0);
+  for (Index e = 1; e < numFaces; ++e)
+  {
+    if (findRoot(e) != root)
+    {
+      this->BoundaryConvex = false;
+      return;
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkZooVisibilitySort::vtkInternals::AddSxmpvoEdges(vtkDataSet* data,
+  const double composite[16], const double eyeModel[3], const double viewModel[3], bool parallel,
+  int width, int height)
+{
+  const zoo::FaceAdjacency& adj = this->Adjacency;
+  const Index numFaces = static_cast<Index>(adj.ExteriorCell.size());
+  PointReader points(data);
+
+  // Project the corners of every exterior face; drop faces reaching behind the eye.
+  struct Projected
+  {
+    double Depth;  // NDC z of the centre
+    Index Face;
+    bool Facing;   // outward normal towards the eye
+  };
+  std::vector<Projected> faces;
+  faces.reserve(numFaces);
+  std::vector<double> screen(3 * adj.ExteriorPoints.size());
+  for (Index e = 0; e < numFaces; ++e)
+  {
+    const Index begin = adj.ExteriorOffsets[e];
+    const Index n = adj.ExteriorOffsets[e + 1] - begin;
+    double x[6][3];
+    const double* p[6];
+    bool inFront = true;
+    double depth = 0.0;
+    for (Index i = 0; i < n; ++i)
+    {
+      points.Get(adj.ExteriorPoints[begin + i], x[i]);
+      p[i] = x[i];
+      const double* m = composite;
+      double h[4];
+      for (int r = 0; r < 4; ++r)
+      {
+        h[r] = m[4 * r] * x[i][0] + m[4 * r + 1] * x[i][1] + m[4 * r + 2] * x[i][2] + m[4 * r + 3];
+      }
+      if (!(h[3] > 1e-300))
+      {
+        inFront = false;
+        break;
+      }
+      double* s = &screen[3 * static_cast<std::size_t>(begin + i)];
+      s[0] = (h[0] / h[3] + 1.0) * 0.5 * width;
+      s[1] = (h[1] / h[3] + 1.0) * 0.5 * height;
+      s[2] = h[2] / h[3];
+      depth += s[2] / n;
+    }
+    if (!inFront)
+    {
+      continue;
+    }
+    double normal[3], centre[3];
+    zoo::PolygonPlane(p, static_cast<int>(n), normal, centre);
+    double toEye[3];
+    if (parallel)
+    {
+      toEye[0] = -viewModel[0];
+      toEye[1] = -viewModel[1];
+      toEye[2] = -viewModel[2];
+    }
+    else
+    {
+      zoo::Sub(eyeModel, centre, toEye);
+    }
+    faces.push_back({ depth, e, zoo::Dot(normal, toEye) > 0.0 });
+  }
+  // Back to front by centre depth (larger NDC z is farther), ties by face index.
+  std::sort(faces.begin(), faces.end(), [](const Projected& a, const Projected& b) {
+    return a.Depth != b.Depth ? a.Depth > b.Depth : a.Face < b.Face;
+  });
+
+  // Scan-convert into fragments: pixel, depth at the pixel centre, rank of the face.
+  struct Fragment
+  {
+    std::int64_t Pixel;
+    double Depth;
+    Index Rank; // position in the back-to-front face order
+  };
+  std::vector<Fragment> fragments;
+  for (Index rank = 0; rank < static_cast<Index>(faces.size()); ++rank)
+  {
+    const Index e = faces[rank].Face;
+    const Index begin = adj.ExteriorOffsets[e];
+    const Index n = adj.ExteriorOffsets[e + 1] - begin;
+    const double* s0 = &screen[3 * static_cast<std::size_t>(begin)];
+    for (Index t = 1; t + 1 < n; ++t)
+    {
+      const double* s1 = &screen[3 * static_cast<std::size_t>(begin + t)];
+      const double* s2 = &screen[3 * static_cast<std::size_t>(begin + t + 1)];
+      const double area = (s1[0] - s0[0]) * (s2[1] - s0[1]) - (s2[0] - s0[0]) * (s1[1] - s0[1]);
+      if (area == 0.0 || !std::isfinite(area))
+      {
+        continue;
+      }
+      const double xmin = std::min({ s0[0], s1[0], s2[0] });
+      const double xmax = std::max({ s0[0], s1[0], s2[0] });
+      const double ymin = std::min({ s0[1], s1[1], s2[1] });
+      const double ymax = std::max({ s0[1], s1[1], s2[1] });
+      const int i0 = std::max(0, static_cast<int>(std::ceil(xmin - 0.5)));
+      const int i1 = std::min(width - 1, static_cast<int>(std::floor(xmax - 0.5)));
+      const int j0 = std::max(0, static_cast<int>(std::ceil(ymin - 0.5)));
+      const int j1 = std::min(height - 1, static_cast<int>(std::floor(ymax - 0.5)));
+      const double slack = 1e-9 * std::fabs(area); // edges inclusive by a hair
+      for (int j = j0; j <= j1; ++j)
+      {
+        const double y = j + 0.5;
+        for (int i = i0; i <= i1; ++i)
+        {
+          const double x = i + 0.5;
+          double w0 = (s1[0] - x) * (s2[1] - y) - (s2[0] - x) * (s1[1] - y);
+          double w1 = (s2[0] - x) * (s0[1] - y) - (s0[0] - x) * (s2[1] - y);
+          double w2 = (s0[0] - x) * (s1[1] - y) - (s1[0] - x) * (s0[1] - y);
+          if (area < 0.0)
+          {
+            w0 = -w0;
+            w1 = -w1;
+            w2 = -w2;
+          }
+          if (w0 < -slack || w1 < -slack || w2 < -slack)
+          {
+            continue;
+          }
+          const double a = std::fabs(area);
+          const double z = (w0 * s0[2] + w1 * s1[2] + w2 * s2[2]) / a;
+          fragments.push_back(
+            { static_cast<std::int64_t>(j) * width + i, z, rank });
+        }
+      }
+    }
+  }
+  std::sort(fragments.begin(), fragments.end(), [](const Fragment& a, const Fragment& b) {
+    if (a.Pixel != b.Pixel)
+    {
+      return a.Pixel < b.Pixel;
+    }
+    return a.Depth != b.Depth ? a.Depth > b.Depth : a.Rank < b.Rank;
+  });
+
+  // Per pixel: coincident faces (a seam) put the face turned towards the eye first (its cell is
+  // behind); then skip the first entry and link successive pairs.
+  std::vector<std::uint64_t> edges;
+  std::vector<Fragment> list;
+  for (std::size_t k = 0; k < fragments.size();)
+  {
+    std::size_t end = k;
+    while (end < fragments.size() && fragments[end].Pixel == fragments[k].Pixel)
+    {
+      ++end;
+    }
+    list.assign(fragments.begin() + k, fragments.begin() + end);
+    for (std::size_t pass = 0; pass < list.size(); ++pass)
+    {
+      bool swapped = false;
+      for (std::size_t i = 0; i + 1 < list.size(); ++i)
+      {
+        const double gap = std::fabs(list[i].Depth - list[i + 1].Depth);
+        const double scale = 1e-9 * (1.0 + std::fabs(list[i].Depth));
+        if (gap <= scale && !faces[list[i].Rank].Facing && faces[list[i + 1].Rank].Facing)
+        {
+          std::swap(list[i], list[i + 1]);
+          swapped = true;
+        }
+      }
+      if (!swapped)
+      {
+        break;
+      }
+    }
+    for (std::size_t i = 1; i + 1 < list.size(); ++i)
+    {
+      const Index a = adj.ExteriorCell[faces[list[i].Rank].Face];
+      const Index b = adj.ExteriorCell[faces[list[i + 1].Rank].Face];
+      if (a != b)
+      {
+        edges.push_back(
+          (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
+          static_cast<std::uint32_t>(b));
+      }
+    }
+    k = end;
+  }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+
+  // CSR by source.
+  const vtkIdType numCells = adj.NumberOfCells;
+  this->ExtraOffsets.assign(static_cast<std::size_t>(numCells) + 1, 0);
+  this->ExtraTargets.resize(edges.size());
+  for (std::uint64_t e : edges)
+  {
+    ++this->ExtraOffsets[static_cast<Index>(e >> 32) + 1];
+  }
+  for (vtkIdType c = 0; c < numCells; ++c)
+  {
+    this->ExtraOffsets[c + 1] += this->ExtraOffsets[c];
+  }
+  for (std::size_t k = 0; k < edges.size(); ++k)
+  {
+    this->ExtraTargets[k] = static_cast<Index>(edges[k] & 0xffffffffu); // sorted: in order
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkZooVisibilitySort::vtkInternals::CountCellsInCycles(
+  const std::vector<Index>& remaining, const std::vector<char>& emitted) const
+{
+  // Iterative Tarjan over the cells not yet emitted: cells in components of two or more.
+  std::unordered_map<Index, Index> local;
+  local.reserve(remaining.size());
+  for (Index c : remaining)
+  {
+    local.emplace(c, static_cast<Index>(local.size()));
+  }
+  const Index n = static_cast<Index>(remaining.size());
+  std::vector<Index> offsets(n + 1, 0), targets;
+  for (Index v = 0; v < n; ++v)
+  {
+    this->ForEachSuccessor(remaining[v], [&](Index t) {
+      if (!emitted[t])
+      {
+        targets.push_back(local[t]);
+      }
+    });
+    offsets[v + 1] = static_cast<Index>(targets.size());
+  }
+  std::vector<Index> index(n, -1), low(n, 0), stack, callStack, edgePos(n, 0);
+  std::vector<char> onStack(n, 0);
+  Index counter = 0;
+  vtkIdType inCycles = 0;
+  for (Index s = 0; s < n; ++s)
+  {
+    if (index[s] >= 0)
+    {
+      continue;
+    }
+    callStack.push_back(s);
+    index[s] = low[s] = counter++;
+    edgePos[s] = offsets[s];
+    stack.push_back(s);
+    onStack[s] = 1;
+    while (!callStack.empty())
+    {
+      const Index v = callStack.back();
+      if (edgePos[v] < offsets[v + 1])
+      {
+        const Index w = targets[edgePos[v]++];
+        if (index[w] < 0)
+        {
+          index[w] = low[w] = counter++;
+          edgePos[w] = offsets[w];
+          stack.push_back(w);
+          onStack[w] = 1;
+          callStack.push_back(w);
+        }
+        else if (onStack[w])
+        {
+          low[v] = std::min(low[v], index[w]);
+        }
+        continue;
+      }
+      callStack.pop_back();
+      if (!callStack.empty())
+      {
+        low[callStack.back()] = std::min(low[callStack.back()], low[v]);
+      }
+      if (low[v] == index[v])
+      {
+        vtkIdType size = 0;
+        Index w;
+        do
+        {
+          w = stack.back();
+          stack.pop_back();
+          onStack[w] = 0;
+          ++size;
+        } while (w != v);
+        inCycles += size > 1 ? size : 0;
+      }
+    }
+  }
+  return inCycles;
+}
+
+//------------------------------------------------------------------------------
+void vtkZooVisibilitySort::vtkInternals::Sort(
+  vtkIdType numCells, vtkIdType& cellsInCycles, vtkIdType& cyclesBroken)
+{
+  const zoo::FaceAdjacency& adj = this->Adjacency;
+  std::vector<Index> count(static_cast<std::size_t>(numCells), 0);
+  const Index numInterior = static_cast<Index>(adj.InteriorCells.size() / 2);
+  for (Index f = 0; f < numInterior; ++f)
+  {
+    const Index a = adj.InteriorCells[2 * f];
+    const Index b = adj.InteriorCells[2 * f + 1];
+    if (a != b)
+    {
+      ++count[this->AToB[f] ? b : a];
+    }
+  }
+  for (Index t : this->ExtraTargets)
+  {
+    ++count[t];
+  }
+  this->Order->SetNumberOfComponents(1);
+  this->Order->SetNumberOfTuples(numCells);
+  vtkIdType* order = this->Order->GetPointer(0);
+  vtkIdType emittedCount = 0;
+  std::vector<char> emitted(static_cast<std::size_t>(numCells), 0);
+  std::vector<Index> queue;
+  queue.reserve(static_cast<std::size_t>(numCells));
+  for (vtkIdType c = 0; c < numCells; ++c)
+  {
+    if (count[c] == 0)
+    {
+      queue.push_back(static_cast<Index>(c));
+    }
+  }
+  using Entry = std::pair<Index, Index>; // unsatisfied count, cell
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
+  bool heapBuilt = false;
+  std::size_t head = 0;
+  cellsInCycles = 0;
+  cyclesBroken = 0;
+  auto emit = [&](Index c) {
+    emitted[c] = 1;
+    order[emittedCount++] = c;
+    this->ForEachSuccessor(c, [&](Index t) {
+      if (emitted[t])
+      {
+        return;
+      }
+      if (--count[t] == 0)
+      {
+        queue.push_back(t);
+      }
+      else if (heapBuilt)
+      {
+        heap.push({ count[t], t });
+      }
+    });
+  };
+  while (emittedCount < numCells)
+  {
+    while (head < queue.size())
+    {
+      const Index c = queue[head++];
+      if (!emitted[c])
+      {
+        emit(c);
+      }
+    }
+    if (emittedCount == numCells)
+    {
+      break;
+    }
+    // A cycle: count its cells once, then emit the remaining cell with the fewest unsatisfied
+    // predecessors (lowest id on ties).
+    if (!heapBuilt)
+    {
+      std::vector<Index> remaining;
+      for (vtkIdType c = 0; c < numCells; ++c)
+      {
+        if (!emitted[c])
+        {
+          remaining.push_back(static_cast<Index>(c));
+          heap.push({ count[c], static_cast<Index>(c) });
+        }
+      }
+      cellsInCycles = this->CountCellsInCycles(remaining, emitted);
+      heapBuilt = true;
+    }
+    while (!heap.empty() && (emitted[heap.top().second] || count[heap.top().second] != heap.top().first))
+    {
+      heap.pop();
+    }
+    if (heap.empty())
+    {
+      break; // cannot happen: every remaining cell has a current entry
+    }
+    const Index c = heap.top().second;
+    heap.pop();
+    ++cyclesBroken;
+    emit(c);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkZooVisibilitySort::InitTraversal()
+{
+  vtkInternals& in = *this->Internals;
+  in.Position = 0;
+  if (!this->Input)
+  {
+    vtkErrorMacro("no input to sort");
+    in.Order->SetNumberOfTuples(0);
+    in.SortedInput = nullptr;
+    return;
+  }
+  this->BuildAdjacency();
+  const vtkIdType numCells = this->Input->GetNumberOfCells();
+  vtkMTimeType cameraTime = this->Camera ? this->Camera->GetMTime() : 0;
+  vtkMTimeType modelTime = this->ModelTransform ? this->ModelTransform->GetMTime() : 0;
+  if (in.SortedInput == this->Input && in.SortTime > this->GetMTime() &&
+    in.SortTime > this->Input->GetMTime() && in.SortedCameraTime == cameraTime &&
+    in.SortedModelTime == modelTime && in.Order->GetNumberOfTuples() == numCells)
+  {
+    return; // nothing changed since the last sort
+  }
+  const auto start = std::chrono::steady_clock::now();
+  in.SortedInput = this->Input;
+  in.SortedCameraTime = cameraTime;
+  in.SortedModelTime = modelTime;
+  in.SortTime.Modified();
+  this->NumberOfCellsInCycles = 0;
+  this->NumberOfCyclesBroken = 0;
+  this->NumberOfSxmpvoEdges = 0;
+  this->LastSortMode = Mpvo;
+  in.ExtraOffsets.clear();
+  in.ExtraTargets.clear();
+
+  const zoo::FaceAdjacency& adj = in.Adjacency;
+  if (!this->Camera || adj.TooLarge)
+  {
+    if (!this->Camera && !in.NoCameraWarned)
+    {
+      vtkWarningMacro("no camera: cells are handed out by id");
+      in.NoCameraWarned = true;
+    }
+    in.Order->SetNumberOfTuples(numCells);
+    for (vtkIdType c = 0; c < numCells; ++c)
+    {
+      in.Order->SetValue(c, c);
+    }
+    this->SortSeconds = Seconds(start);
+    return;
+  }
+
+  // The eye (perspective) or the direction of projection (parallel) in model coordinates.
+  vtkNew<vtkMatrix4x4> model;
+  if (this->ModelTransform)
+  {
+    model->DeepCopy(this->ModelTransform);
+  }
+  vtkNew<vtkMatrix4x4> inverse;
+  vtkMatrix4x4::Invert(model, inverse);
+  const bool parallel = this->Camera->GetParallelProjection() != 0;
+  double eyeWorld[4] = { 0, 0, 0, 1 };
+  this->Camera->GetPosition(eyeWorld);
+  double viewWorld[4] = { 0, 0, 0, 0 };
+  this->Camera->GetDirectionOfProjection(viewWorld);
+  double eyeH[4], viewH[4];
+  inverse->MultiplyPoint(eyeWorld, eyeH);
+  inverse->MultiplyPoint(viewWorld, viewH);
+  double eye[3], view[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    eye[k] = eyeH[k] / eyeH[3];
+    view[k] = viewH[k];
+  }
+  const double viewLength = zoo::Norm(view);
+
+  // Per interior face: which cell is on the eye's side.
+  const Index numInterior = static_cast<Index>(adj.InteriorCells.size() / 2);
+  in.AToB.resize(numInterior);
+  PointReader points(this->Input);
+  vtkSMPTools::For(0, numInterior, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType f = begin; f < end; ++f)
+    {
+      double p0[3], p1[3], p2[3], u[3], v[3], n[3], w[3];
+      points.Get(adj.InteriorPlane[3 * f], p0);
+      points.Get(adj.InteriorPlane[3 * f + 1], p1);
+      points.Get(adj.InteriorPlane[3 * f + 2], p2);
+      zoo::Sub(p1, p0, u);
+      zoo::Sub(p2, p0, v);
+      zoo::Cross(u, v, n); // out of A, into B
+      double side, scale;
+      if (parallel)
+      {
+        side = -zoo::Dot(n, view);
+        scale = zoo::Norm(n) * viewLength;
+      }
+      else
+      {
+        zoo::Sub(eye, p0, w);
+        side = zoo::Dot(n, w);
+        scale = zoo::Norm(n) * zoo::Norm(w);
+      }
+      const Index a = adj.InteriorCells[2 * f];
+      const Index b = adj.InteriorCells[2 * f + 1];
+      if (side > 1e-12 * scale)
+      {
+        in.AToB[f] = 1; // eye on B's side: B in front, A first
+      }
+      else if (side < -1e-12 * scale)
+      {
+        in.AToB[f] = 0;
+      }
+      else
+      {
+        in.AToB[f] = a < b ? 1 : 0; // tie: the lower id first
+      }
+    }
+  });
+
+  // Mode.
+  int mode = this->SortMode;
+  if (mode == Auto)
+  {
+    mode = in.BoundaryConvex ? Mpvo : Sxmpvo;
+  }
+  if (mode == Sxmpvo && (this->ViewportSize[0] <= 0 || this->ViewportSize[1] <= 0))
+  {
+    if (!in.NoViewportWarned)
+    {
+      vtkWarningMacro("SXMPVO needs the render resolution (SetViewportSize); sorting by MPVO, "
+                      "which can be wrong where the mesh is not convex");
+      in.NoViewportWarned = true;
+    }
+    mode = Mpvo;
+  }
+  if (mode == Sxmpvo)
+  {
+    const int width = this->ViewportSize[0];
+    const int height = this->ViewportSize[1];
+    vtkNew<vtkMatrix4x4> composite;
+    vtkMatrix4x4::Multiply4x4(this->Camera->GetCompositeProjectionTransformMatrix(
+                                static_cast<double>(width) / height, -1, 1),
+      model, composite);
+    in.AddSxmpvoEdges(this->Input, composite->GetData(), eye, view, parallel, width, height);
+    this->NumberOfSxmpvoEdges = static_cast<vtkIdType>(in.ExtraTargets.size());
+  }
+  this->LastSortMode = mode;
+
+  in.Sort(numCells, this->NumberOfCellsInCycles, this->NumberOfCyclesBroken);
+  if (this->Direction == FRONT_TO_BACK)
+  {
+    vtkIdType* order = in.Order->GetPointer(0);
+    std::reverse(order, order + numCells);
+  }
+  this->SortSeconds = Seconds(start);
+}
+
+//------------------------------------------------------------------------------
+vtkIdTypeArray* vtkZooVisibilitySort::GetNextCells()
+{
+  vtkInternals& in = *this->Internals;
+  const vtkIdType total = in.Order->GetNumberOfTuples();
+  if (in.Position >= total)
+  {
+    return nullptr;
+  }
+  const vtkIdType n = std::min<vtkIdType>(this->MaxCellsReturned, total - in.Position);
+  in.Block->SetNumberOfComponents(1);
+  in.Block->SetNumberOfTuples(n);
+  std::copy(in.Order->GetPointer(in.Position), in.Order->GetPointer(in.Position) + n,
+    in.Block->GetPointer(0));
+  in.Position += n;
+  return in.Block;
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkZooVisibilitySort::GetAdjacencyMemoryBytes()
+{
+  return static_cast<vtkIdType>(this->Internals->Adjacency.MemoryBytes());
+}
+vtkIdType vtkZooVisibilitySort::GetNumberOfInteriorFaces()
+{
+  return this->Internals->Adjacency.GetNumberOfInteriorFaces();
+}
+vtkIdType vtkZooVisibilitySort::GetNumberOfExteriorFaces()
+{
+  return this->Internals->Adjacency.GetNumberOfExteriorFaces();
+}
+vtkIdType vtkZooVisibilitySort::GetNumberOfNonManifoldFaces()
+{
+  return this->Internals->Adjacency.NonManifoldFaces;
+}
+vtkIdType vtkZooVisibilitySort::GetNumberOfDegenerateFaces()
+{
+  return this->Internals->Adjacency.DegenerateFaces;
+}
+vtkIdType vtkZooVisibilitySort::GetNumberOfUnsupportedCells()
+{
+  return this->Internals->Adjacency.UnsupportedCells;
+}
+bool vtkZooVisibilitySort::GetBoundaryIsConvex()
+{
+  return this->Internals->BoundaryConvex;
+}
+
+//------------------------------------------------------------------------------
+void vtkZooVisibilitySort::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  const char* names[] = { "Mpvo", "Sxmpvo", "Auto" };
+  os << indent << "SortMode: " << names[this->SortMode] << "\n";
+  os << indent << "ViewportSize: " << this->ViewportSize[0] << " x " << this->ViewportSize[1]
+     << "\n";
+  os << indent << "LastSortMode: " << names[this->LastSortMode] << "\n";
+  os << indent << "NumberOfCellsInCycles: " << this->NumberOfCellsInCycles << "\n";
+  os << indent << "NumberOfCyclesBroken: " << this->NumberOfCyclesBroken << "\n";
+  os << indent << "NumberOfSxmpvoEdges: " << this->NumberOfSxmpvoEdges << "\n";
+  os << indent << "AdjacencyMemoryBytes: " << this->GetAdjacencyMemoryBytes() << "\n";
+}

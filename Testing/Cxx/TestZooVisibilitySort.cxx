@@ -1,0 +1,622 @@
+// vtkZooVisibilitySort and vtkZooVisibilitySortFilter: the MPVO order of a convex 3x3x3 block of
+// tetrahedra checked face by face (independently of the sort's own face tables) from eyes outside
+// and inside the mesh, perspective and parallel, front to back, through a model matrix, in
+// blocks; the adjacency's memory and its rebuild when the input changes; a mesh with a real
+// visibility cycle (three interlocking sticks, SXMPVO); the auto mode's convexity test; bad input
+// (non-manifold faces, open seams, duplicate points, degenerate faces, unsupported cells, no
+// cells, no camera); the filter. Every traversal goes through the vtkVisibilitySort base class,
+// as vtkProjectedTetrahedraMapper drives it. Keeps going after
+// a failure and reports all.
+
+#include "vtkCamera.h"
+#include "vtkCellArray.h"
+#include "vtkCommand.h"
+#include "vtkDataSetTriangleFilter.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkImageData.h"
+#include "vtkMatrix4x4.h"
+#include "vtkNew.h"
+#include "vtkPoints.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkZooVisibilitySort.h"
+#include "vtkZooVisibilitySortFilter.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <iostream>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace
+{
+int Failures = 0;
+
+void Check(bool ok, const std::string& what)
+{
+  if (!ok)
+  {
+    ++Failures;
+    std::cerr << "FAILED: " << what << "\n";
+  }
+}
+
+class MessageCounter : public vtkCommand
+{
+public:
+  static MessageCounter* New() { return new MessageCounter; }
+  void Execute(vtkObject*, unsigned long event, void* data) override
+  {
+    (event == vtkCommand::ErrorEvent ? this->Errors : this->Warnings)++;
+    this->Last = data ? static_cast<const char*>(data) : "";
+  }
+  int Errors = 0;
+  int Warnings = 0;
+  std::string Last;
+};
+
+vtkSmartPointer<vtkUnstructuredGrid> Block(int n)
+{
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(n + 1, n + 1, n + 1);
+  vtkNew<vtkDataSetTriangleFilter> tets;
+  tets->SetInputData(image);
+  tets->Update();
+  vtkSmartPointer<vtkUnstructuredGrid> grid = tets->GetOutput();
+  return grid;
+}
+
+// The whole traversal, in blocks of at most `block` cells.
+std::vector<vtkIdType> Traverse(vtkVisibilitySort* sort, int block = 1000)
+{
+  sort->SetMaxCellsReturned(block);
+  std::vector<vtkIdType> order;
+  sort->InitTraversal();
+  int guard = 0;
+  while (vtkIdTypeArray* cells = sort->GetNextCells())
+  {
+    Check(cells->GetNumberOfTuples() <= block && cells->GetNumberOfTuples() > 0, "block size");
+    for (vtkIdType i = 0; i < cells->GetNumberOfTuples(); ++i)
+    {
+      order.push_back(cells->GetValue(i));
+    }
+    if (++guard > 10000000)
+    {
+      break;
+    }
+  }
+  return order;
+}
+
+bool IsPermutation(const std::vector<vtkIdType>& order, vtkIdType n)
+{
+  if (static_cast<vtkIdType>(order.size()) != n)
+  {
+    return false;
+  }
+  std::vector<char> seen(n, 0);
+  for (vtkIdType c : order)
+  {
+    if (c < 0 || c >= n || seen[c])
+    {
+      return false;
+    }
+    seen[c] = 1;
+  }
+  return true;
+}
+
+void Centroid(vtkUnstructuredGrid* grid, vtkIdType c, double x[3])
+{
+  vtkIdType npts;
+  const vtkIdType* pts;
+  grid->GetCells()->GetCellAtId(c, npts, pts);
+  x[0] = x[1] = x[2] = 0;
+  for (vtkIdType i = 0; i < npts; ++i)
+  {
+    double p[3];
+    grid->GetPoint(pts[i], p);
+    for (int k = 0; k < 3; ++k)
+    {
+      x[k] += p[k] / npts;
+    }
+  }
+}
+
+// Independent check of an MPVO order of a tetrahedral mesh: for every pair of tetrahedra sharing
+// three points, the one on the far side of the shared plane from the eye (or, parallel, from the
+// view direction) must come first; an eye on the plane: the lower id first. `eye` and `view` are
+// in the mesh's coordinates. Returns the number of pairs out of order.
+int CheckTetOrder(vtkUnstructuredGrid* grid, const std::vector<vtkIdType>& order, const double eye[3],
+  const double view[3], bool parallel, bool backToFront = true)
+{
+  std::vector<vtkIdType> position(grid->GetNumberOfCells());
+  for (std::size_t i = 0; i < order.size(); ++i)
+  {
+    position[order[i]] = static_cast<vtkIdType>(i);
+  }
+  std::map<std::array<vtkIdType, 3>, std::vector<vtkIdType>> faces;
+  for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c)
+  {
+    vtkIdType npts;
+    const vtkIdType* pts;
+    grid->GetCells()->GetCellAtId(c, npts, pts);
+    for (int skip = 0; skip < 4; ++skip)
+    {
+      std::array<vtkIdType, 3> key;
+      int k = 0;
+      for (int i = 0; i < 4; ++i)
+      {
+        if (i != skip)
+        {
+          key[k++] = pts[i];
+        }
+      }
+      std::sort(key.begin(), key.end());
+      faces[key].push_back(c);
+    }
+  }
+  int bad = 0;
+  for (const auto& f : faces)
+  {
+    if (f.second.size() != 2)
+    {
+      continue;
+    }
+    const vtkIdType a = f.second[0], b = f.second[1];
+    double p[3][3], ca[3], cb[3];
+    for (int i = 0; i < 3; ++i)
+    {
+      grid->GetPoint(f.first[i], p[i]);
+    }
+    Centroid(grid, a, ca);
+    Centroid(grid, b, cb);
+    double u[3], v[3], n[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      u[k] = p[1][k] - p[0][k];
+      v[k] = p[2][k] - p[0][k];
+    }
+    n[0] = u[1] * v[2] - u[2] * v[1];
+    n[1] = u[2] * v[0] - u[0] * v[2];
+    n[2] = u[0] * v[1] - u[1] * v[0];
+    double towardsB = 0, side = 0, scale = 0;
+    for (int k = 0; k < 3; ++k)
+    {
+      towardsB += n[k] * (cb[k] - ca[k]);
+      side += n[k] * (parallel ? -view[k] : eye[k] - p[0][k]);
+      scale += n[k] * n[k];
+    }
+    if (towardsB < 0)
+    {
+      side = -side;
+    }
+    vtkIdType first, second;
+    if (std::fabs(side) <= 1e-9 * std::sqrt(scale))
+    {
+      first = std::min(a, b);
+      second = std::max(a, b);
+    }
+    else
+    {
+      first = side > 0 ? a : b; // the eye is on B's side: A behind, first
+      second = side > 0 ? b : a;
+    }
+    if (!backToFront)
+    {
+      std::swap(first, second);
+    }
+    bad += position[first] < position[second] ? 0 : 1;
+  }
+  return bad;
+}
+
+vtkSmartPointer<vtkCamera> Camera(const double eye[3], const double focal[3], bool parallel)
+{
+  auto camera = vtkSmartPointer<vtkCamera>::New();
+  camera->SetPosition(eye[0], eye[1], eye[2]);
+  camera->SetFocalPoint(focal[0], focal[1], focal[2]);
+  const double up[3] = { 0, 0, 1 };
+  const double d[3] = { focal[0] - eye[0], focal[1] - eye[1], focal[2] - eye[2] };
+  camera->SetViewUp(std::fabs(d[0]) + std::fabs(d[1]) < 1e-9 * std::fabs(d[2]) ? 0 : up[0],
+    std::fabs(d[0]) + std::fabs(d[1]) < 1e-9 * std::fabs(d[2]) ? 1 : up[1],
+    std::fabs(d[0]) + std::fabs(d[1]) < 1e-9 * std::fabs(d[2]) ? 0 : up[2]);
+  camera->SetParallelProjection(parallel);
+  camera->SetClippingRange(0.01, 100);
+  return camera;
+}
+
+void TestConvexBlock()
+{
+  vtkSmartPointer<vtkUnstructuredGrid> grid = Block(3);
+  const vtkIdType n = grid->GetNumberOfCells();
+  Check(n == 135 || n > 100, "the block has its tetrahedra");
+  vtkNew<vtkZooVisibilitySort> sort;
+  vtkNew<MessageCounter> messages;
+  sort->AddObserver(vtkCommand::WarningEvent, messages);
+  sort->AddObserver(vtkCommand::ErrorEvent, messages);
+  sort->SetInput(grid);
+  sort->SetSortModeToMpvo();
+  struct View
+  {
+    double Eye[3];
+    double Focal[3];
+    bool Parallel;
+    const char* Name;
+  };
+  const View views[] = {
+    { { 10, 5, 3 }, { 1.5, 1.5, 1.5 }, false, "perspective outside" },
+    { { -4, -7, 9 }, { 1.5, 1.5, 1.5 }, false, "perspective outside, other side" },
+    { { 1.5, 1.5, 1.5 }, { 3, 2, 1 }, false, "perspective inside, eye on face planes (ties)" },
+    { { 0.7, 1.3, 2.2 }, { 3, 0, 1 }, false, "perspective inside, general position" },
+    { { 8, 3, 2 }, { 1.5, 1.5, 1.5 }, true, "parallel" },
+    { { 1.5, 1.5, 20 }, { 1.5, 1.5, 1.5 }, true, "parallel along an axis (ties)" },
+  };
+  for (const View& v : views)
+  {
+    vtkSmartPointer<vtkCamera> camera = Camera(v.Eye, v.Focal, v.Parallel);
+    sort->SetCamera(camera);
+    for (int direction = 0; direction < 2; ++direction)
+    {
+      sort->SetDirection(direction);
+      const std::vector<vtkIdType> order = Traverse(sort, 7);
+      Check(IsPermutation(order, n), std::string(v.Name) + ": every cell once");
+      double view[3];
+      camera->GetDirectionOfProjection(view);
+      const int bad = CheckTetOrder(grid, order, v.Eye, view, v.Parallel, direction == 0);
+      Check(bad == 0,
+        std::string(v.Name) + (direction ? " front to back" : " back to front") + ": " +
+          std::to_string(bad) + " face pairs out of order");
+      Check(sort->GetNumberOfCellsInCycles() == 0 && sort->GetNumberOfCyclesBroken() == 0,
+        std::string(v.Name) + ": no cycles");
+    }
+  }
+  sort->SetDirectionToBackToFront();
+  Check(sort->GetLastSortMode() == vtkZooVisibilitySort::Mpvo, "MPVO used");
+  Check(sort->GetBoundaryIsConvex(), "the block's boundary is convex");
+  const double bytesPerCell = static_cast<double>(sort->GetAdjacencyMemoryBytes()) / n;
+  std::cout << "adjacency: " << sort->GetAdjacencyMemoryBytes() << " bytes for " << n
+            << " cells (" << bytesPerCell << " per cell), " << sort->GetNumberOfInteriorFaces()
+            << " interior and " << sort->GetNumberOfExteriorFaces() << " exterior faces\n";
+  Check(bytesPerCell < 100.0, "adjacency under 100 bytes per cell");
+  Check(sort->GetNumberOfExteriorFaces() == 2 * 6 * 9, "the exterior faces of the block");
+
+  // A model matrix: the mesh turned and moved; the eye in world coordinates. The order must be
+  // the order of the unmoved mesh seen from the eye brought back into mesh coordinates.
+  vtkNew<vtkMatrix4x4> model;
+  model->Zero();
+  model->SetElement(0, 1, -1.0); // x' = -y + 5
+  model->SetElement(1, 0, 1.0);  // y' = x - 2
+  model->SetElement(2, 2, 2.0);  // z' = 2 z + 1
+  model->SetElement(0, 3, 5.0);
+  model->SetElement(1, 3, -2.0);
+  model->SetElement(2, 3, 1.0);
+  model->SetElement(3, 3, 1.0);
+  const double eyeWorld[3] = { 12, 4, -3 };
+  const double focalWorld[3] = { 3, -0.5, 4 };
+  sort->SetCamera(Camera(eyeWorld, focalWorld, false));
+  sort->SetModelTransform(model);
+  const std::vector<vtkIdType> moved = Traverse(sort);
+  vtkNew<vtkMatrix4x4> inverse;
+  vtkMatrix4x4::Invert(model, inverse);
+  double eh[4] = { eyeWorld[0], eyeWorld[1], eyeWorld[2], 1 }, em[4];
+  inverse->MultiplyPoint(eh, em);
+  const double none[3] = { 0, 0, 0 };
+  Check(CheckTetOrder(grid, moved, em, none, false) == 0, "model matrix: order in mesh coordinates");
+  // And a parallel camera through the matrix: the direction transforms as a vector.
+  sort->SetCamera(Camera(eyeWorld, focalWorld, true));
+  const std::vector<vtkIdType> movedParallel = Traverse(sort);
+  double dh[4] = { focalWorld[0] - eyeWorld[0], focalWorld[1] - eyeWorld[1],
+    focalWorld[2] - eyeWorld[2], 0 },
+         dm[4];
+  inverse->MultiplyPoint(dh, dm);
+  Check(CheckTetOrder(grid, movedParallel, none, dm, true) == 0, "model matrix, parallel");
+  vtkNew<vtkMatrix4x4> identity;
+  sort->SetModelTransform(identity);
+
+  // The adjacency is rebuilt when the input changes, and only then.
+  const double viewEye[3] = { 10, 5, 3 }, centre[3] = { 1.5, 1.5, 1.5 };
+  sort->SetCamera(Camera(viewEye, centre, false));
+  Traverse(sort);
+  Check(sort->BuildAdjacency(), "adjacency present");
+  vtkSmartPointer<vtkUnstructuredGrid> bigger = Block(4);
+  grid->DeepCopy(bigger); // modifies the input
+  const std::vector<vtkIdType> order4 = Traverse(sort);
+  Check(IsPermutation(order4, grid->GetNumberOfCells()), "rebuilt adjacency after a change");
+  Check(CheckTetOrder(grid, order4, viewEye, none, false) == 0, "order of the changed input");
+  Check(messages->Warnings == 0 && messages->Errors == 0,
+    "no warnings on a good mesh: " + messages->Last);
+}
+
+// Three long thin boxes on the sides of a triangle, each rising from z = 0 to z = 2 along its
+// length and reaching past the corners: at each corner the high end of one lies over the low end
+// of the next, so seen from above each occludes the next, all the way round.
+vtkSmartPointer<vtkUnstructuredGrid> Sticks()
+{
+  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> cells;
+  const double pi = std::acos(-1.0);
+  double corner[3][2];
+  for (int i = 0; i < 3; ++i)
+  {
+    corner[i][0] = 4 * std::cos(2 * pi * i / 3);
+    corner[i][1] = 4 * std::sin(2 * pi * i / 3);
+  }
+  for (int i = 0; i < 3; ++i)
+  {
+    const double* a = corner[i];
+    const double* b = corner[(i + 1) % 3];
+    double d[2] = { b[0] - a[0], b[1] - a[1] };
+    const double length = std::hypot(d[0], d[1]);
+    d[0] /= length;
+    d[1] /= length;
+    const double u[2] = { -d[1], d[0] }; // z x d
+    const double w = 0.3, h = 0.2, extend = 1.2;
+    const double s[3] = { a[0] - extend * d[0], a[1] - extend * d[1], 0.0 };
+    const double e[3] = { b[0] + extend * d[0], b[1] + extend * d[1], 2.0 };
+    const double offsets[4][2] = { { -w, -h }, { w, -h }, { w, h }, { -w, h } };
+    vtkIdType ids[8];
+    for (int end = 0; end < 2; ++end)
+    {
+      const double* c = end ? e : s;
+      for (int k = 0; k < 4; ++k)
+      {
+        ids[4 * end + k] = points->InsertNextPoint(c[0] + offsets[k][0] * u[0],
+          c[1] + offsets[k][0] * u[1], c[2] + offsets[k][1]);
+      }
+    }
+    cells->InsertNextCell(8, ids);
+  }
+  grid->SetPoints(points);
+  grid->SetCells(VTK_HEXAHEDRON, cells);
+  return grid;
+}
+
+void TestCycle()
+{
+  vtkSmartPointer<vtkUnstructuredGrid> grid = Sticks();
+  vtkNew<vtkZooVisibilitySort> sort;
+  sort->SetInput(grid);
+  const double eye[3] = { 0, 0, 30 }, focal[3] = { 0, 0, 1 };
+  vtkSmartPointer<vtkCamera> camera = Camera(eye, focal, true);
+  camera->SetParallelScale(7);
+  sort->SetCamera(camera);
+  sort->SetViewportSize(128, 128);
+  const std::vector<vtkIdType> order = Traverse(sort);
+  Check(!sort->GetBoundaryIsConvex(), "three separate sticks are not convex");
+  Check(sort->GetLastSortMode() == vtkZooVisibilitySort::Sxmpvo, "auto picks SXMPVO");
+  Check(IsPermutation(order, 3), "cycle: every cell once");
+  Check(sort->GetNumberOfSxmpvoEdges() == 3,
+    "three occlusion edges, got " + std::to_string(sort->GetNumberOfSxmpvoEdges()));
+  Check(sort->GetNumberOfCellsInCycles() == 3,
+    "three cells in the cycle, got " + std::to_string(sort->GetNumberOfCellsInCycles()));
+  Check(sort->GetNumberOfCyclesBroken() == 1,
+    "one cycle broken, got " + std::to_string(sort->GetNumberOfCyclesBroken()));
+  // Each stick i is in front of stick i + 1: with 0 forced first (all have one unsatisfied
+  // predecessor, the lowest id wins), 2 (behind 1... in front of 0) must follow and then 1.
+  Check(order.size() == 3 && order[0] == 0 && order[1] == 2 && order[2] == 1,
+    "cycle broken at the lowest id, then the queue");
+  // Perspective from above as well.
+  sort->SetCamera(Camera(eye, focal, false));
+  const std::vector<vtkIdType> again = Traverse(sort);
+  Check(IsPermutation(again, 3) && sort->GetNumberOfCellsInCycles() == 3, "cycle in perspective");
+  // MPVO alone sees no faces shared: no cycle, order by id.
+  sort->SetSortModeToMpvo();
+  const std::vector<vtkIdType> mpvo = Traverse(sort);
+  Check(mpvo == std::vector<vtkIdType>({ 0, 1, 2 }) && sort->GetNumberOfCellsInCycles() == 0,
+    "MPVO on unconnected cells: id order");
+}
+
+void ExpectValid(vtkUnstructuredGrid* grid, const std::string& what, bool expectWarning,
+  int sortMode = vtkZooVisibilitySort::Auto)
+{
+  vtkNew<vtkZooVisibilitySort> sort;
+  vtkNew<MessageCounter> messages;
+  sort->AddObserver(vtkCommand::WarningEvent, messages);
+  sort->AddObserver(vtkCommand::ErrorEvent, messages);
+  sort->SetInput(grid);
+  sort->SetSortMode(sortMode);
+  sort->SetViewportSize(64, 48);
+  const double eye[3] = { 7, -5, 4 }, focal[3] = { 1, 1, 1 };
+  sort->SetCamera(Camera(eye, focal, false));
+  const std::vector<vtkIdType> order = Traverse(sort, 3);
+  Check(IsPermutation(order, grid->GetNumberOfCells()), what + ": every cell once");
+  // A second view must not warn again.
+  const int warnings = messages->Warnings;
+  const double eye2[3] = { -3, 8, 2 };
+  sort->SetCamera(Camera(eye2, focal, true));
+  Check(IsPermutation(Traverse(sort), grid->GetNumberOfCells()), what + ": second view");
+  Check(messages->Warnings == warnings, what + ": warned once only");
+  Check(messages->Errors == 0, what + ": no error (" + messages->Last + ")");
+  Check(expectWarning == (warnings > 0),
+    what + (expectWarning ? ": a warning" : ": no warning") + " (" + messages->Last + ")");
+}
+
+void TestBadInput()
+{
+  // Non-manifold: three tetrahedra on one face.
+  {
+    vtkNew<vtkUnstructuredGrid> g;
+    vtkNew<vtkPoints> p;
+    p->InsertNextPoint(0, 0, 0);
+    p->InsertNextPoint(1, 0, 0);
+    p->InsertNextPoint(0, 1, 0);
+    p->InsertNextPoint(0, 0, 1);
+    p->InsertNextPoint(0, 0, -1);
+    p->InsertNextPoint(0.2, 0.2, 2);
+    g->SetPoints(p);
+    const vtkIdType t0[4] = { 0, 1, 2, 3 }, t1[4] = { 0, 2, 1, 4 }, t2[4] = { 0, 1, 2, 5 };
+    g->InsertNextCell(VTK_TETRA, 4, t0);
+    g->InsertNextCell(VTK_TETRA, 4, t1);
+    g->InsertNextCell(VTK_TETRA, 4, t2);
+    ExpectValid(g, "non-manifold face", true);
+  }
+  // An open seam: the block cut in two along x = 1 with the points of the cut duplicated.
+  {
+    vtkSmartPointer<vtkUnstructuredGrid> block = Block(3);
+    vtkNew<vtkUnstructuredGrid> g;
+    vtkNew<vtkPoints> p;
+    p->DeepCopy(block->GetPoints());
+    std::map<vtkIdType, vtkIdType> copies;
+    g->SetPoints(p);
+    for (vtkIdType c = 0; c < block->GetNumberOfCells(); ++c)
+    {
+      vtkIdType npts;
+      const vtkIdType* pts;
+      block->GetCells()->GetCellAtId(c, npts, pts);
+      double centre[3];
+      Centroid(block, c, centre);
+      vtkIdType ids[4];
+      for (int i = 0; i < 4; ++i)
+      {
+        ids[i] = pts[i];
+        double x[3];
+        block->GetPoint(pts[i], x);
+        if (centre[0] > 1.0 && x[0] == 1.0)
+        {
+          auto it = copies.find(pts[i]);
+          if (it == copies.end())
+          {
+            it = copies.emplace(pts[i], p->InsertNextPoint(x)).first;
+          }
+          ids[i] = it->second;
+        }
+      }
+      g->InsertNextCell(VTK_TETRA, 4, ids);
+    }
+    ExpectValid(g, "open seam (auto)", false);
+    vtkNew<vtkZooVisibilitySort> sort;
+    sort->SetInput(g);
+    sort->BuildAdjacency();
+    Check(!sort->GetBoundaryIsConvex(), "a seam makes the boundary non-convex");
+    Check(sort->GetNumberOfExteriorFaces() == 2 * 6 * 9 + 2 * 18, "the seam's faces are exterior");
+  }
+  // Duplicate points: every cell with its own points (a cell soup).
+  {
+    vtkSmartPointer<vtkUnstructuredGrid> block = Block(2);
+    vtkNew<vtkUnstructuredGrid> g;
+    vtkNew<vtkPoints> p;
+    g->SetPoints(p);
+    for (vtkIdType c = 0; c < block->GetNumberOfCells(); ++c)
+    {
+      vtkIdType npts;
+      const vtkIdType* pts;
+      block->GetCells()->GetCellAtId(c, npts, pts);
+      vtkIdType ids[4];
+      for (int i = 0; i < 4; ++i)
+      {
+        ids[i] = p->InsertNextPoint(block->GetPoint(pts[i]));
+      }
+      g->InsertNextCell(VTK_TETRA, 4, ids);
+    }
+    ExpectValid(g, "duplicate points (auto)", false);
+    ExpectValid(g, "duplicate points (MPVO)", false, vtkZooVisibilitySort::Mpvo);
+  }
+  // Degenerate faces: a flat tetrahedron (four coplanar points) against a good one.
+  {
+    vtkNew<vtkUnstructuredGrid> g;
+    vtkNew<vtkPoints> p;
+    p->InsertNextPoint(0, 0, 0);
+    p->InsertNextPoint(1, 0, 0);
+    p->InsertNextPoint(0, 1, 0);
+    p->InsertNextPoint(0, 0, 1);
+    p->InsertNextPoint(0.5, 0.5, 0);
+    p->InsertNextPoint(2, 0, 0);
+    g->SetPoints(p);
+    const vtkIdType t0[4] = { 0, 1, 2, 3 }, t1[4] = { 0, 2, 1, 4 }, t2[4] = { 1, 2, 4, 5 };
+    g->InsertNextCell(VTK_TETRA, 4, t0);
+    g->InsertNextCell(VTK_TETRA, 4, t1);
+    g->InsertNextCell(VTK_TETRA, 4, t2);
+    ExpectValid(g, "degenerate faces", true);
+  }
+  // Unsupported cells mixed in (a triangle and a vertex).
+  {
+    vtkSmartPointer<vtkUnstructuredGrid> g = Block(1);
+    const vtkIdType tri[3] = { 0, 1, 2 }, vertex[1] = { 3 };
+    g->InsertNextCell(VTK_TRIANGLE, 3, tri);
+    g->InsertNextCell(VTK_VERTEX, 1, vertex);
+    ExpectValid(g, "unsupported cells", true);
+  }
+  // No cells, no points.
+  {
+    vtkNew<vtkUnstructuredGrid> g;
+    vtkNew<vtkPoints> p;
+    g->SetPoints(p);
+    g->Allocate(1);
+    ExpectValid(g, "no cells", false);
+    vtkNew<vtkUnstructuredGrid> bare;
+    ExpectValid(bare, "a bare grid", false);
+  }
+  // No camera: a warning, cells by id.
+  {
+    vtkSmartPointer<vtkUnstructuredGrid> g = Block(1);
+    vtkNew<vtkZooVisibilitySort> sort;
+    vtkNew<MessageCounter> messages;
+    sort->AddObserver(vtkCommand::WarningEvent, messages);
+    sort->SetInput(g);
+    const std::vector<vtkIdType> order = Traverse(sort);
+    Check(IsPermutation(order, g->GetNumberOfCells()) && messages->Warnings == 1,
+      "no camera: warned, every cell once");
+    // SXMPVO without a viewport: a warning, then MPVO.
+    const double eye[3] = { 3, 4, 5 }, focal[3] = { 0.5, 0.5, 0.5 };
+    sort->SetCamera(Camera(eye, focal, false));
+    sort->SetSortModeToSxmpvo();
+    Traverse(sort);
+    Traverse(sort);
+    Check(messages->Warnings == 2 && sort->GetLastSortMode() == vtkZooVisibilitySort::Mpvo,
+      "SXMPVO without a viewport: one warning, MPVO");
+  }
+}
+
+void TestFilter()
+{
+  vtkSmartPointer<vtkUnstructuredGrid> grid = Block(3);
+  vtkNew<vtkZooVisibilitySortFilter> filter;
+  filter->SetInputData(grid);
+  const double eye[3] = { 10, 5, 3 }, centre[3] = { 1.5, 1.5, 1.5 }, none[3] = { 0, 0, 0 };
+  vtkSmartPointer<vtkCamera> camera = Camera(eye, centre, false);
+  filter->SetCamera(camera);
+  filter->Update();
+  vtkUnstructuredGrid* out = filter->GetOutput();
+  auto* order = vtkIdTypeArray::SafeDownCast(out->GetFieldData()->GetArray("VisibilityOrder"));
+  Check(order != nullptr, "filter: VisibilityOrder present");
+  Check(out->GetCells() == grid->GetCells(), "filter: cells shallow-copied");
+  if (order)
+  {
+    std::vector<vtkIdType> v(order->GetPointer(0), order->GetPointer(0) + order->GetNumberOfTuples());
+    Check(IsPermutation(v, grid->GetNumberOfCells()) &&
+        CheckTetOrder(grid, v, eye, none, false) == 0,
+      "filter: a correct back-to-front order");
+  }
+  const vtkMTimeType before = filter->GetMTime();
+  camera->SetPosition(-6, 2, 9);
+  Check(filter->GetMTime() > before, "filter: MTime folds in the camera");
+  filter->Update();
+  order = vtkIdTypeArray::SafeDownCast(filter->GetOutput()->GetFieldData()->GetArray("VisibilityOrder"));
+  const double eye2[3] = { -6, 2, 9 };
+  if (order)
+  {
+    std::vector<vtkIdType> v(order->GetPointer(0), order->GetPointer(0) + order->GetNumberOfTuples());
+    Check(CheckTetOrder(grid, v, eye2, none, false) == 0, "filter: re-sorted after the camera moved");
+  }
+  Check(filter->GetSort()->GetNumberOfCellsInCycles() == 0, "filter: statistics of its sort");
+}
+}
+
+int TestZooVisibilitySort(int, char*[])
+{
+  TestConvexBlock();
+  TestCycle();
+  TestBadInput();
+  TestFilter();
+  if (Failures)
+  {
+    std::cerr << Failures << " check(s) failed\n";
+    return 1;
+  }
+  return 0;
+}
