@@ -135,7 +135,7 @@ int main(int argc, char* argv[])
   {
     const std::string arg = argv[i];
     if (arg == "--mapper" || arg == "--frames" || arg == "--azimuth" || arg == "--window" ||
-      arg == "--output" || arg == "--background")
+      arg == "--output" || arg == "--background" || arg == "--sort")
     {
       Fail("option " + arg + " is zoo-render's and means nothing to zoo-reference (see --help)");
     }

@@ -32,11 +32,13 @@
 
 #include "vtkZooOSMesaRenderWindow.h"
 #include "vtkZooRenderCapture.h"
+#include "vtkZooVisibilitySort.h"
 
 #include "vtkCamera.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
+#include "vtkProjectedTetrahedraMapper.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
@@ -306,6 +308,7 @@ void WriteStats(const ZooRenderOptions& options, const ZooRenderInput& input,
   }
   Json::Value stats(Json::objectValue);
   stats["mapper"] = options.Mapper;
+  stats["sort"] = options.Mapper == "vtk-pt" ? options.Sort : "per-ray";
   stats["input"] = input.Path;
   stats["array"] = scalars.Name;
   stats["array_association"] = scalars.OnCells ? "cell" : "point";
@@ -360,6 +363,22 @@ void WriteStats(const ZooRenderOptions& options, const ZooRenderInput& input,
 }
 }
 
+// vtk-pt with ZooVolume's exact sort instead of its own cell-centre sort: the drop-in through
+// vtkProjectedTetrahedraMapper::SetVisibilitySort (SXMPVO needs the render resolution).
+void UseVisibilitySort(const ZooRenderOptions& options, const ZooRenderVolume& volume)
+{
+  if (options.Sort == "centroid")
+  {
+    return;
+  }
+  vtkNew<vtkZooVisibilitySort> sort;
+  sort->SetSortMode(options.Sort == "mpvo"
+      ? vtkZooVisibilitySort::Mpvo
+      : (options.Sort == "sxmpvo" ? vtkZooVisibilitySort::Sxmpvo : vtkZooVisibilitySort::Auto));
+  sort->SetViewportSize(options.Width, options.Height);
+  vtkProjectedTetrahedraMapper::SafeDownCast(volume.Volume->GetMapper())->SetVisibilitySort(sort);
+}
+
 int main(int argc, char* argv[])
 {
   zoo::SetProgramName("zoo-render");
@@ -374,6 +393,10 @@ int main(int argc, char* argv[])
     std::cout << ZooRenderUsage();
     return 0;
   }
+  if (options.Sort != "centroid" && options.Mapper != "vtk-pt")
+  {
+    Fail("--sort applies to vtk-pt, the peer that takes a vtkVisibilitySort");
+  }
   if (options.Window == "osmesa")
   {
     ReexecWithOSMesaFirst(argv);
@@ -386,6 +409,7 @@ int main(int argc, char* argv[])
   const ZooRenderCells cells = ZooPrepareCellsForPeer(input, scalars, options.Mapper);
   const ZooRenderVolume volume =
     ZooBuildPeerVolume(options.Mapper, options.TransferFunction, cells, scalars);
+  UseVisibilitySort(options, volume);
 
   const ZooRenderView view = BuildView(options, volume.Volume);
   ZooRenderFrames frames;

@@ -97,6 +97,8 @@ std::string ZooRenderUsage()
        "  --stats FILE.json   timings and facts of the run (default zoo-render.json)\n"
        "                      An empty FILE for --output, --exr or --stats skips that output.\n"
        "  --window osmesa|x   headless OSMesa (default) or an X window (needs DISPLAY)\n"
+       "  --sort NAME         vtk-pt's visibility sort: centroid (VTK's vtkCellCenterDepthSort,\n"
+       "                      default) or vtkZooVisibilitySort in mode auto, mpvo or sxmpvo\n"
        "  --help              this text\n"
        "The images are those of the first frame; with --frames N > 1 the stats give the median\n"
        "of frames 2..N as median_frame_s. NaN or infinite scalars are reported and drawn\n"
@@ -132,7 +134,7 @@ bool ZooParseRenderOptions(int argc, char* argv[], ZooRenderOptions& o, std::str
       arg == "--frames" || arg == "--azimuth" || arg == "--start-azimuth" ||
       arg == "--elevation" || arg == "--zoom" || arg == "--dolly" || arg == "--background" ||
       arg == "--tf" || arg == "--output" || arg == "--exr" || arg == "--stats" ||
-      arg == "--window")
+      arg == "--window" || arg == "--sort")
     {
       if (!value(v))
       {
@@ -254,6 +256,15 @@ bool ZooParseRenderOptions(int argc, char* argv[], ZooRenderOptions& o, std::str
           return false;
         }
         o.Window = v;
+      }
+      else if (arg == "--sort")
+      {
+        if (v != "centroid" && v != "auto" && v != "mpvo" && v != "sxmpvo")
+        {
+          error = "bad --sort '" + v + "': expected centroid, auto, mpvo or sxmpvo";
+          return false;
+        }
+        o.Sort = v;
       }
     }
     else

@@ -25,6 +25,7 @@ struct ZooRenderOptions
   std::string EXR = "zoo-render.exr";    // --exr FILE.exr
   std::string Stats = "zoo-render.json"; // --stats FILE.json
   std::string Window = "osmesa";  // --window osmesa|x
+  std::string Sort = "centroid";  // --sort centroid|auto|mpvo|sxmpvo (vtk-pt's visibility sort)
   bool Help = false;              // --help
 };
 

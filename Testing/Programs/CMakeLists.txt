@@ -233,3 +233,14 @@ set_tests_properties(ZooVolume::Programs-zoo-sortcheck-Help PROPERTIES
 add_test(NAME ZooVolume::Programs-zoo-sortcheck-UnknownSort COMMAND zoo-sortcheck --sort bsp)
 set_tests_properties(ZooVolume::Programs-zoo-sortcheck-UnknownSort PROPERTIES
   PASS_REGULAR_EXPRESSION "zoo-sortcheck: error: unknown sort 'bsp'")
+
+# vtk-pt with ZooVolume's exact visibility sort dropped in through SetVisibilitySort: it renders
+# the non-convex seamed mesh, non-blank, and says which sort it used; --sort is refused elsewhere.
+zoo_render_test(PostTet-vtk-pt-sort-auto EXPECT success
+  ARGS --input "${_zoo_data}/vtk_post_tet.vtu" --mapper vtk-pt --sort auto --size 256x256 ${_stats}
+  CHECKS ${_files} -DMAPPER=vtk-pt -DMIN_FRACTION=0.2 -DRENDERED_CELLS=8750
+    -DTETRAHEDRALIZED=false -DSORT=auto)
+zoo_render_test(SortNeedsPT EXPECT failure ARGS --mapper vtk-bunyk --sort auto
+  CHECKS "-DEXPECT_STDERR=${_e}--sort applies to vtk-pt")
+zoo_render_test(BadSort EXPECT failure ARGS --mapper vtk-pt --sort random
+  CHECKS "-DEXPECT_STDERR=${_e}bad --sort 'random'")

@@ -10,6 +10,7 @@
 #   -DEXPECT_FILES=<a>::<b>    files (relative to WORKDIR) that must exist and be non-empty
 #   -DSTATS=<file>             stats JSON (relative to WORKDIR) to check, with any of
 #     -DMAPPER=<name>            "mapper" equals
+#     -DSORT=<name>              "sort" equals
 #     -DMIN_FRACTION=<x>         "non_background_fraction" > x
 #     -DTETRAHEDRALIZED=true|false
 #     -DRENDERED_CELLS=<n>       "rendered_cells" equals n
@@ -115,6 +116,12 @@ if (DEFINED STATS)
     string(JSON _v ERROR_VARIABLE _e GET "${_json}" mapper)
     if (DEFINED MAPPER AND NOT _v STREQUAL MAPPER)
       _zoo_fail("stats: mapper is '${_v}', expected '${MAPPER}'")
+    endif ()
+    if (DEFINED SORT)
+      string(JSON _v ERROR_VARIABLE _e GET "${_json}" sort)
+      if (NOT _v STREQUAL SORT)
+        _zoo_fail("stats: sort is '${_v}', expected '${SORT}'")
+      endif ()
     endif ()
     string(JSON _v ERROR_VARIABLE _e GET "${_json}" non_background_fraction)
     if (DEFINED MIN_FRACTION)
