@@ -55,6 +55,30 @@ inline FaceKey MakeKey(const vtkIdType* ids, int n)
   return k;
 }
 
+/// The point ids of a 3D linear zoo cell (`type`, `npts` ids `pts`) in the order its face table
+/// uses, into `local`, and that table into `table`: a voxel is taken as the hexahedron with the
+/// same points; other types are copied as they are. False (and nothing usable) when the cell is
+/// not a 3D linear zoo cell.
+inline bool GetCellCorners(int type, vtkIdType npts, const vtkIdType* pts,
+  std::array<vtkIdType, 12>& local, CellFaceTable& table)
+{
+  if (type == VTK_VOXEL && npts == 8)
+  {
+    static const int order[8] = { 0, 1, 3, 2, 4, 5, 7, 6 };
+    for (int i = 0; i < 8; ++i)
+    {
+      local[i] = pts[order[i]];
+    }
+    return GetCellFaceTable(VTK_HEXAHEDRON, table);
+  }
+  if (GetCellFaceTable(type, table) && npts >= table.NumberOfPoints && npts <= 12)
+  {
+    std::copy(pts, pts + npts, local.begin());
+    return true;
+  }
+  return false;
+}
+
 /// Calls f(cellId, ids, n) for every outward face of every 3D linear zoo cell of `data` (voxels
 /// as hexahedra, quadratic tetrahedra by their corner faces). Returns the number of cells skipped
 /// (not 3D linear zoo cells).
@@ -85,27 +109,12 @@ vtkIdType ForEachCellFace(vtkDataSet* data, F&& f)
       npts = list->GetNumberOfIds();
       pts = list->GetPointer(0);
     }
-    int type = data->GetCellType(c);
     std::array<vtkIdType, 12> local;
-    if (type == VTK_VOXEL && npts == 8)
-    {
-      static const int order[8] = { 0, 1, 3, 2, 4, 5, 7, 6 };
-      for (int i = 0; i < 8; ++i)
-      {
-        local[i] = pts[order[i]];
-      }
-      type = VTK_HEXAHEDRON;
-    }
-    else if (GetCellFaceTable(type, table) && npts >= table.NumberOfPoints && npts <= 12)
-    {
-      std::copy(pts, pts + npts, local.begin());
-    }
-    else
+    if (!GetCellCorners(data->GetCellType(c), npts, pts, local, table))
     {
       ++unsupported;
       continue;
     }
-    GetCellFaceTable(type, table);
     for (int k = 0; k < table.NumberOfFaces; ++k)
     {
       const int n = table.FaceSize[k];

@@ -177,26 +177,11 @@ inline double GridVolume(
     vtkIdType npts;
     const vtkIdType* pts;
     cells->GetCellAtId(c, npts, pts);
-    int type = grid->GetCellType(c);
     std::array<vtkIdType, 12> local;
-    if (type == VTK_VOXEL && npts == 8)
-    {
-      static const int order[8] = { 0, 1, 3, 2, 4, 5, 7, 6 };
-      for (int i = 0; i < 8; ++i)
-      {
-        local[i] = pts[order[i]];
-      }
-      type = VTK_HEXAHEDRON;
-    }
-    else if (GetCellFaceTable(type, table) && npts >= table.NumberOfPoints && npts <= 12)
-    {
-      std::copy(pts, pts + npts, local.begin());
-    }
-    else
+    if (!GetCellCorners(grid->GetCellType(c), npts, pts, local, table))
     {
       continue;
     }
-    GetCellFaceTable(type, table);
     for (int i = 0; i < table.NumberOfPoints; ++i)
     {
       grid->GetPoint(local[i], x[i].data());

@@ -22,23 +22,14 @@
 #include "vtkZooRenderCapture.h"
 #include "vtkZooTransferFunction.h"
 
+#include "zooTestSupport.h"
+
 #include <cstdlib>
 #include <iostream>
 #include <string>
 
-#define ZOO_CHECK(condition)                                                                       \
-  do                                                                                               \
-  {                                                                                                \
-    if (!(condition))                                                                              \
-    {                                                                                              \
-      std::cerr << __FILE__ << ":" << __LINE__ << ": check failed: " #condition "\n";              \
-      ++failures;                                                                                  \
-    }                                                                                              \
-  } while (false)
-
 int TestZooCaptureVolume(int argc, char* argv[])
 {
-  int failures = 0;
   char* meshPath = vtkTestUtilities::ExpandDataFileName(argc, argv, "vtk_post_tet.vtu");
   const std::string temp =
     vtkTestUtilities::GetArgOrEnvOrDefault("-T", argc, argv, "VTK_TEMP_DIR", ".");
@@ -124,5 +115,5 @@ int TestZooCaptureVolume(int argc, char* argv[])
 
   const int retVal = vtkRegressionTestImage(window);
   ZOO_CHECK(retVal != vtkRegressionTester::FAILED);
-  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+  return zootest::Failures() == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -16,6 +16,8 @@
 
 #include "zooFaceConformity.h"
 
+#include "zooTestSupport.h"
+
 #include <cmath>
 #include <iostream>
 #include <set>
@@ -24,31 +26,7 @@
 
 namespace
 {
-int Failures = 0;
-
-void Check(bool ok, const std::string& what)
-{
-  if (!ok)
-  {
-    ++Failures;
-    std::cerr << "FAILED: " << what << "\n";
-  }
-}
-
-// Counts errors and warnings of the filter so they are not printed.
-class MessageCounter : public vtkCommand
-{
-public:
-  static MessageCounter* New() { return new MessageCounter; }
-  void Execute(vtkObject*, unsigned long event, void* data) override
-  {
-    (event == vtkCommand::ErrorEvent ? this->Errors : this->Warnings)++;
-    this->Last = data ? static_cast<const char*>(data) : "";
-  }
-  int Errors = 0;
-  int Warnings = 0;
-  std::string Last;
-};
+using zootest::MessageCounter;
 
 struct Run
 {
@@ -97,7 +75,7 @@ bool Conforming(vtkUnstructuredGrid* out, const std::string& what)
 {
   const zoo::FaceConformityReport r = zoo::CheckFaceConformity(out);
   const bool ok = r.Mismatches() == 0 && r.UnsupportedCells == 0;
-  Check(ok, what + ": conforming (mismatches " + std::to_string(r.Mismatches()) + ")");
+  ZOO_CHECK(ok, what + ": conforming (mismatches " + std::to_string(r.Mismatches()) + ")");
   return ok;
 }
 
@@ -107,8 +85,8 @@ void CheckVolume(vtkUnstructuredGrid* in, vtkUnstructuredGrid* out, const std::s
   double minOut = 0.0;
   const double vin = zoo::GridVolume(in);
   const double vout = zoo::GridVolume(out, &minOut);
-  Check(std::fabs(vin - vout) <= 1e-12 * std::fabs(vin), what + ": volume preserved");
-  Check(!positive || minOut > 0.0, what + ": every output cell has positive volume");
+  ZOO_CHECK(std::fabs(vin - vout) <= 1e-12 * std::fabs(vin), what + ": volume preserved");
+  ZOO_CHECK(!positive || minOut > 0.0, what + ": every output cell has positive volume");
 }
 
 void TestSingleCells()
@@ -184,17 +162,17 @@ void TestSingleCells()
       Run run;
       vtkUnstructuredGrid* out = run.Execute(g);
       const std::string what = std::string(c.Name) + (bent ? " non-planar" : " planar");
-      Check(out->GetNumberOfCells() == c.OutCells,
+      ZOO_CHECK(out->GetNumberOfCells() == c.OutCells,
         what + ": " + std::to_string(out->GetNumberOfCells()) + " cells out, expected " +
           std::to_string(c.OutCells));
-      Check(run.Filter->GetNumberOfOutputCellsOfType(c.OutType) == c.OutCells,
+      ZOO_CHECK(run.Filter->GetNumberOfOutputCellsOfType(c.OutType) == c.OutCells,
         what + ": output type");
-      Check(run.Filter->GetNumberOfInputCellsOfType(c.Type) == 1, what + ": input type count");
-      Check(run.Filter->GetNumberOfProblemCells() == bent, what + ": problem cells");
-      Check(run.Filter->GetNumberOfCellsSplit() == bent, what + ": cells split");
-      Check(run.Filter->GetNumberOfPointsAdded() == 0, what + ": no point added");
-      Check(run.Filter->GetNumberOfInvertedCellsRepaired() == 0, what + ": not inverted");
-      Check(run.Messages->Errors == 0 && run.Messages->Warnings == 0, what + ": no messages");
+      ZOO_CHECK(run.Filter->GetNumberOfInputCellsOfType(c.Type) == 1, what + ": input type count");
+      ZOO_CHECK(run.Filter->GetNumberOfProblemCells() == bent, what + ": problem cells");
+      ZOO_CHECK(run.Filter->GetNumberOfCellsSplit() == bent, what + ": cells split");
+      ZOO_CHECK(run.Filter->GetNumberOfPointsAdded() == 0, what + ": no point added");
+      ZOO_CHECK(run.Filter->GetNumberOfInvertedCellsRepaired() == 0, what + ": not inverted");
+      ZOO_CHECK(run.Messages->Errors == 0 && run.Messages->Warnings == 0, what + ": no messages");
       CheckVolume(g, out, what);
       Conforming(out, what);
     }
@@ -215,10 +193,10 @@ void TestSharedFaces()
     AddCell(g, VTK_HEXAHEDRON, { 4, 5, 6, 7, 8, 9, 10, 11 });
     Run run;
     vtkUnstructuredGrid* out = run.Execute(g);
-    Check(run.Filter->GetNumberOfOutputCellsOfType(VTK_HEXAHEDRON) == 1, "shared: one hex kept");
-    Check(run.Filter->GetNumberOfCellsSplit() == 1, "shared: one hex split");
-    Check(run.Filter->GetNumberOfOutputCellsOfType(VTK_PYRAMID) == 1, "shared: one pyramid");
-    Check(run.Filter->GetNumberOfOutputCellsOfType(VTK_TETRA) == 4, "shared: 4 tets");
+    ZOO_CHECK(run.Filter->GetNumberOfOutputCellsOfType(VTK_HEXAHEDRON) == 1, "shared: one hex kept");
+    ZOO_CHECK(run.Filter->GetNumberOfCellsSplit() == 1, "shared: one hex split");
+    ZOO_CHECK(run.Filter->GetNumberOfOutputCellsOfType(VTK_PYRAMID) == 1, "shared: one pyramid");
+    ZOO_CHECK(run.Filter->GetNumberOfOutputCellsOfType(VTK_TETRA) == 4, "shared: 4 tets");
     CheckVolume(g, out, "shared kept face");
     Conforming(out, "shared kept face");
   }
@@ -245,7 +223,7 @@ void TestSharedFaces()
     AddCell(g, VTK_HEXAHEDRON, b);
     Run run;
     vtkUnstructuredGrid* out = run.Execute(g);
-    Check(run.Filter->GetNumberOfProblemCells() == 2, "twisted shared face: two problem cells");
+    ZOO_CHECK(run.Filter->GetNumberOfProblemCells() == 2, "twisted shared face: two problem cells");
     std::set<std::set<vtkIdType>> onFace;
     const std::set<vtkIdType> face = { 4, 5, 6, 7 };
     for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
@@ -266,7 +244,7 @@ void TestSharedFaces()
       }
     }
     const std::set<std::set<vtkIdType>> expected = { { low, 5, opposite }, { low, opposite, 7 } };
-    Check(onFace == expected, "twisted shared face split along the diagonal from its lowest id");
+    ZOO_CHECK(onFace == expected, "twisted shared face split along the diagonal from its lowest id");
     CheckVolume(g, out, "twisted shared face");
     Conforming(out, "twisted shared face");
   }
@@ -278,10 +256,10 @@ void TestSharedFaces()
     Run run;
     run.Filter->SplitAllCellsOn();
     vtkUnstructuredGrid* out = run.Execute(g);
-    Check(out->GetNumberOfCells() == 12 &&
+    ZOO_CHECK(out->GetNumberOfCells() == 12 &&
         run.Filter->GetNumberOfOutputCellsOfType(VTK_TETRA) == 12,
       "SplitAllCells: 12 tets");
-    Check(run.Filter->GetNumberOfProblemCells() == 0, "SplitAllCells: no problem cells");
+    ZOO_CHECK(run.Filter->GetNumberOfProblemCells() == 0, "SplitAllCells: no problem cells");
     CheckVolume(g, out, "SplitAllCells");
     Conforming(out, "SplitAllCells");
   }
@@ -301,12 +279,12 @@ void TestSharedFaces()
     run.Filter->AddSplitValue(1.5);
     run.Filter->AddSplitValue(1.0); // at a vertex value: splits nothing
     vtkUnstructuredGrid* out = run.Execute(g);
-    Check(run.Filter->GetNumberOfCellsSplit() == 1, "split values: one cell split");
-    Check(run.Filter->GetNumberOfOutputCellsOfType(VTK_HEXAHEDRON) == 1, "split values: one kept");
+    ZOO_CHECK(run.Filter->GetNumberOfCellsSplit() == 1, "split values: one cell split");
+    ZOO_CHECK(run.Filter->GetNumberOfOutputCellsOfType(VTK_HEXAHEDRON) == 1, "split values: one kept");
     // The shared face stays whole for the kept hex and holds 4 corners; no other corner sees
     // all its faces split through it, so a centre point is added: 1 pyramid, 5 x 2 tets.
-    Check(run.Filter->GetNumberOfPointsAdded() == 1, "split values: a centre point");
-    Check(run.Filter->GetNumberOfOutputCellsOfType(VTK_PYRAMID) == 1 &&
+    ZOO_CHECK(run.Filter->GetNumberOfPointsAdded() == 1, "split values: a centre point");
+    ZOO_CHECK(run.Filter->GetNumberOfOutputCellsOfType(VTK_PYRAMID) == 1 &&
         run.Filter->GetNumberOfOutputCellsOfType(VTK_TETRA) == 10,
       "split values: a pyramid on the kept face and 10 tets");
     CheckVolume(g, out, "split values");
@@ -337,8 +315,8 @@ void TestData()
   vtkDataArray* of = out->GetPointData()->GetArray("f");
   vtkDataArray* oc = out->GetCellData()->GetArray("cellValue");
   auto* orig = vtkIdTypeArray::SafeDownCast(out->GetCellData()->GetArray("vtkOriginalCellIds"));
-  Check(of && of->GetNumberOfTuples() == out->GetNumberOfPoints(), "data: point array kept");
-  Check(oc && orig, "data: cell arrays present");
+  ZOO_CHECK(of && of->GetNumberOfTuples() == out->GetNumberOfPoints(), "data: point array kept");
+  ZOO_CHECK(oc && orig, "data: cell arrays present");
   if (of)
   {
     bool same = true;
@@ -346,7 +324,7 @@ void TestData()
     {
       same = same && of->GetComponent(i, 0) == f->GetValue(i);
     }
-    Check(same, "data: point values unchanged");
+    ZOO_CHECK(same, "data: point values unchanged");
   }
   if (oc && orig)
   {
@@ -355,13 +333,13 @@ void TestData()
     {
       ok = ok && oc->GetComponent(c, 0) == cd->GetValue(orig->GetValue(c));
     }
-    Check(ok, "data: cell values copied to every child, original ids right");
+    ZOO_CHECK(ok, "data: cell values copied to every child, original ids right");
   }
   // Statistics as field data.
   auto* stat = vtkIdTypeArray::SafeDownCast(out->GetFieldData()->GetArray("NumberOfCellsSplit"));
-  Check(stat && stat->GetValue(0) == run.Filter->GetNumberOfCellsSplit(), "field data stats");
+  ZOO_CHECK(stat && stat->GetValue(0) == run.Filter->GetNumberOfCellsSplit(), "field data stats");
   auto* types = vtkIdTypeArray::SafeDownCast(out->GetFieldData()->GetArray("InputCellsOfType"));
-  Check(types && types->GetValue(VTK_HEXAHEDRON) == 2, "field data per-type stats");
+  ZOO_CHECK(types && types->GetValue(VTK_HEXAHEDRON) == 2, "field data per-type stats");
 }
 
 void TestCentrePoint()
@@ -383,13 +361,13 @@ void TestCentrePoint()
   g->GetPointData()->SetScalars(f);
   Run run;
   vtkUnstructuredGrid* out = run.Execute(g);
-  Check(run.Filter->GetNumberOfCellsSplit() == 1, "centre: split");
+  ZOO_CHECK(run.Filter->GetNumberOfCellsSplit() == 1, "centre: split");
   const vtkIdType added = run.Filter->GetNumberOfPointsAdded();
-  Check(out->GetNumberOfPoints() == 8 + added, "centre: points added are appended");
+  ZOO_CHECK(out->GetNumberOfPoints() == 8 + added, "centre: points added are appended");
   if (added == 1)
   {
     const double v = out->GetPointData()->GetArray("f")->GetComponent(8, 0);
-    Check(std::fabs(v - 3.5) < 1e-12, "centre: point data interpolated (mean 3.5)");
+    ZOO_CHECK(std::fabs(v - 3.5) < 1e-12, "centre: point data interpolated (mean 3.5)");
   }
   CheckVolume(g, out, "centre or cone split", run.Filter->GetNumberOfInvalidChildren() == 0);
   Conforming(out, "centre or cone split");
@@ -406,11 +384,11 @@ void TestBadInput()
     AddCell(g, VTK_TETRA, { 8, 9, 10, 4 });
     Run run;
     vtkUnstructuredGrid* out = run.Execute(g);
-    Check(run.Filter->GetNumberOfInvertedCellsRepaired() == 2, "inverted: two repaired");
+    ZOO_CHECK(run.Filter->GetNumberOfInvertedCellsRepaired() == 2, "inverted: two repaired");
     double minVolume = 0.0;
     zoo::GridVolume(out, &minVolume);
-    Check(out->GetNumberOfCells() == 2 && minVolume > 0.0, "inverted: positive after repair");
-    Check(run.Filter->GetNumberOfOutputCellsOfType(VTK_HEXAHEDRON) == 1, "inverted hex kept");
+    ZOO_CHECK(out->GetNumberOfCells() == 2 && minVolume > 0.0, "inverted: positive after repair");
+    ZOO_CHECK(run.Filter->GetNumberOfOutputCellsOfType(VTK_HEXAHEDRON) == 1, "inverted hex kept");
   }
   // Degenerate: a repeated id, a flat tet, a flat hex; one good tet stays.
   {
@@ -421,10 +399,10 @@ void TestBadInput()
     AddCell(g, VTK_TETRA, { 0, 1, 3, 4 });
     Run run;
     vtkUnstructuredGrid* out = run.Execute(g);
-    Check(run.Filter->GetNumberOfDegenerateCellsDropped() == 3, "degenerate: three dropped");
-    Check(out->GetNumberOfCells() == 1, "degenerate: one cell left");
+    ZOO_CHECK(run.Filter->GetNumberOfDegenerateCellsDropped() == 3, "degenerate: three dropped");
+    ZOO_CHECK(out->GetNumberOfCells() == 1, "degenerate: one cell left");
     auto* orig = vtkIdTypeArray::SafeDownCast(out->GetCellData()->GetArray("vtkOriginalCellIds"));
-    Check(orig && orig->GetValue(0) == 3, "degenerate: the survivor is input cell 3");
+    ZOO_CHECK(orig && orig->GetValue(0) == 3, "degenerate: the survivor is input cell 3");
   }
   // NaN: an error naming the point, empty output.
   {
@@ -434,9 +412,9 @@ void TestBadInput()
     AddCell(g, VTK_HEXAHEDRON, { 0, 1, 2, 3, 4, 5, 6, 7 });
     Run run;
     vtkUnstructuredGrid* out = run.Execute(g);
-    Check(run.Messages->Errors == 1, "NaN: one error");
-    Check(run.Messages->Last.find("Point 5 ") != std::string::npos, "NaN: names point 5");
-    Check(out->GetNumberOfCells() == 0 && out->GetNumberOfPoints() == 0, "NaN: empty output");
+    ZOO_CHECK(run.Messages->Errors == 1, "NaN: one error");
+    ZOO_CHECK(run.Messages->Last.find("Point 5 ") != std::string::npos, "NaN: names point 5");
+    ZOO_CHECK(out->GetNumberOfCells() == 0 && out->GetNumberOfPoints() == 0, "NaN: empty output");
   }
   // Infinity too.
   {
@@ -446,16 +424,16 @@ void TestBadInput()
     AddCell(g, VTK_HEXAHEDRON, { 0, 1, 2, 3, 4, 5, 6, 7 });
     Run run;
     vtkUnstructuredGrid* out = run.Execute(g);
-    Check(run.Messages->Errors == 1 && run.Messages->Last.find("Point 2 ") != std::string::npos,
+    ZOO_CHECK(run.Messages->Errors == 1 && run.Messages->Last.find("Point 2 ") != std::string::npos,
       "infinity: one error naming point 2");
-    Check(out->GetNumberOfCells() == 0, "infinity: empty output");
+    ZOO_CHECK(out->GetNumberOfCells() == 0, "infinity: empty output");
   }
   // Empty input: nothing, silently.
   {
     vtkNew<vtkUnstructuredGrid> g;
     Run run;
     vtkUnstructuredGrid* out = run.Execute(g);
-    Check(out->GetNumberOfCells() == 0 && run.Messages->Errors == 0 &&
+    ZOO_CHECK(out->GetNumberOfCells() == 0 && run.Messages->Errors == 0 &&
         run.Messages->Warnings == 0,
       "empty input: empty output, no message");
   }
@@ -470,15 +448,15 @@ void TestBadInput()
     AddCell(g, VTK_QUADRATIC_TETRA, { 0, 1, 3, 4, 8, 9, 10, 11, 5, 6 });
     Run run;
     vtkUnstructuredGrid* out = run.Execute(g);
-    Check(run.Filter->GetNumberOfUnsupportedCellsDropped() == 3, "unsupported: three dropped");
-    Check(run.Messages->Warnings == 1, "unsupported: one warning");
-    Check(run.Messages->Last.find("vtkTriangle") != std::string::npos &&
+    ZOO_CHECK(run.Filter->GetNumberOfUnsupportedCellsDropped() == 3, "unsupported: three dropped");
+    ZOO_CHECK(run.Messages->Warnings == 1, "unsupported: one warning");
+    ZOO_CHECK(run.Messages->Last.find("vtkTriangle") != std::string::npos &&
         run.Messages->Last.find("vtkQuad") != std::string::npos,
       "unsupported: the warning names the types");
-    Check(run.Filter->GetNumberOfQuadraticCellsPassed() == 1 &&
+    ZOO_CHECK(run.Filter->GetNumberOfQuadraticCellsPassed() == 1 &&
         run.Filter->GetNumberOfOutputCellsOfType(VTK_QUADRATIC_TETRA) == 1,
       "quadratic tet passed and counted");
-    Check(out->GetNumberOfCells() == 2, "unsupported: two cells left");
+    ZOO_CHECK(out->GetNumberOfCells() == 2, "unsupported: two cells left");
   }
   // Duplicate points: reported once; merged on request (then the two tets share a face).
   for (int merge = 0; merge < 2; ++merge)
@@ -490,10 +468,10 @@ void TestBadInput()
     Run run;
     run.Filter->SetMergeDuplicatePoints(merge != 0);
     vtkUnstructuredGrid* out = run.Execute(g);
-    Check(run.Filter->GetNumberOfDuplicatePoints() == 3, "duplicates: three counted");
-    Check(run.Messages->Warnings == 1, "duplicates: one warning");
+    ZOO_CHECK(run.Filter->GetNumberOfDuplicatePoints() == 3, "duplicates: three counted");
+    ZOO_CHECK(run.Messages->Warnings == 1, "duplicates: one warning");
     const zoo::FaceConformityReport r = zoo::CheckFaceConformity(out);
-    Check(r.InteriorFaces == (merge ? 1 : 0), "duplicates: merged only on request");
+    ZOO_CHECK(r.InteriorFaces == (merge ? 1 : 0), "duplicates: merged only on request");
   }
 }
 }
@@ -505,9 +483,9 @@ int TestZooCellDecomposition(int, char*[])
   TestData();
   TestCentrePoint();
   TestBadInput();
-  if (Failures)
+  if (zootest::Failures())
   {
-    std::cerr << Failures << " check(s) failed\n";
+    std::cerr << zootest::Failures() << " check(s) failed\n";
     return EXIT_FAILURE;
   }
   return EXIT_SUCCESS;

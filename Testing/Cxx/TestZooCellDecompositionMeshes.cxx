@@ -21,6 +21,8 @@
 
 #include "zooFaceConformity.h"
 
+#include "zooTestSupport.h"
+
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -30,28 +32,7 @@
 
 namespace
 {
-int Failures = 0;
-
-void Check(bool ok, const std::string& what)
-{
-  if (!ok)
-  {
-    ++Failures;
-    std::cerr << "FAILED: " << what << "\n";
-  }
-}
-
-class Quiet : public vtkCommand
-{
-public:
-  static Quiet* New() { return new Quiet; }
-  void Execute(vtkObject*, unsigned long event, void*) override
-  {
-    (event == vtkCommand::ErrorEvent ? this->Errors : this->Warnings)++;
-  }
-  int Errors = 0;
-  int Warnings = 0;
-};
+using zootest::MessageCounter;
 
 vtkSmartPointer<vtkUnstructuredGrid> Read(const std::string& path)
 {
@@ -82,7 +63,7 @@ void TestMesh(const std::string& path, const std::string& name)
   vtkSmartPointer<vtkUnstructuredGrid> input = Read(path);
   if (!input || input->GetNumberOfCells() == 0)
   {
-    Check(false, name + ": could not read " + path);
+    ZOO_CHECK(false, name + ": could not read " + path);
     return;
   }
   const double vinAll = zoo::GridVolume(input, nullptr, true);
@@ -92,7 +73,7 @@ void TestMesh(const std::string& path, const std::string& name)
   for (int all = 0; all < 2; ++all)
   {
     vtkNew<vtkZooCellDecomposition> filter;
-    vtkNew<Quiet> quiet;
+    vtkNew<MessageCounter> quiet;
     filter->AddObserver(vtkCommand::ErrorEvent, quiet);
     filter->AddObserver(vtkCommand::WarningEvent, quiet);
     filter->SetSplitAllCells(all != 0);
@@ -100,7 +81,7 @@ void TestMesh(const std::string& path, const std::string& name)
     filter->Update();
     vtkUnstructuredGrid* out = filter->GetOutput();
     const std::string what = name + (all ? " (SplitAllCells)" : "");
-    Check(quiet->Errors == 0, what + ": no error");
+    ZOO_CHECK(quiet->Errors == 0, what + ": no error");
     std::cout << "  " << (all ? "split-all" : "default  ") << ": out " << out->GetNumberOfCells()
               << " cells (tet " << filter->GetNumberOfOutputCellsOfType(VTK_TETRA) << ", hex "
               << filter->GetNumberOfOutputCellsOfType(VTK_HEXAHEDRON) << ", wedge "
@@ -120,9 +101,9 @@ void TestMesh(const std::string& path, const std::string& name)
               << filter->GetNumberOfInvalidChildren() << "\n";
     const zoo::FaceConformityReport rout = zoo::CheckFaceConformity(out);
     Report("output", rout);
-    Check(rout.OverusedFaces <= rin.OverusedFaces, what + ": no new face used by 3+ cells");
-    Check(rout.SameOrientationPairs == 0, what + ": no flipped interior face");
-    Check(rout.TriangleQuadMismatches + rout.PartialQuadMatches + rout.PolygonTriangleMismatches <=
+    ZOO_CHECK(rout.OverusedFaces <= rin.OverusedFaces, what + ": no new face used by 3+ cells");
+    ZOO_CHECK(rout.SameOrientationPairs == 0, what + ": no flipped interior face");
+    ZOO_CHECK(rout.TriangleQuadMismatches + rout.PartialQuadMatches + rout.PolygonTriangleMismatches <=
         rin.TriangleQuadMismatches + rin.PartialQuadMatches + rin.PolygonTriangleMismatches,
       what + ": no new quad/triangle mismatch");
     // The input volume of the cells that survive (degenerate and unsupported ones are dropped).
@@ -147,10 +128,10 @@ void TestMesh(const std::string& path, const std::string& name)
     const double vin = zoo::GridVolume(kept, nullptr, true);
     double minVolume = 0.0;
     const double vout = zoo::GridVolume(out, &minVolume);
-    Check(std::fabs(vout - vin) <= 1e-9 * vin,
+    ZOO_CHECK(std::fabs(vout - vin) <= 1e-9 * vin,
       what + ": volume preserved (" + std::to_string(vout) + " vs " + std::to_string(vin) + ")");
     // Children of cells with coincident corners (distinct ids) can be flat, never inverted.
-    Check(minVolume > -1e-12 * vin,
+    ZOO_CHECK(minVolume > -1e-12 * vin,
       what + ": no inverted output cell (min " + std::to_string(minVolume) + ")");
   }
   if (rin.BoundaryQuads + rin.InteriorFaces > 0)
@@ -159,7 +140,7 @@ void TestMesh(const std::string& path, const std::string& name)
     for (double tol : { 1e-4, 1e-3, 1e-2 })
     {
       vtkNew<vtkZooCellDecomposition> filter;
-      vtkNew<Quiet> quiet;
+      vtkNew<MessageCounter> quiet;
       filter->AddObserver(vtkCommand::WarningEvent, quiet);
       filter->SetPlanarityTolerance(tol);
       filter->SetInputData(input);
@@ -205,9 +186,9 @@ int TestZooCellDecompositionMeshes(int argc, char* argv[])
     }
     TestMesh(path, file);
   }
-  if (Failures)
+  if (zootest::Failures())
   {
-    std::cerr << Failures << " check(s) failed\n";
+    std::cerr << zootest::Failures() << " check(s) failed\n";
     return EXIT_FAILURE;
   }
   return EXIT_SUCCESS;

@@ -13,6 +13,8 @@
 #include "vtkZooEXRReader.h"
 #include "vtkZooEXRWriter.h"
 
+#include "zooTestSupport.h"
+
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -21,33 +23,7 @@
 
 namespace
 {
-int Failures = 0;
-
-#define TestAssert(t)                                                                              \
-  if (!(t))                                                                                        \
-  {                                                                                                \
-    std::cerr << __FILE__ << ":" << __LINE__ << ": assertion failed: " << #t << "\n";             \
-    ++Failures;                                                                                    \
-  }
-
-// Counts the error events of the objects it observes and keeps the last message.
-class ErrorObserver : public vtkCommand
-{
-public:
-  static ErrorObserver* New() { return new ErrorObserver; }
-  void Execute(vtkObject*, unsigned long, void* callData) override
-  {
-    ++this->Count;
-    this->Message = callData ? static_cast<const char*>(callData) : "";
-  }
-  void Reset()
-  {
-    this->Count = 0;
-    this->Message.clear();
-  }
-  int Count = 0;
-  std::string Message;
-};
+using ErrorObserver = zootest::MessageCounter;
 
 bool Exists(const std::string& path)
 {
@@ -86,25 +62,25 @@ void TestReader(const std::string& dir)
   vtkNew<ErrorObserver> errors;
   vtkNew<vtkZooEXRReader> reader;
   reader->AddObserver(vtkCommand::ErrorEvent, errors);
-  TestAssert(std::string(reader->GetFileExtensions()) == ".exr");
-  TestAssert(reader->GetDescriptiveName() != nullptr);
+  ZOO_CHECK(std::string(reader->GetFileExtensions()) == ".exr");
+  ZOO_CHECK(reader->GetDescriptiveName() != nullptr);
 
   // No file name.
   reader->Update();
-  TestAssert(errors->Count == 1);
-  TestAssert(reader->GetErrorCode() == vtkErrorCode::NoFileNameError);
+  ZOO_CHECK(errors->Errors == 1);
+  ZOO_CHECK(reader->GetErrorCode() == vtkErrorCode::NoFileNameError);
 
   // Missing file.
   errors->Reset();
   const std::string missing = dir + "/TestZooEXRErrors_missing.exr";
   std::remove(missing.c_str());
   reader->SetFileName(missing.c_str());
-  TestAssert(reader->CanReadFile(missing.c_str()) == 0);
+  ZOO_CHECK(reader->CanReadFile(missing.c_str()) == 0);
   reader->Update();
-  TestAssert(errors->Count == 1);
-  TestAssert(errors->Message.find("TestZooEXRErrors_missing.exr") != std::string::npos);
-  TestAssert(reader->GetErrorCode() == vtkErrorCode::FileNotFoundError);
-  TestAssert(NumberOfPoints(reader) == 0);
+  ZOO_CHECK(errors->Errors == 1);
+  ZOO_CHECK(errors->Last.find("TestZooEXRErrors_missing.exr") != std::string::npos);
+  ZOO_CHECK(reader->GetErrorCode() == vtkErrorCode::FileNotFoundError);
+  ZOO_CHECK(NumberOfPoints(reader) == 0);
 
   // A text file, and an empty one.
   errors->Reset();
@@ -113,34 +89,34 @@ void TestReader(const std::string& dir)
     std::ofstream out(text);
     out << "this is not an image\n";
   }
-  TestAssert(reader->CanReadFile(text.c_str()) == 0);
+  ZOO_CHECK(reader->CanReadFile(text.c_str()) == 0);
   reader->SetFileName(text.c_str());
   reader->Update();
-  TestAssert(errors->Count == 1);
-  TestAssert(reader->GetErrorCode() == vtkErrorCode::UnrecognizedFileTypeError);
-  TestAssert(NumberOfPoints(reader) == 0);
+  ZOO_CHECK(errors->Errors == 1);
+  ZOO_CHECK(reader->GetErrorCode() == vtkErrorCode::UnrecognizedFileTypeError);
+  ZOO_CHECK(NumberOfPoints(reader) == 0);
   const std::string empty = dir + "/TestZooEXRErrors_empty.exr";
   {
     std::ofstream out(empty);
   }
-  TestAssert(reader->CanReadFile(empty.c_str()) == 0);
+  ZOO_CHECK(reader->CanReadFile(empty.c_str()) == 0);
 
   // A good file reads, then truncated copies of it fail.
   const std::string good = dir + "/TestZooEXRErrors_good.exr";
   vtkNew<vtkZooEXRWriter> writer;
   writer->SetInputData(MakeFloatImage(64, 64));
   writer->SetFileName(good.c_str());
-  TestAssert(writer->Write() == 1);
-  TestAssert(reader->CanReadFile(good.c_str()) == 3);
+  ZOO_CHECK(writer->Write() == 1);
+  ZOO_CHECK(reader->CanReadFile(good.c_str()) == 3);
   errors->Reset();
   reader->SetFileName(good.c_str());
   reader->Update();
-  TestAssert(errors->Count == 0);
-  TestAssert(reader->GetErrorCode() == vtkErrorCode::NoError);
-  TestAssert(NumberOfPoints(reader) == 64 * 64);
+  ZOO_CHECK(errors->Errors == 0);
+  ZOO_CHECK(reader->GetErrorCode() == vtkErrorCode::NoError);
+  ZOO_CHECK(NumberOfPoints(reader) == 64 * 64);
 
   const std::string bytes = ReadAll(good);
-  TestAssert(bytes.size() > 1000);
+  ZOO_CHECK(bytes.size() > 1000);
   const std::size_t cuts[] = { 10, 200, bytes.size() / 2, bytes.size() - 16 };
   for (std::size_t cut : cuts)
   {
@@ -153,12 +129,12 @@ void TestReader(const std::string& dir)
     errors->Reset();
     reader->SetFileName(truncated.c_str());
     reader->Update();
-    TestAssert(errors->Count == 1);
-    TestAssert(reader->GetErrorCode() != vtkErrorCode::NoError);
-    TestAssert(NumberOfPoints(reader) == 0);
-    if (errors->Count != 1)
+    ZOO_CHECK(errors->Errors == 1);
+    ZOO_CHECK(reader->GetErrorCode() != vtkErrorCode::NoError);
+    ZOO_CHECK(NumberOfPoints(reader) == 0);
+    if (errors->Errors != 1)
     {
-      std::cerr << "  (" << errors->Count << " errors: " << errors->Message << "; file cut at "
+      std::cerr << "  (" << errors->Errors << " errors: " << errors->Last << "; file cut at "
                 << cut << " of " << bytes.size() << " bytes)\n";
     }
   }
@@ -172,9 +148,9 @@ void TestWriter(const std::string& dir)
 
   // No file name.
   writer->SetInputData(MakeFloatImage(4, 4));
-  TestAssert(writer->Write() == 0);
-  TestAssert(errors->Count == 1);
-  TestAssert(writer->GetErrorCode() == vtkErrorCode::NoFileNameError);
+  ZOO_CHECK(writer->Write() == 0);
+  ZOO_CHECK(errors->Errors == 1);
+  ZOO_CHECK(writer->GetErrorCode() == vtkErrorCode::NoFileNameError);
 
   // No input.
   errors->Reset();
@@ -183,62 +159,62 @@ void TestWriter(const std::string& dir)
   const std::string noInput = dir + "/TestZooEXRErrors_noinput.exr";
   std::remove(noInput.c_str());
   lonely->SetFileName(noInput.c_str());
-  TestAssert(lonely->Write() == 0);
-  TestAssert(errors->Count == 1);
-  TestAssert(lonely->GetErrorCode() != vtkErrorCode::NoError);
-  TestAssert(!Exists(noInput));
+  ZOO_CHECK(lonely->Write() == 0);
+  ZOO_CHECK(errors->Errors == 1);
+  ZOO_CHECK(lonely->GetErrorCode() != vtkErrorCode::NoError);
+  ZOO_CHECK(!Exists(noInput));
 
   // A folder that does not exist.
   errors->Reset();
   const std::string unwritable = dir + "/TestZooEXRErrors_no_such_folder/out.exr";
   writer->SetFileName(unwritable.c_str());
-  TestAssert(writer->Write() == 0);
-  TestAssert(errors->Count == 1);
-  TestAssert(writer->GetErrorCode() == vtkErrorCode::CannotOpenFileError);
-  TestAssert(!Exists(unwritable) && !Exists(unwritable + ".partial"));
+  ZOO_CHECK(writer->Write() == 0);
+  ZOO_CHECK(errors->Errors == 1);
+  ZOO_CHECK(writer->GetErrorCode() == vtkErrorCode::CannotOpenFileError);
+  ZOO_CHECK(!Exists(unwritable) && !Exists(unwritable + ".partial"));
 
   // A good write, then failing writes to the same name must leave the good file untouched.
   errors->Reset();
   const std::string path = dir + "/TestZooEXRErrors_keep.exr";
   writer->SetFileName(path.c_str());
-  TestAssert(writer->Write() == 1);
-  TestAssert(errors->Count == 0);
-  TestAssert(writer->GetErrorCode() == vtkErrorCode::NoError);
+  ZOO_CHECK(writer->Write() == 1);
+  ZOO_CHECK(errors->Errors == 0);
+  ZOO_CHECK(writer->GetErrorCode() == vtkErrorCode::NoError);
   const std::string before = ReadAll(path);
 
   vtkNew<vtkImageData> ints;
   ints->SetDimensions(3, 3, 1);
   ints->AllocateScalars(VTK_INT, 1);
   writer->SetInputData(ints);
-  TestAssert(writer->Write() == 0);
-  TestAssert(errors->Count == 1);
-  TestAssert(errors->Message.find("unsupported scalar type") != std::string::npos);
-  TestAssert(writer->GetErrorCode() == vtkErrorCode::FileFormatError);
+  ZOO_CHECK(writer->Write() == 0);
+  ZOO_CHECK(errors->Errors == 1);
+  ZOO_CHECK(errors->Last.find("unsupported scalar type") != std::string::npos);
+  ZOO_CHECK(writer->GetErrorCode() == vtkErrorCode::FileFormatError);
 
   errors->Reset();
   vtkNew<vtkImageData> nothing;
   writer->SetInputData(nothing);
-  TestAssert(writer->Write() == 0);
-  TestAssert(errors->Count == 1);
-  TestAssert(writer->GetErrorCode() != vtkErrorCode::NoError);
+  ZOO_CHECK(writer->Write() == 0);
+  ZOO_CHECK(errors->Errors == 1);
+  ZOO_CHECK(writer->GetErrorCode() != vtkErrorCode::NoError);
 
   errors->Reset();
   vtkNew<vtkImageData> fiveComponents;
   fiveComponents->SetDimensions(2, 2, 1);
   fiveComponents->AllocateScalars(VTK_FLOAT, 5);
   writer->SetInputData(fiveComponents);
-  TestAssert(writer->Write() == 0);
-  TestAssert(errors->Count == 1);
+  ZOO_CHECK(writer->Write() == 0);
+  ZOO_CHECK(errors->Errors == 1);
 
-  TestAssert(ReadAll(path) == before);
-  TestAssert(!Exists(path + ".partial"));
+  ZOO_CHECK(ReadAll(path) == before);
+  ZOO_CHECK(!Exists(path + ".partial"));
 
   // The writer recovers: the next good write succeeds and clears the error code.
   errors->Reset();
   writer->SetInputData(MakeFloatImage(2, 2));
-  TestAssert(writer->Write() == 1);
-  TestAssert(errors->Count == 0);
-  TestAssert(writer->GetErrorCode() == vtkErrorCode::NoError);
+  ZOO_CHECK(writer->Write() == 1);
+  ZOO_CHECK(errors->Errors == 0);
+  ZOO_CHECK(writer->GetErrorCode() == vtkErrorCode::NoError);
 }
 }
 
@@ -252,9 +228,9 @@ int TestZooEXRErrors(int argc, char* argv[])
   TestReader(dir);
   TestWriter(dir);
 
-  if (Failures)
+  if (zootest::Failures())
   {
-    std::cerr << Failures << " assertion(s) failed\n";
+    std::cerr << zootest::Failures() << " assertion(s) failed\n";
     return 1;
   }
   return 0;

@@ -16,6 +16,8 @@
 #include "vtkZooEXRReader.h"
 #include "vtkZooEXRWriter.h"
 
+#include "zooTestSupport.h"
+
 #include <cstdint>
 #include <cstring>
 #include <fstream>
@@ -27,15 +29,6 @@
 
 namespace
 {
-int Failures = 0;
-
-#define TestAssert(t)                                                                              \
-  if (!(t))                                                                                        \
-  {                                                                                                \
-    std::cerr << __FILE__ << ":" << __LINE__ << ": assertion failed: " << #t << "\n";             \
-    ++Failures;                                                                                    \
-  }
-
 float FromBits(std::uint32_t bits)
 {
   float value;
@@ -97,26 +90,26 @@ void TestFloatRGBA(const std::string& dir, int w, int h, std::mt19937& random)
   const std::string path = dir + "/TestZooEXRRoundTrip_" + std::to_string(w) + "x" +
     std::to_string(h) + ".exr";
   vtkSmartPointer<vtkImageData> back = RoundTrip(image, path);
-  TestAssert(back != nullptr);
+  ZOO_CHECK(back != nullptr);
   if (!back)
   {
     return;
   }
   int dims[3];
   back->GetDimensions(dims);
-  TestAssert(dims[0] == w && dims[1] == h && dims[2] == 1);
+  ZOO_CHECK(dims[0] == w && dims[1] == h && dims[2] == 1);
   int extent[6];
   back->GetExtent(extent);
-  TestAssert(extent[0] == 0 && extent[1] == w - 1 && extent[2] == 0 && extent[3] == h - 1);
+  ZOO_CHECK(extent[0] == 0 && extent[1] == w - 1 && extent[2] == 0 && extent[3] == h - 1);
   vtkDataArray* read = back->GetPointData()->GetScalars();
-  TestAssert(read && read->GetNumberOfComponents() == 4 && read->GetDataType() == VTK_FLOAT);
-  TestAssert(read && read->GetName() && std::string(read->GetName()) == "RGBA");
+  ZOO_CHECK(read && read->GetNumberOfComponents() == 4 && read->GetDataType() == VTK_FLOAT);
+  ZOO_CHECK(read && read->GetName() && std::string(read->GetName()) == "RGBA");
   const float* readData = FloatData(back);
-  TestAssert(readData != nullptr);
+  ZOO_CHECK(readData != nullptr);
   if (readData && dims[0] == w && dims[1] == h)
   {
-    TestAssert(std::memcmp(readData, data, sizeof(float) * 4 * w * h) == 0);
-    TestAssert(readData[0] == 42.0f);
+    ZOO_CHECK(std::memcmp(readData, data, sizeof(float) * 4 * w * h) == 0);
+    ZOO_CHECK(readData[0] == 42.0f);
   }
 }
 
@@ -135,7 +128,7 @@ void TestConversions(const std::string& dir)
     rgb->SetValue(i, 0.125f * static_cast<float>(i) - 1.0f);
   }
   auto back = RoundTrip(MakeImage(w, h, rgb), dir + "/TestZooEXRRoundTrip_rgb.exr");
-  TestAssert(back != nullptr);
+  ZOO_CHECK(back != nullptr);
   if (back)
   {
     const float* d = FloatData(back);
@@ -143,9 +136,9 @@ void TestConversions(const std::string& dir)
     {
       for (int c = 0; c < 3; ++c)
       {
-        TestAssert(d[4 * p + c] == rgb->GetValue(3 * p + c));
+        ZOO_CHECK(d[4 * p + c] == rgb->GetValue(3 * p + c));
       }
-      TestAssert(d[4 * p + 3] == 1.0f);
+      ZOO_CHECK(d[4 * p + 3] == 1.0f);
     }
   }
 
@@ -158,13 +151,13 @@ void TestConversions(const std::string& dir)
     bytes->SetValue(i, static_cast<unsigned char>((i * 37) % 256));
   }
   back = RoundTrip(MakeImage(w, h, bytes), dir + "/TestZooEXRRoundTrip_uchar.exr");
-  TestAssert(back != nullptr);
+  ZOO_CHECK(back != nullptr);
   if (back)
   {
     const float* d = FloatData(back);
     for (vtkIdType i = 0; i < 4 * n; ++i)
     {
-      TestAssert(d[i] == static_cast<float>(bytes->GetValue(i)) / 255.0f);
+      ZOO_CHECK(d[i] == static_cast<float>(bytes->GetValue(i)) / 255.0f);
     }
   }
 
@@ -177,15 +170,15 @@ void TestConversions(const std::string& dir)
     greyAlpha->SetValue(i, 0.1 * static_cast<double>(i));
   }
   back = RoundTrip(MakeImage(w, h, greyAlpha), dir + "/TestZooEXRRoundTrip_greyalpha.exr");
-  TestAssert(back != nullptr);
+  ZOO_CHECK(back != nullptr);
   if (back)
   {
     const float* d = FloatData(back);
     for (vtkIdType p = 0; p < n; ++p)
     {
       const float grey = static_cast<float>(greyAlpha->GetValue(2 * p));
-      TestAssert(d[4 * p] == grey && d[4 * p + 1] == grey && d[4 * p + 2] == grey);
-      TestAssert(d[4 * p + 3] == static_cast<float>(greyAlpha->GetValue(2 * p + 1)));
+      ZOO_CHECK(d[4 * p] == grey && d[4 * p + 1] == grey && d[4 * p + 2] == grey);
+      ZOO_CHECK(d[4 * p + 3] == static_cast<float>(greyAlpha->GetValue(2 * p + 1)));
     }
   }
 
@@ -197,14 +190,14 @@ void TestConversions(const std::string& dir)
     grey->SetValue(i, -0.5f * static_cast<float>(i));
   }
   back = RoundTrip(MakeImage(w, h, grey), dir + "/TestZooEXRRoundTrip_grey.exr");
-  TestAssert(back != nullptr);
+  ZOO_CHECK(back != nullptr);
   if (back)
   {
     const float* d = FloatData(back);
     for (vtkIdType p = 0; p < n; ++p)
     {
-      TestAssert(d[4 * p] == grey->GetValue(p) && d[4 * p + 2] == grey->GetValue(p));
-      TestAssert(d[4 * p + 3] == 1.0f);
+      ZOO_CHECK(d[4 * p] == grey->GetValue(p) && d[4 * p + 2] == grey->GetValue(p));
+      ZOO_CHECK(d[4 * p + 3] == 1.0f);
     }
   }
 }
@@ -308,16 +301,16 @@ void TestHandMadeFile(const std::string& dir)
 
   vtkNew<vtkZooEXRReader> reader;
   reader->SetFileName(path.c_str());
-  TestAssert(reader->CanReadFile(path.c_str()) == 3);
+  ZOO_CHECK(reader->CanReadFile(path.c_str()) == 3);
   // The extent is known from the header alone.
   reader->UpdateInformation();
   int whole[6] = { 0, 0, 0, 0, 0, 0 };
   reader->GetOutputInformation(0)->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
-  TestAssert(whole[0] == 0 && whole[1] == 1 && whole[2] == 0 && whole[3] == 1 && whole[5] == 0);
+  ZOO_CHECK(whole[0] == 0 && whole[1] == 1 && whole[2] == 0 && whole[3] == 1 && whole[5] == 0);
   reader->Update();
-  TestAssert(reader->GetErrorCode() == 0);
+  ZOO_CHECK(reader->GetErrorCode() == 0);
   const float* d = FloatData(reader->GetOutput());
-  TestAssert(d != nullptr);
+  ZOO_CHECK(d != nullptr);
   if (!d)
   {
     return;
@@ -329,7 +322,7 @@ void TestHandMadeFile(const std::string& dir)
   {
     for (int c = 0; c < 4; ++c)
     {
-      TestAssert(d[4 * p + c] == expected[p][c]);
+      ZOO_CHECK(d[4 * p + c] == expected[p][c]);
     }
   }
 
@@ -338,12 +331,12 @@ void TestHandMadeFile(const std::string& dir)
   writer->SetInputConnection(reader->GetOutputPort());
   const std::string copy = dir + "/TestZooEXRRoundTrip_handmade_copy.exr";
   writer->SetFileName(copy.c_str());
-  TestAssert(writer->Write() == 1);
+  ZOO_CHECK(writer->Write() == 1);
   vtkNew<vtkZooEXRReader> again;
   again->SetFileName(copy.c_str());
   again->Update();
   const float* e = FloatData(again->GetOutput());
-  TestAssert(e != nullptr && std::memcmp(d, e, sizeof(expected)) == 0);
+  ZOO_CHECK(e != nullptr && std::memcmp(d, e, sizeof(expected)) == 0);
 }
 }
 
@@ -363,9 +356,9 @@ int TestZooEXRRoundTrip(int argc, char* argv[])
   TestConversions(dir);
   TestHandMadeFile(dir);
 
-  if (Failures)
+  if (zootest::Failures())
   {
-    std::cerr << Failures << " assertion(s) failed\n";
+    std::cerr << zootest::Failures() << " assertion(s) failed\n";
     return 1;
   }
   return 0;

@@ -13,6 +13,8 @@
 
 #include "zooImageMetrics.h"
 
+#include "zooTestSupport.h"
+
 #include <cmath>
 #include <iostream>
 #include <limits>
@@ -21,32 +23,12 @@
 
 namespace
 {
-int Failures = 0;
-
-#define TestAssert(t)                                                                              \
-  if (!(t))                                                                                        \
-  {                                                                                                \
-    std::cerr << __FILE__ << ":" << __LINE__ << ": assertion failed: " << #t << "\n";             \
-    ++Failures;                                                                                    \
-  }
-
 bool Near(double a, double b)
 {
   return std::fabs(a - b) <= 1e-12 * std::max(1.0, std::fabs(b));
 }
 
-class ErrorObserver : public vtkCommand
-{
-public:
-  static ErrorObserver* New() { return new ErrorObserver; }
-  void Execute(vtkObject*, unsigned long, void* callData) override
-  {
-    ++this->Count;
-    this->Message = callData ? static_cast<const char*>(callData) : "";
-  }
-  int Count = 0;
-  std::string Message;
-};
+using ErrorObserver = zootest::MessageCounter;
 
 vtkSmartPointer<vtkImageData> FloatImage(int w, int h, int nc, const std::vector<float>& values)
 {
@@ -70,35 +52,35 @@ void TestCore()
   const float b[8] = { 0.5f, 0.5f, 0.5f, 1.0f, 0.5f, 0.5f, 0.5f, 1.0f };
   float diff[8];
   zoo::ImageMetrics m = zoo::ComputeImageMetrics(a, b, 2, 0.25, diff);
-  TestAssert(Near(m.RMSE, std::sqrt(0.0625 / 8.0)));
-  TestAssert(m.MaxAbsError == 0.25);
-  TestAssert(Near(m.PSNR, 10.0 * std::log10(128.0)));
-  TestAssert(m.PixelsOff == 0); // 0.25 is not more than the threshold 0.25
-  TestAssert(m.NumberOfPixels == 2 && m.NaNPixels == 0 && m.MaxErrorIndex == 1);
-  TestAssert(diff[4] == 0.25f && diff[0] == 0.0f && diff[7] == 0.0f);
+  ZOO_CHECK(Near(m.RMSE, std::sqrt(0.0625 / 8.0)));
+  ZOO_CHECK(m.MaxAbsError == 0.25);
+  ZOO_CHECK(Near(m.PSNR, 10.0 * std::log10(128.0)));
+  ZOO_CHECK(m.PixelsOff == 0); // 0.25 is not more than the threshold 0.25
+  ZOO_CHECK(m.NumberOfPixels == 2 && m.NaNPixels == 0 && m.MaxErrorIndex == 1);
+  ZOO_CHECK(diff[4] == 0.25f && diff[0] == 0.0f && diff[7] == 0.0f);
   m = zoo::ComputeImageMetrics(a, b, 2, 0.2499);
-  TestAssert(m.PixelsOff == 1);
+  ZOO_CHECK(m.PixelsOff == 1);
 
   // Identical: RMSE 0, PSNR +inf, max at the first pixel.
   m = zoo::ComputeImageMetrics(a, a, 2, 0.0);
-  TestAssert(m.RMSE == 0.0 && m.MaxAbsError == 0.0 && m.PixelsOff == 0);
-  TestAssert(std::isinf(m.PSNR) && m.PSNR > 0);
-  TestAssert(m.MaxErrorIndex == 0);
+  ZOO_CHECK(m.RMSE == 0.0 && m.MaxAbsError == 0.0 && m.PixelsOff == 0);
+  ZOO_CHECK(std::isinf(m.PSNR) && m.PSNR > 0);
+  ZOO_CHECK(m.MaxErrorIndex == 0);
 
   // Equal infinities differ by 0; inf against a number by inf.
   const float inf = std::numeric_limits<float>::infinity();
   const float c[4] = { inf, -inf, 0.0f, 1.0f };
   const float d[4] = { inf, -inf, 0.0f, inf };
   m = zoo::ComputeImageMetrics(c, c, 1, 0.0);
-  TestAssert(m.RMSE == 0.0 && m.NaNPixels == 0);
+  ZOO_CHECK(m.RMSE == 0.0 && m.NaNPixels == 0);
   m = zoo::ComputeImageMetrics(c, d, 1, 0.0);
-  TestAssert(std::isinf(m.MaxAbsError) && std::isinf(m.RMSE) && m.PixelsOff == 1);
+  ZOO_CHECK(std::isinf(m.MaxAbsError) && std::isinf(m.RMSE) && m.PixelsOff == 1);
 
   // All NaN: nothing to measure.
   const float nan = std::numeric_limits<float>::quiet_NaN();
   const float e[4] = { nan, 0.0f, 0.0f, 1.0f };
   m = zoo::ComputeImageMetrics(e, b, 1, 0.0);
-  TestAssert(m.NaNPixels == 1 && m.RMSE == 0.0 && m.MaxErrorIndex == -1);
+  ZOO_CHECK(m.NaNPixels == 1 && m.RMSE == 0.0 && m.MaxErrorIndex == -1);
 }
 
 void TestAlgorithm()
@@ -112,55 +94,55 @@ void TestAlgorithm()
   vtkNew<vtkZooImageComparison> comparison;
   comparison->SetTestData(FloatImage(2, 2, 4, test));
   comparison->SetReferenceData(FloatImage(2, 2, 4, ref));
-  TestAssert(Near(comparison->GetThreshold(), 1.0 / 255.0));
+  ZOO_CHECK(Near(comparison->GetThreshold(), 1.0 / 255.0));
   comparison->Update();
   const double mse = (0.25 + small * small) / 16.0;
-  TestAssert(comparison->GetValid());
-  TestAssert(Near(comparison->GetRMSE(), std::sqrt(mse)));
-  TestAssert(comparison->GetMaxAbsError() == 0.5);
-  TestAssert(Near(comparison->GetPSNR(), -10.0 * std::log10(mse)));
-  TestAssert(comparison->GetPixelsOff() == 2);
-  TestAssert(comparison->GetNumberOfPixels() == 4);
-  TestAssert(comparison->GetNaNPixels() == 0);
+  ZOO_CHECK(comparison->GetValid());
+  ZOO_CHECK(Near(comparison->GetRMSE(), std::sqrt(mse)));
+  ZOO_CHECK(comparison->GetMaxAbsError() == 0.5);
+  ZOO_CHECK(Near(comparison->GetPSNR(), -10.0 * std::log10(mse)));
+  ZOO_CHECK(comparison->GetPixelsOff() == 2);
+  ZOO_CHECK(comparison->GetNumberOfPixels() == 4);
+  ZOO_CHECK(comparison->GetNaNPixels() == 0);
   int at[2] = { -1, -1 };
   comparison->GetMaxErrorPixel(at);
-  TestAssert(at[0] == 1 && at[1] == 1);
+  ZOO_CHECK(at[0] == 1 && at[1] == 1);
 
   // The difference image.
   vtkImageData* diff = comparison->GetOutput();
   auto* diffArray = vtkFloatArray::SafeDownCast(diff->GetPointData()->GetScalars());
-  TestAssert(diffArray && diffArray->GetNumberOfComponents() == 4);
-  TestAssert(diffArray && diffArray->GetNumberOfTuples() == 4);
+  ZOO_CHECK(diffArray && diffArray->GetNumberOfComponents() == 4);
+  ZOO_CHECK(diffArray && diffArray->GetNumberOfTuples() == 4);
   if (diffArray && diffArray->GetNumberOfTuples() == 4)
   {
-    TestAssert(diffArray->GetValue(4 * 3 + 1) == 0.5f);
-    TestAssert(diffArray->GetValue(0) == 0.0f);
+    ZOO_CHECK(diffArray->GetValue(4 * 3 + 1) == 0.5f);
+    ZOO_CHECK(diffArray->GetValue(0) == 0.0f);
   }
 
   // Threshold on both sides of the 0.1 error: 0.5 is always off.
   comparison->SetThreshold(small);
   comparison->Update();
-  TestAssert(comparison->GetPixelsOff() == 1);
+  ZOO_CHECK(comparison->GetPixelsOff() == 1);
   comparison->SetThreshold(small * 0.999);
   comparison->Update();
-  TestAssert(comparison->GetPixelsOff() == 2);
+  ZOO_CHECK(comparison->GetPixelsOff() == 2);
   comparison->SetThreshold(0.5);
   comparison->Update();
-  TestAssert(comparison->GetPixelsOff() == 0);
+  ZOO_CHECK(comparison->GetPixelsOff() == 0);
 
   // Identical images.
   comparison->SetTestData(FloatImage(2, 2, 4, ref));
   comparison->Update();
-  TestAssert(comparison->GetValid() && comparison->GetRMSE() == 0.0);
-  TestAssert(std::isinf(comparison->GetPSNR()) && comparison->GetPSNR() > 0);
-  TestAssert(comparison->GetPixelsOff() == 0 && comparison->GetMaxAbsError() == 0.0);
+  ZOO_CHECK(comparison->GetValid() && comparison->GetRMSE() == 0.0);
+  ZOO_CHECK(std::isinf(comparison->GetPSNR()) && comparison->GetPSNR() > 0);
+  ZOO_CHECK(comparison->GetPixelsOff() == 0 && comparison->GetMaxAbsError() == 0.0);
 
   // RGB against RGBA with A = 1 is identical.
   vtkNew<vtkZooImageComparison> rgb;
   rgb->SetTestData(FloatImage(1, 2, 3, { 0.1f, 0.2f, 0.3f, 0.4f, 0.5f, 0.6f }));
   rgb->SetReferenceData(FloatImage(1, 2, 4, { 0.1f, 0.2f, 0.3f, 1.0f, 0.4f, 0.5f, 0.6f, 1.0f }));
   rgb->Update();
-  TestAssert(rgb->GetValid() && rgb->GetRMSE() == 0.0);
+  ZOO_CHECK(rgb->GetValid() && rgb->GetRMSE() == 0.0);
 }
 
 void TestSizeMismatch()
@@ -171,12 +153,12 @@ void TestSizeMismatch()
   comparison->SetTestData(FloatImage(3, 2, 4, std::vector<float>(24, 0.0f)));
   comparison->SetReferenceData(FloatImage(2, 2, 4, std::vector<float>(16, 0.0f)));
   comparison->Update();
-  TestAssert(errors->Count == 1);
-  TestAssert(errors->Message.find("3x2") != std::string::npos);
-  TestAssert(errors->Message.find("2x2") != std::string::npos);
-  TestAssert(!comparison->GetValid());
-  TestAssert(comparison->GetNumberOfPixels() == 0);
-  TestAssert(comparison->GetOutput()->GetNumberOfPoints() == 0);
+  ZOO_CHECK(errors->Errors == 1);
+  ZOO_CHECK(errors->Last.find("3x2") != std::string::npos);
+  ZOO_CHECK(errors->Last.find("2x2") != std::string::npos);
+  ZOO_CHECK(!comparison->GetValid());
+  ZOO_CHECK(comparison->GetNumberOfPixels() == 0);
+  ZOO_CHECK(comparison->GetOutput()->GetNumberOfPoints() == 0);
 }
 
 void TestNaN()
@@ -192,17 +174,17 @@ void TestNaN()
   comparison->SetTestData(FloatImage(3, 1, 4, test));
   comparison->SetReferenceData(FloatImage(3, 1, 4, ref));
   comparison->Update();
-  TestAssert(comparison->GetValid());
-  TestAssert(comparison->GetNaNPixels() == 2);
-  TestAssert(comparison->GetNumberOfPixels() == 3);
-  TestAssert(Near(comparison->GetRMSE(), std::sqrt(0.25 / 4.0)));
-  TestAssert(comparison->GetMaxAbsError() == 0.5);
-  TestAssert(comparison->GetPixelsOff() == 1);
+  ZOO_CHECK(comparison->GetValid());
+  ZOO_CHECK(comparison->GetNaNPixels() == 2);
+  ZOO_CHECK(comparison->GetNumberOfPixels() == 3);
+  ZOO_CHECK(Near(comparison->GetRMSE(), std::sqrt(0.25 / 4.0)));
+  ZOO_CHECK(comparison->GetMaxAbsError() == 0.5);
+  ZOO_CHECK(comparison->GetPixelsOff() == 1);
   int at[2];
   comparison->GetMaxErrorPixel(at);
-  TestAssert(at[0] == 1 && at[1] == 0);
+  ZOO_CHECK(at[0] == 1 && at[1] == 0);
   auto* diff = vtkFloatArray::SafeDownCast(comparison->GetOutput()->GetPointData()->GetScalars());
-  TestAssert(diff && std::isnan(diff->GetValue(2)) && std::isnan(diff->GetValue(11)));
+  ZOO_CHECK(diff && std::isnan(diff->GetValue(2)) && std::isnan(diff->GetValue(11)));
 }
 
 void TestUnsignedChar()
@@ -223,13 +205,13 @@ void TestUnsignedChar()
     FloatImage(2, 1, 4, { 1.0f, 0.0f, 0.5f, 1.0f, 0.0f, 0.0f, 0.0f, 1.0f }));
   comparison->Update();
   const double expected = static_cast<double>(128.0f / 255.0f) - 0.5;
-  TestAssert(comparison->GetValid());
-  TestAssert(Near(comparison->GetMaxAbsError(), expected));
-  TestAssert(Near(comparison->GetRMSE(), std::sqrt(expected * expected / 8.0)));
-  TestAssert(comparison->GetPixelsOff() == 0);
+  ZOO_CHECK(comparison->GetValid());
+  ZOO_CHECK(Near(comparison->GetMaxAbsError(), expected));
+  ZOO_CHECK(Near(comparison->GetRMSE(), std::sqrt(expected * expected / 8.0)));
+  ZOO_CHECK(comparison->GetPixelsOff() == 0);
   comparison->SetThreshold(0.5 / 255.0 * 0.99);
   comparison->Update();
-  TestAssert(comparison->GetPixelsOff() == 1);
+  ZOO_CHECK(comparison->GetPixelsOff() == 1);
 }
 }
 
@@ -241,9 +223,9 @@ int TestZooImageComparison(int, char*[])
   TestNaN();
   TestUnsignedChar();
 
-  if (Failures)
+  if (zootest::Failures())
   {
-    std::cerr << Failures << " assertion(s) failed\n";
+    std::cerr << zootest::Failures() << " assertion(s) failed\n";
     return 1;
   }
   return 0;

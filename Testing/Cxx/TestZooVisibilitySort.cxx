@@ -24,6 +24,8 @@
 
 #include <algorithm>
 #include <array>
+#include "zooTestSupport.h"
+
 #include <cmath>
 #include <iostream>
 #include <map>
@@ -33,30 +35,7 @@
 
 namespace
 {
-int Failures = 0;
-
-void Check(bool ok, const std::string& what)
-{
-  if (!ok)
-  {
-    ++Failures;
-    std::cerr << "FAILED: " << what << "\n";
-  }
-}
-
-class MessageCounter : public vtkCommand
-{
-public:
-  static MessageCounter* New() { return new MessageCounter; }
-  void Execute(vtkObject*, unsigned long event, void* data) override
-  {
-    (event == vtkCommand::ErrorEvent ? this->Errors : this->Warnings)++;
-    this->Last = data ? static_cast<const char*>(data) : "";
-  }
-  int Errors = 0;
-  int Warnings = 0;
-  std::string Last;
-};
+using zootest::MessageCounter;
 
 vtkSmartPointer<vtkUnstructuredGrid> Block(int n)
 {
@@ -78,7 +57,7 @@ std::vector<vtkIdType> Traverse(vtkVisibilitySort* sort, int block = 1000)
   int guard = 0;
   while (vtkIdTypeArray* cells = sort->GetNextCells())
   {
-    Check(cells->GetNumberOfTuples() <= block && cells->GetNumberOfTuples() > 0, "block size");
+    ZOO_CHECK(cells->GetNumberOfTuples() <= block && cells->GetNumberOfTuples() > 0, "block size");
     for (vtkIdType i = 0; i < cells->GetNumberOfTuples(); ++i)
     {
       order.push_back(cells->GetValue(i));
@@ -233,7 +212,7 @@ void TestConvexBlock()
 {
   vtkSmartPointer<vtkUnstructuredGrid> grid = Block(3);
   const vtkIdType n = grid->GetNumberOfCells();
-  Check(n == 135 || n > 100, "the block has its tetrahedra");
+  ZOO_CHECK(n == 135 || n > 100, "the block has its tetrahedra");
   vtkNew<vtkZooVisibilitySort> sort;
   vtkNew<MessageCounter> messages;
   sort->AddObserver(vtkCommand::WarningEvent, messages);
@@ -263,26 +242,26 @@ void TestConvexBlock()
     {
       sort->SetDirection(direction);
       const std::vector<vtkIdType> order = Traverse(sort, 7);
-      Check(IsPermutation(order, n), std::string(v.Name) + ": every cell once");
+      ZOO_CHECK(IsPermutation(order, n), std::string(v.Name) + ": every cell once");
       double view[3];
       camera->GetDirectionOfProjection(view);
       const int bad = CheckTetOrder(grid, order, v.Eye, view, v.Parallel, direction == 0);
-      Check(bad == 0,
+      ZOO_CHECK(bad == 0,
         std::string(v.Name) + (direction ? " front to back" : " back to front") + ": " +
           std::to_string(bad) + " face pairs out of order");
-      Check(sort->GetNumberOfCellsInCycles() == 0 && sort->GetNumberOfCyclesBroken() == 0,
+      ZOO_CHECK(sort->GetNumberOfCellsInCycles() == 0 && sort->GetNumberOfCyclesBroken() == 0,
         std::string(v.Name) + ": no cycles");
     }
   }
   sort->SetDirectionToBackToFront();
-  Check(sort->GetLastSortMode() == vtkZooVisibilitySort::Mpvo, "MPVO used");
-  Check(sort->GetBoundaryIsConvex(), "the block's boundary is convex");
+  ZOO_CHECK(sort->GetLastSortMode() == vtkZooVisibilitySort::Mpvo, "MPVO used");
+  ZOO_CHECK(sort->GetBoundaryIsConvex(), "the block's boundary is convex");
   const double bytesPerCell = static_cast<double>(sort->GetAdjacencyMemoryBytes()) / n;
   std::cout << "adjacency: " << sort->GetAdjacencyMemoryBytes() << " bytes for " << n
             << " cells (" << bytesPerCell << " per cell), " << sort->GetNumberOfInteriorFaces()
             << " interior and " << sort->GetNumberOfExteriorFaces() << " exterior faces\n";
-  Check(bytesPerCell < 100.0, "adjacency under 100 bytes per cell");
-  Check(sort->GetNumberOfExteriorFaces() == 2 * 6 * 9, "the exterior faces of the block");
+  ZOO_CHECK(bytesPerCell < 100.0, "adjacency under 100 bytes per cell");
+  ZOO_CHECK(sort->GetNumberOfExteriorFaces() == 2 * 6 * 9, "the exterior faces of the block");
 
   // A model matrix: the mesh turned and moved; the eye in world coordinates. The order must be
   // the order of the unmoved mesh seen from the eye brought back into mesh coordinates.
@@ -305,7 +284,7 @@ void TestConvexBlock()
   double eh[4] = { eyeWorld[0], eyeWorld[1], eyeWorld[2], 1 }, em[4];
   inverse->MultiplyPoint(eh, em);
   const double none[3] = { 0, 0, 0 };
-  Check(CheckTetOrder(grid, moved, em, none, false) == 0, "model matrix: order in mesh coordinates");
+  ZOO_CHECK(CheckTetOrder(grid, moved, em, none, false) == 0, "model matrix: order in mesh coordinates");
   // And a parallel camera through the matrix: the direction transforms as a vector.
   sort->SetCamera(Camera(eyeWorld, focalWorld, true));
   const std::vector<vtkIdType> movedParallel = Traverse(sort);
@@ -313,7 +292,7 @@ void TestConvexBlock()
     focalWorld[2] - eyeWorld[2], 0 },
          dm[4];
   inverse->MultiplyPoint(dh, dm);
-  Check(CheckTetOrder(grid, movedParallel, none, dm, true) == 0, "model matrix, parallel");
+  ZOO_CHECK(CheckTetOrder(grid, movedParallel, none, dm, true) == 0, "model matrix, parallel");
   vtkNew<vtkMatrix4x4> identity;
   sort->SetModelTransform(identity);
 
@@ -321,13 +300,13 @@ void TestConvexBlock()
   const double viewEye[3] = { 10, 5, 3 }, centre[3] = { 1.5, 1.5, 1.5 };
   sort->SetCamera(Camera(viewEye, centre, false));
   Traverse(sort);
-  Check(sort->BuildAdjacency(), "adjacency present");
+  ZOO_CHECK(sort->BuildAdjacency(), "adjacency present");
   vtkSmartPointer<vtkUnstructuredGrid> bigger = Block(4);
   grid->DeepCopy(bigger); // modifies the input
   const std::vector<vtkIdType> order4 = Traverse(sort);
-  Check(IsPermutation(order4, grid->GetNumberOfCells()), "rebuilt adjacency after a change");
-  Check(CheckTetOrder(grid, order4, viewEye, none, false) == 0, "order of the changed input");
-  Check(messages->Warnings == 0 && messages->Errors == 0,
+  ZOO_CHECK(IsPermutation(order4, grid->GetNumberOfCells()), "rebuilt adjacency after a change");
+  ZOO_CHECK(CheckTetOrder(grid, order4, viewEye, none, false) == 0, "order of the changed input");
+  ZOO_CHECK(messages->Warnings == 0 && messages->Errors == 0,
     "no warnings on a good mesh: " + messages->Last);
 }
 
@@ -387,27 +366,27 @@ void TestCycle()
   sort->SetCamera(camera);
   sort->SetViewportSize(128, 128);
   const std::vector<vtkIdType> order = Traverse(sort);
-  Check(!sort->GetBoundaryIsConvex(), "three separate sticks are not convex");
-  Check(sort->GetLastSortMode() == vtkZooVisibilitySort::Sxmpvo, "auto picks SXMPVO");
-  Check(IsPermutation(order, 3), "cycle: every cell once");
-  Check(sort->GetNumberOfSxmpvoEdges() == 3,
+  ZOO_CHECK(!sort->GetBoundaryIsConvex(), "three separate sticks are not convex");
+  ZOO_CHECK(sort->GetLastSortMode() == vtkZooVisibilitySort::Sxmpvo, "auto picks SXMPVO");
+  ZOO_CHECK(IsPermutation(order, 3), "cycle: every cell once");
+  ZOO_CHECK(sort->GetNumberOfSxmpvoEdges() == 3,
     "three occlusion edges, got " + std::to_string(sort->GetNumberOfSxmpvoEdges()));
-  Check(sort->GetNumberOfCellsInCycles() == 3,
+  ZOO_CHECK(sort->GetNumberOfCellsInCycles() == 3,
     "three cells in the cycle, got " + std::to_string(sort->GetNumberOfCellsInCycles()));
-  Check(sort->GetNumberOfCyclesBroken() == 1,
+  ZOO_CHECK(sort->GetNumberOfCyclesBroken() == 1,
     "one cycle broken, got " + std::to_string(sort->GetNumberOfCyclesBroken()));
   // Each stick i is in front of stick i + 1: with 0 forced first (all have one unsatisfied
   // predecessor, the lowest id wins), 2 (behind 1... in front of 0) must follow and then 1.
-  Check(order.size() == 3 && order[0] == 0 && order[1] == 2 && order[2] == 1,
+  ZOO_CHECK(order.size() == 3 && order[0] == 0 && order[1] == 2 && order[2] == 1,
     "cycle broken at the lowest id, then the queue");
   // Perspective from above as well.
   sort->SetCamera(Camera(eye, focal, false));
   const std::vector<vtkIdType> again = Traverse(sort);
-  Check(IsPermutation(again, 3) && sort->GetNumberOfCellsInCycles() == 3, "cycle in perspective");
+  ZOO_CHECK(IsPermutation(again, 3) && sort->GetNumberOfCellsInCycles() == 3, "cycle in perspective");
   // MPVO alone sees no faces shared: no cycle, order by id.
   sort->SetSortModeToMpvo();
   const std::vector<vtkIdType> mpvo = Traverse(sort);
-  Check(mpvo == std::vector<vtkIdType>({ 0, 1, 2 }) && sort->GetNumberOfCellsInCycles() == 0,
+  ZOO_CHECK(mpvo == std::vector<vtkIdType>({ 0, 1, 2 }) && sort->GetNumberOfCellsInCycles() == 0,
     "MPVO on unconnected cells: id order");
 }
 
@@ -424,15 +403,15 @@ void ExpectValid(vtkUnstructuredGrid* grid, const std::string& what, bool expect
   const double eye[3] = { 7, -5, 4 }, focal[3] = { 1, 1, 1 };
   sort->SetCamera(Camera(eye, focal, false));
   const std::vector<vtkIdType> order = Traverse(sort, 3);
-  Check(IsPermutation(order, grid->GetNumberOfCells()), what + ": every cell once");
+  ZOO_CHECK(IsPermutation(order, grid->GetNumberOfCells()), what + ": every cell once");
   // A second view must not warn again.
   const int warnings = messages->Warnings;
   const double eye2[3] = { -3, 8, 2 };
   sort->SetCamera(Camera(eye2, focal, true));
-  Check(IsPermutation(Traverse(sort), grid->GetNumberOfCells()), what + ": second view");
-  Check(messages->Warnings == warnings, what + ": warned once only");
-  Check(messages->Errors == 0, what + ": no error (" + messages->Last + ")");
-  Check(expectWarning == (warnings > 0),
+  ZOO_CHECK(IsPermutation(Traverse(sort), grid->GetNumberOfCells()), what + ": second view");
+  ZOO_CHECK(messages->Warnings == warnings, what + ": warned once only");
+  ZOO_CHECK(messages->Errors == 0, what + ": no error (" + messages->Last + ")");
+  ZOO_CHECK(expectWarning == (warnings > 0),
     what + (expectWarning ? ": a warning" : ": no warning") + " (" + messages->Last + ")");
 }
 
@@ -492,8 +471,8 @@ void TestBadInput()
     vtkNew<vtkZooVisibilitySort> sort;
     sort->SetInput(g);
     sort->BuildAdjacency();
-    Check(!sort->GetBoundaryIsConvex(), "a seam makes the boundary non-convex");
-    Check(sort->GetNumberOfExteriorFaces() == 2 * 6 * 9 + 2 * 18, "the seam's faces are exterior");
+    ZOO_CHECK(!sort->GetBoundaryIsConvex(), "a seam makes the boundary non-convex");
+    ZOO_CHECK(sort->GetNumberOfExteriorFaces() == 2 * 6 * 9 + 2 * 18, "the seam's faces are exterior");
   }
   // Duplicate points: every cell with its own points (a cell soup).
   {
@@ -559,7 +538,7 @@ void TestBadInput()
     sort->AddObserver(vtkCommand::WarningEvent, messages);
     sort->SetInput(g);
     const std::vector<vtkIdType> order = Traverse(sort);
-    Check(IsPermutation(order, g->GetNumberOfCells()) && messages->Warnings == 1,
+    ZOO_CHECK(IsPermutation(order, g->GetNumberOfCells()) && messages->Warnings == 1,
       "no camera: warned, every cell once");
     // SXMPVO without a viewport: a warning, then MPVO.
     const double eye[3] = { 3, 4, 5 }, focal[3] = { 0.5, 0.5, 0.5 };
@@ -567,7 +546,7 @@ void TestBadInput()
     sort->SetSortModeToSxmpvo();
     Traverse(sort);
     Traverse(sort);
-    Check(messages->Warnings == 2 && sort->GetLastSortMode() == vtkZooVisibilitySort::Mpvo,
+    ZOO_CHECK(messages->Warnings == 2 && sort->GetLastSortMode() == vtkZooVisibilitySort::Mpvo,
       "SXMPVO without a viewport: one warning, MPVO");
   }
 }
@@ -583,27 +562,27 @@ void TestFilter()
   filter->Update();
   vtkUnstructuredGrid* out = filter->GetOutput();
   auto* order = vtkIdTypeArray::SafeDownCast(out->GetFieldData()->GetArray("VisibilityOrder"));
-  Check(order != nullptr, "filter: VisibilityOrder present");
-  Check(out->GetCells() == grid->GetCells(), "filter: cells shallow-copied");
+  ZOO_CHECK(order != nullptr, "filter: VisibilityOrder present");
+  ZOO_CHECK(out->GetCells() == grid->GetCells(), "filter: cells shallow-copied");
   if (order)
   {
     std::vector<vtkIdType> v(order->GetPointer(0), order->GetPointer(0) + order->GetNumberOfTuples());
-    Check(IsPermutation(v, grid->GetNumberOfCells()) &&
+    ZOO_CHECK(IsPermutation(v, grid->GetNumberOfCells()) &&
         CheckTetOrder(grid, v, eye, none, false) == 0,
       "filter: a correct back-to-front order");
   }
   const vtkMTimeType before = filter->GetMTime();
   camera->SetPosition(-6, 2, 9);
-  Check(filter->GetMTime() > before, "filter: MTime folds in the camera");
+  ZOO_CHECK(filter->GetMTime() > before, "filter: MTime folds in the camera");
   filter->Update();
   order = vtkIdTypeArray::SafeDownCast(filter->GetOutput()->GetFieldData()->GetArray("VisibilityOrder"));
   const double eye2[3] = { -6, 2, 9 };
   if (order)
   {
     std::vector<vtkIdType> v(order->GetPointer(0), order->GetPointer(0) + order->GetNumberOfTuples());
-    Check(CheckTetOrder(grid, v, eye2, none, false) == 0, "filter: re-sorted after the camera moved");
+    ZOO_CHECK(CheckTetOrder(grid, v, eye2, none, false) == 0, "filter: re-sorted after the camera moved");
   }
-  Check(filter->GetSort()->GetNumberOfCellsInCycles() == 0, "filter: statistics of its sort");
+  ZOO_CHECK(filter->GetSort()->GetNumberOfCellsInCycles() == 0, "filter: statistics of its sort");
 }
 }
 
@@ -613,9 +592,9 @@ int TestZooVisibilitySort(int, char*[])
   TestCycle();
   TestBadInput();
   TestFilter();
-  if (Failures)
+  if (zootest::Failures())
   {
-    std::cerr << Failures << " check(s) failed\n";
+    std::cerr << zootest::Failures() << " check(s) failed\n";
     return 1;
   }
   return 0;

@@ -1,6 +1,6 @@
 # Tests of zoo-render as a program: it runs headless (DISPLAY is emptied, so no X server is used),
-# each run in its own folder under Testing/Temporary, checked by ZooRunProgram.cmake: exit status,
-# messages, output files and the stats JSON (every image must be non-blank). Bad inputs must give
+# each run in its own folder under Testing/Temporary, checked by ZooRunProgram.cmake (with
+# ZooRenderChecks.cmake for the stats): exit status, messages, output files and the stats JSON (every image must be non-blank). Bad inputs must give
 # exactly one "zoo-render: error: ..." line and a non-zero exit, never a crash.
 
 set(_zoo_runner "${CMAKE_CURRENT_SOURCE_DIR}/ZooRunProgram.cmake")
@@ -19,6 +19,8 @@ function (zoo_render_test name)
   add_test(NAME "ZooVolume::Programs-zoo-render-${name}"
     COMMAND "${CMAKE_COMMAND}"
       "-DPROGRAM=$<TARGET_FILE:zoo-render>"
+      -DPROGRAM_NAME=zoo-render
+      "-DPROGRAM_CHECKS=${CMAKE_CURRENT_SOURCE_DIR}/ZooRenderChecks.cmake"
       "-DARGS=${_args}"
       "-DWORKDIR=${_zoo_out}/${name}"
       "-DEXPECT=${_t_EXPECT}"

@@ -2,6 +2,7 @@
 # program itself: options, errors, and agreement with the vtk-bunyk peer (RunReference.cmake).
 add_executable(TestZooReferencePieces TestZooReferencePieces.cxx)
 target_link_libraries(TestZooReferencePieces PRIVATE zooReference VTK::RenderingCore)
+target_include_directories(TestZooReferencePieces PRIVATE ${PROJECT_SOURCE_DIR}/Testing/Cxx)
 add_test(NAME ZooVolume::Reference-Pieces COMMAND TestZooReferencePieces)
 set_tests_properties(ZooVolume::Reference-Pieces PROPERTIES TIMEOUT 300)
 

@@ -17,6 +17,8 @@
 #include "vtkRenderer.h"
 #include "vtkUnstructuredGrid.h"
 
+#include "zooTestSupport.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -25,15 +27,12 @@
 
 namespace
 {
-int Failures = 0;
-
+// A check that also prints the value got and the one expected.
 void Check(bool ok, const char* what, double got = 0.0, double want = 0.0)
 {
-  if (!ok)
-  {
-    ++Failures;
-    std::printf("FAILED: %s (got %.17g, expected %.17g)\n", what, got, want);
-  }
+  char values[96];
+  std::snprintf(values, sizeof(values), " (got %.17g, expected %.17g)", got, want);
+  ZOO_CHECK(ok, what + std::string(values));
 }
 
 void CheckNear(double got, double want, double tolerance, const char* what)
@@ -475,6 +474,6 @@ int main()
   TestHexahedronSlab();
   TestWarpedHexahedron();
   TestCameraInside();
-  std::printf("%d failure(s)\n", Failures);
-  return Failures == 0 ? 0 : 1;
+  std::printf("%d failure(s)\n", zootest::Failures());
+  return zootest::Failures() == 0 ? 0 : 1;
 }

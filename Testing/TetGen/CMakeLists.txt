@@ -10,13 +10,14 @@ vtk_add_test_cxx(ZooVolumeFiltersTetGenCxxTests tetgen_tests
   TestZooTetGenMesher.cxx
   TestZooTetGenMesherErrors.cxx)
 vtk_test_cxx_executable(ZooVolumeFiltersTetGenCxxTests tetgen_tests)
+target_include_directories(ZooVolumeFiltersTetGenCxxTests PRIVATE ${PROJECT_SOURCE_DIR}/Testing/Cxx)
 foreach (test IN LISTS tetgen_tests)
   get_filename_component(name "${test}" NAME_WE)
   set_property(TEST "ZooVolume::FiltersTetGenCxx-${name}" PROPERTY TIMEOUT 600)
 endforeach ()
 
 # --- zoo-mesh as a program: exit status, one error line, the stats, nothing half-written ---
-set(_zoo_mesh_runner "${CMAKE_CURRENT_SOURCE_DIR}/ZooRunMesh.cmake")
+set(_zoo_mesh_runner "${PROJECT_SOURCE_DIR}/Testing/Programs/ZooRunProgram.cmake")
 set(_zoo_mesh_out "${CMAKE_BINARY_DIR}/Testing/Temporary/zoo-mesh")
 
 # zoo_mesh_test(<name> EXPECT success|failure [ARGS ...] [CHECKS -DKEY=VALUE ...])
@@ -25,9 +26,10 @@ function (zoo_mesh_test name)
   string(REPLACE ";" "::" _args "${_t_ARGS}")
   add_test(NAME "ZooVolume::Programs-zoo-mesh-${name}"
     COMMAND "${CMAKE_COMMAND}"
-      "-DPROGRAM=$<TARGET_FILE:zoo-mesh>" "-DARGS=${_args}" "-DWORKDIR=${_zoo_mesh_out}/${name}"
+      "-DPROGRAM=$<TARGET_FILE:zoo-mesh>" -DPROGRAM_NAME=zoo-mesh "-DARGS=${_args}" "-DWORKDIR=${_zoo_mesh_out}/${name}"
       "-DEXPECT=${_t_EXPECT}" ${_t_CHECKS}
       "-DBEFORE=${CMAKE_CURRENT_SOURCE_DIR}/ZooWriteSurfaces.cmake"
+      "-DPROGRAM_CHECKS=${CMAKE_CURRENT_SOURCE_DIR}/ZooMeshChecks.cmake"
       -P "${_zoo_mesh_runner}")
   set_tests_properties("ZooVolume::Programs-zoo-mesh-${name}" PROPERTIES TIMEOUT 300)
 endfunction ()

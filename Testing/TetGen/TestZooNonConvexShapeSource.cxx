@@ -14,8 +14,6 @@
 
 int TestZooNonConvexShapeSource(int, char*[])
 {
-  using zootest::Expect;
-  int failures = 0;
   for (int shape = vtkZooNonConvexShapeSource::Torus; shape <= vtkZooNonConvexShapeSource::Holes;
        ++shape)
   {
@@ -29,20 +27,20 @@ int TestZooNonConvexShapeSource(int, char*[])
       std::ostringstream name;
       name << vtkZooNonConvexShapeSource::GetShapeName(shape) << " at resolution " << resolution;
       const auto edges = zootest::CountEdges(surface);
-      Expect(surface->GetNumberOfPolys() > 0, name.str() + ": has triangles", failures);
-      Expect(edges.Boundary == 0, name.str() + ": no boundary edges", failures);
-      Expect(edges.NonManifold == 0, name.str() + ": no non-manifold edges", failures);
-      Expect(edges.Inconsistent == 0, name.str() + ": consistent orientation", failures);
+      ZOO_CHECK(surface->GetNumberOfPolys() > 0, name.str() + ": has triangles");
+      ZOO_CHECK(edges.Boundary == 0, name.str() + ": no boundary edges");
+      ZOO_CHECK(edges.NonManifold == 0, name.str() + ": no non-manifold edges");
+      ZOO_CHECK(edges.Inconsistent == 0, name.str() + ": consistent orientation");
       const double volume = zootest::EnclosedVolume(surface);
       const double exact = source->GetExactVolume();
-      Expect(volume > 0.0, name.str() + ": positive enclosed volume", failures);
+      ZOO_CHECK(volume > 0.0, name.str() + ": positive enclosed volume");
       const double tolerance = resolution >= 32 ? 0.03 : 0.5;
       std::ostringstream v;
       v << name.str() << ": volume " << volume << " near the exact " << exact;
-      Expect(std::abs(volume - exact) < tolerance * exact, v.str(), failures);
+      ZOO_CHECK(std::abs(volume - exact) < tolerance * exact, v.str());
       // Every point is used (no stray points that would become isolated TetGen vertices).
-      Expect(surface->GetNumberOfPoints() <= 3 * surface->GetNumberOfPolys(),
-        name.str() + ": no stray points", failures);
+      ZOO_CHECK(surface->GetNumberOfPoints() <= 3 * surface->GetNumberOfPolys(),
+        name.str() + ": no stray points");
     }
   }
 
@@ -55,7 +53,7 @@ int TestZooNonConvexShapeSource(int, char*[])
   shells->SetInputConnection(hollow->GetOutputPort());
   shells->SetExtractionModeToSpecifiedRegions();
   shells->Update();
-  Expect(shells->GetNumberOfExtractedRegions() == 2, "hollow sphere: two shells", failures);
+  ZOO_CHECK(shells->GetNumberOfExtractedRegions() == 2, "hollow sphere: two shells");
   double shellVolume[2] = { 0.0, 0.0 };
   for (int region = 0; region < 2; ++region)
   {
@@ -69,20 +67,20 @@ int TestZooNonConvexShapeSource(int, char*[])
   const double outer = std::max(shellVolume[0], shellVolume[1]);
   const double inner = std::min(shellVolume[0], shellVolume[1]);
   const double pi = 3.14159265358979323846;
-  Expect(std::abs(outer - 4.0 / 3.0 * pi) < 0.01 * 4.0 / 3.0 * pi,
-    "hollow sphere: outer shell of radius 1, positive", failures);
-  Expect(std::abs(inner + 4.0 / 3.0 * pi * 0.125) < 0.01 * 4.0 / 3.0 * pi * 0.125,
-    "hollow sphere: cavity of radius 0.5, oriented inward", failures);
-  Expect(std::abs(zootest::EnclosedVolume(hollow->GetOutput()) - (outer + inner)) < 1e-9,
-    "hollow sphere: volume is outer minus inner", failures);
+  ZOO_CHECK(std::abs(outer - 4.0 / 3.0 * pi) < 0.01 * 4.0 / 3.0 * pi,
+    "hollow sphere: outer shell of radius 1, positive");
+  ZOO_CHECK(std::abs(inner + 4.0 / 3.0 * pi * 0.125) < 0.01 * 4.0 / 3.0 * pi * 0.125,
+    "hollow sphere: cavity of radius 0.5, oriented inward");
+  ZOO_CHECK(std::abs(zootest::EnclosedVolume(hollow->GetOutput()) - (outer + inner)) < 1e-9,
+    "hollow sphere: volume is outer minus inner");
 
   // Names round-trip.
   for (int shape = 0; shape < 4; ++shape)
   {
-    Expect(vtkZooNonConvexShapeSource::GetShapeFromName(
+    ZOO_CHECK(vtkZooNonConvexShapeSource::GetShapeFromName(
              vtkZooNonConvexShapeSource::GetShapeName(shape)) == shape,
-      "shape names round-trip", failures);
+      "shape names round-trip");
   }
-  Expect(vtkZooNonConvexShapeSource::GetShapeFromName("cube") == -1, "unknown shape", failures);
-  return failures == 0 ? 0 : 1;
+  ZOO_CHECK(vtkZooNonConvexShapeSource::GetShapeFromName("cube") == -1, "unknown shape");
+  return zootest::Failures() == 0 ? 0 : 1;
 }

@@ -48,8 +48,6 @@ bool InsideAnyTet(vtkUnstructuredGrid* mesh, const double p[3])
 
 int TestZooTetGenMesher(int, char*[])
 {
-  using zootest::Expect;
-  int failures = 0;
   // A point inside each shape's convex hull but outside the solid.
   const double witness[4][3] = { { 0, 0, 0 }, { 0, 0, 0 }, { 0, 0, 2.4 }, { 0.5, 0.5, 0 } };
   for (int shape = vtkZooNonConvexShapeSource::Torus; shape <= vtkZooNonConvexShapeSource::Holes;
@@ -64,23 +62,23 @@ int TestZooTetGenMesher(int, char*[])
       source->SetResolutionForTargetCells(static_cast<double>(target));
       source->Update();
       vtkNew<vtkZooTetGenMesher> mesher;
-      zootest::MessageCatcher messages;
-      messages.Observe(mesher);
+      vtkNew<zootest::MessageCounter> messages;
+      messages->Observe(mesher);
       mesher->SetInputConnection(source->GetOutputPort());
       mesher->SetTargetNumberOfCells(target);
       mesher->Update();
       vtkUnstructuredGrid* mesh = mesher->GetOutput();
       const vtkIdType cells = mesh->GetNumberOfCells();
       std::ostringstream count;
-      count << name.str() << ": " << cells << " cells within 25% (" << messages.Errors << ")";
-      if (!Expect(messages.Errors.empty() && std::abs(cells - target) <= 0.25 * target,
-            count.str(), failures))
+      count << name.str() << ": " << cells << " cells within 25% (" << messages->ErrorText << ")";
+      if (!ZOO_CHECK(messages->ErrorText.empty() && std::abs(cells - target) <= 0.25 * target,
+            count.str()))
       {
         continue;
       }
-      Expect(mesher->GetWithinTarget(), name.str() + ": WithinTarget", failures);
-      Expect(mesher->GetTetGenSeconds() > 0.0 && mesher->GetTetGenRuns() >= 1,
-        name.str() + ": TetGen time measured", failures);
+      ZOO_CHECK(mesher->GetWithinTarget(), name.str() + ": WithinTarget");
+      ZOO_CHECK(mesher->GetTetGenSeconds() > 0.0 && mesher->GetTetGenRuns() >= 1,
+        name.str() + ": TetGen time measured");
 
       // Positive tetrahedra filling the surface's volume.
       double total = 0.0, smallest = 1e300;
@@ -100,19 +98,19 @@ int TestZooTetGenMesher(int, char*[])
         total += v;
         smallest = std::min(smallest, v);
       }
-      Expect(allTetra, name.str() + ": only tetrahedra", failures);
-      Expect(smallest > 0.0, name.str() + ": every tetrahedron has a positive volume", failures);
+      ZOO_CHECK(allTetra, name.str() + ": only tetrahedra");
+      ZOO_CHECK(smallest > 0.0, name.str() + ": every tetrahedron has a positive volume");
       const double enclosed = zootest::EnclosedVolume(source->GetOutput());
       std::ostringstream vol;
       vol << name.str() << ": mesh volume " << total << " equals the enclosed " << enclosed;
-      Expect(std::abs(total - enclosed) <= 1e-6 * enclosed, vol.str(), failures);
-      Expect(std::abs(mesher->GetEnclosedVolume() - enclosed) <= 1e-9 * enclosed,
-        name.str() + ": GetEnclosedVolume", failures);
+      ZOO_CHECK(std::abs(total - enclosed) <= 1e-6 * enclosed, vol.str());
+      ZOO_CHECK(std::abs(mesher->GetEnclosedVolume() - enclosed) <= 1e-9 * enclosed,
+        name.str() + ": GetEnclosedVolume");
 
       // The field is the documented formula of the position.
       vtkDataArray* field = mesh->GetPointData()->GetArray("field");
-      if (Expect(field && mesh->GetPointData()->GetScalars() == field,
-            name.str() + ": the field is the active scalars", failures))
+      if (ZOO_CHECK(field && mesh->GetPointData()->GetScalars() == field,
+            name.str() + ": the field is the active scalars"))
       {
         double bounds[6];
         source->GetOutput()->GetBounds(bounds);
@@ -129,14 +127,14 @@ int TestZooTetGenMesher(int, char*[])
             std::sin(3 * pi * u) * std::cos(2 * pi * v) + 0.5 * std::sin(3 * pi * w);
           worst = std::max(worst, std::abs(field->GetTuple1(i) - expected));
         }
-        Expect(worst < 1e-12, name.str() + ": field matches its formula", failures);
+        ZOO_CHECK(worst < 1e-12, name.str() + ": field matches its formula");
       }
 
       if (target == 10000)
       {
         // Non-convex, and the cavity of the hollow sphere stays empty.
-        Expect(!InsideAnyTet(mesh, witness[shape]),
-          name.str() + ": a point of the convex hull lies outside the mesh", failures);
+        ZOO_CHECK(!InsideAnyTet(mesh, witness[shape]),
+          name.str() + ": a point of the convex hull lies outside the mesh");
         // Deterministic: a second mesher gives the same mesh.
         vtkNew<vtkZooTetGenMesher> again;
         again->SetInputConnection(source->GetOutputPort());
@@ -151,9 +149,9 @@ int TestZooTetGenMesher(int, char*[])
           again->GetOutput()->GetPoint(i, b);
           same = a[0] == b[0] && a[1] == b[1] && a[2] == b[2];
         }
-        Expect(same, name.str() + ": deterministic", failures);
+        ZOO_CHECK(same, name.str() + ": deterministic");
       }
     }
   }
-  return failures == 0 ? 0 : 1;
+  return zootest::Failures() == 0 ? 0 : 1;
 }

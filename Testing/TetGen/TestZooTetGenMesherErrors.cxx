@@ -46,30 +46,28 @@ vtkSmartPointer<vtkPolyData> Sphere(double x, int removeTriangles = 0)
 }
 
 bool FailsWith(vtkPolyData* input, vtkIdType target, const std::string& expected,
-  const std::string& name, int& failures)
+  const std::string& name)
 {
   vtkNew<vtkZooTetGenMesher> mesher;
-  zootest::MessageCatcher messages;
-  messages.Observe(mesher);
+  vtkNew<zootest::MessageCounter> messages;
+  messages->Observe(mesher);
   mesher->SetInputData(input);
   mesher->SetTargetNumberOfCells(target);
   mesher->Update();
-  const bool named = messages.Errors.find(expected) != std::string::npos &&
+  const bool named = messages->ErrorText.find(expected) != std::string::npos &&
     std::string(mesher->GetLastErrorText()).find(expected) != std::string::npos;
-  return zootest::Expect(named && mesher->GetOutput()->GetNumberOfCells() == 0 &&
+  return ZOO_CHECK(named && mesher->GetOutput()->GetNumberOfCells() == 0 &&
       mesher->GetOutput()->GetNumberOfPoints() == 0 && !mesher->GetWithinTarget(),
-    name + ": error naming '" + expected + "' and an empty output, got '" + messages.Errors + "'",
-    failures);
+    name + ": error naming '" + expected + "' and an empty output, got '" + messages->ErrorText + "'");
 }
 }
 
 int TestZooTetGenMesherErrors(int, char*[])
 {
-  int failures = 0;
   vtkNew<vtkPolyData> empty;
-  FailsWith(empty, 1000, "empty", "empty input", failures);
+  FailsWith(empty, 1000, "empty", "empty input");
 
-  FailsWith(Sphere(0.0, 1), 1000, "open", "sphere with a triangle removed", failures);
+  FailsWith(Sphere(0.0, 1), 1000, "open", "sphere with a triangle removed");
 
   // A fin: one more triangle on an edge of a closed sphere.
   auto fin = Sphere(0.0);
@@ -83,7 +81,7 @@ int TestZooTetGenMesherErrors(int, char*[])
     const vtkIdType tri[3] = { a, b, tip };
     fin->GetPolys()->InsertNextCell(3, tri);
   }
-  FailsWith(fin, 1000, "non-manifold", "sphere with a fin", failures);
+  FailsWith(fin, 1000, "non-manifold", "sphere with a fin");
 
   // One triangle reversed.
   auto flipped = Sphere(0.0);
@@ -100,21 +98,21 @@ int TestZooTetGenMesherErrors(int, char*[])
     }
     flipped->SetPolys(polys);
   }
-  FailsWith(flipped, 1000, "inconsistently oriented", "sphere with a flipped triangle", failures);
+  FailsWith(flipped, 1000, "inconsistently oriented", "sphere with a flipped triangle");
 
   // Two overlapping spheres: each closed and oriented, together self-intersecting.
   vtkNew<vtkAppendPolyData> overlap;
   overlap->AddInputData(Sphere(0.0));
   overlap->AddInputData(Sphere(0.5));
   overlap->Update();
-  FailsWith(overlap->GetOutput(), 1000, "intersect", "two overlapping spheres", failures);
+  FailsWith(overlap->GetOutput(), 1000, "intersect", "two overlapping spheres");
 
   // The coil's own triangles force far more than 10 cells.
   vtkNew<vtkZooNonConvexShapeSource> coil;
   coil->SetShapeToCoil();
   coil->SetResolution(8);
   coil->Update();
-  FailsWith(coil->GetOutput(), 10, "cannot be reached", "coil at 10 cells", failures);
+  FailsWith(coil->GetOutput(), 10, "cannot be reached", "coil at 10 cells");
 
   // Inward-facing surface.
   auto inward = Sphere(0.0);
@@ -122,6 +120,6 @@ int TestZooTetGenMesherErrors(int, char*[])
   {
     inward->ReverseCell(c);
   }
-  FailsWith(inward, 1000, "positive volume", "inward sphere", failures);
-  return failures == 0 ? 0 : 1;
+  FailsWith(inward, 1000, "positive volume", "inward sphere");
+  return zootest::Failures() == 0 ? 0 : 1;
 }

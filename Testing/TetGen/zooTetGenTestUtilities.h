@@ -1,33 +1,20 @@
-// Helpers of the TetGen tests: failure counting that keeps going, surface edge statistics, signed
-// volumes, and an observer that captures VTK errors instead of printing them.
+// Helpers of the TetGen tests: surface edge statistics and signed volumes. Failure counting and
+// the observer of VTK errors come from zooTestSupport.h (Testing/Cxx).
 #ifndef zooTetGenTestUtilities_h
 #define zooTetGenTestUtilities_h
 
-#include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
-#include "vtkCommand.h"
 #include "vtkMath.h"
 #include "vtkPolyData.h"
 
+#include "zooTestSupport.h"
+
 #include <algorithm>
-#include <iostream>
 #include <map>
-#include <string>
 #include <utility>
 
 namespace zootest
 {
-// Reports a failed expectation and counts it (the test returns the count).
-inline bool Expect(bool condition, const std::string& what, int& failures)
-{
-  if (!condition)
-  {
-    std::cerr << "FAILED: " << what << "\n";
-    ++failures;
-  }
-  return condition;
-}
-
 struct EdgeStatistics
 {
   long Boundary = 0;
@@ -95,35 +82,6 @@ inline double EnclosedVolume(vtkPolyData* surface)
   }
   return volume;
 }
-
-// Captures ErrorEvent and WarningEvent text of the objects it observes.
-class MessageCatcher
-{
-public:
-  void Observe(vtkObject* object)
-  {
-    this->Callback->SetClientData(this);
-    this->Callback->SetCallback(&MessageCatcher::Catch);
-    object->AddObserver(vtkCommand::ErrorEvent, this->Callback);
-    object->AddObserver(vtkCommand::WarningEvent, this->Callback);
-  }
-  void Clear()
-  {
-    this->Errors.clear();
-    this->Warnings.clear();
-  }
-  std::string Errors;
-  std::string Warnings;
-
-private:
-  static void Catch(vtkObject*, unsigned long event, void* client, void* data)
-  {
-    auto* self = static_cast<MessageCatcher*>(client);
-    const std::string text = data ? static_cast<const char*>(data) : "";
-    (event == vtkCommand::ErrorEvent ? self->Errors : self->Warnings) += text + "\n";
-  }
-  vtkNew<vtkCallbackCommand> Callback;
-};
 }
 
 #endif
