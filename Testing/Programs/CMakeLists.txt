@@ -246,3 +246,12 @@ zoo_render_test(SortNeedsPT EXPECT failure ARGS --mapper vtk-bunyk --sort auto
   CHECKS "-DEXPECT_STDERR=${_e}--sort applies to vtk-pt")
 zoo_render_test(BadSort EXPECT failure ARGS --mapper vtk-pt --sort random
   CHECKS "-DEXPECT_STDERR=${_e}bad --sort 'random'")
+
+# The drop-in removes the centre sort's ordering error in the image (see the script's header).
+add_test(NAME ZooVolume::Programs-zoo-render-DropInSortRemovesOrderErrors
+  COMMAND "${CMAKE_COMMAND}" "-DZOO_RENDER=$<TARGET_FILE:zoo-render>"
+    "-DZOO_REFERENCE=$<TARGET_FILE:zoo-reference>" "-DZOO_COMPARE=$<TARGET_FILE:zoo-compare>"
+    "-DDATA=${_zoo_data}" "-DWORK_DIR=${_zoo_out}/DropInSort"
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/DropInSortRemovesErrors.cmake")
+set_tests_properties(ZooVolume::Programs-zoo-render-DropInSortRemovesOrderErrors PROPERTIES
+  ENVIRONMENT "DISPLAY=")
