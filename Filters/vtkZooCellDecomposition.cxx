@@ -20,6 +20,7 @@
 #include "vtkUnstructuredGrid.h"
 
 #include "zooCellTopology.h"
+#include "zooFaceAdjacency.h"
 
 #include <array>
 #include <cmath>
@@ -41,50 +42,16 @@ enum CellStatus : unsigned char
   StatusUnsupported
 };
 
-using QuadKey = std::array<vtkIdType, 4>;
-struct QuadKeyHash
+// The key of face `face` (n local indices) of a cell with point ids `ids`: the one face identity
+// of zooFaceAdjacency.h, so both neighbours of a face find it.
+zoo::FaceKey FaceKeyOf(const vtkIdType* ids, const int* face, int n)
 {
-  std::size_t operator()(const QuadKey& k) const
-  {
-    std::size_t h = 1469598103934665603ull;
-    for (vtkIdType v : k)
-    {
-      h = (h ^ static_cast<std::size_t>(v)) * 1099511628211ull;
-    }
-    return h;
-  }
-};
-using PolyKey = std::array<vtkIdType, 6>;
-struct PolyKeyHash
-{
-  std::size_t operator()(const PolyKey& k) const
-  {
-    std::size_t h = 1469598103934665603ull;
-    for (vtkIdType v : k)
-    {
-      h = (h ^ static_cast<std::size_t>(v)) * 1099511628211ull;
-    }
-    return h;
-  }
-};
-
-QuadKey MakeQuadKey(const vtkIdType* ids, const int* face)
-{
-  QuadKey k = { ids[face[0]], ids[face[1]], ids[face[2]], ids[face[3]] };
-  std::sort(k.begin(), k.end());
-  return k;
-}
-
-PolyKey MakePolyKey(const vtkIdType* ids, const int* face, int n)
-{
-  PolyKey k;
-  k.fill(-1);
+  vtkIdType faceIds[6];
   for (int i = 0; i < n; ++i)
   {
-    k[i] = ids[face[i]];
+    faceIds[i] = ids[face[i]];
   }
-  std::sort(k.begin(), k.begin() + n);
-  return k;
+  return zoo::MakeKey(faceIds, n);
 }
 
 // The mesh as plain arrays: coordinates, a writable copy of the connectivity (cells are
@@ -687,7 +654,7 @@ int vtkZooCellDecomposition::RequestData(
   while (changed)
   {
     changed = false;
-    std::unordered_map<PolyKey, char, PolyKeyHash> splitPolygons;
+    std::unordered_map<zoo::FaceKey, char, zoo::FaceKeyHash> splitPolygons;
     for (vtkIdType c = 0; c < numCells; ++c)
     {
       const int type = m.Types[c];
@@ -697,7 +664,7 @@ int vtkZooCellDecomposition::RequestData(
         zoo::GetCellFaceTable(type, t);
         for (int f = 0; f < 2; ++f)
         {
-          splitPolygons[MakePolyKey(m.Conn.data() + m.Offsets[c], t.Faces[f], t.FaceSize[f])] = 1;
+          splitPolygons[FaceKeyOf(m.Conn.data() + m.Offsets[c], t.Faces[f], t.FaceSize[f])] = 1;
         }
       }
     }
@@ -715,7 +682,7 @@ int vtkZooCellDecomposition::RequestData(
         for (int f = 0; f < 2; ++f)
         {
           if (splitPolygons.count(
-                MakePolyKey(m.Conn.data() + m.Offsets[c], t.Faces[f], t.FaceSize[f])))
+                FaceKeyOf(m.Conn.data() + m.Offsets[c], t.Faces[f], t.FaceSize[f])))
           {
             m.Status[c] = StatusSplit;
             changed = true;
@@ -726,7 +693,7 @@ int vtkZooCellDecomposition::RequestData(
   }
 
   // Planar quads of split cells that a kept cell shares stay whole (value 1).
-  std::unordered_map<QuadKey, char, QuadKeyHash> planarQuads;
+  std::unordered_map<zoo::FaceKey, char, zoo::FaceKeyHash> planarQuads;
   for (vtkIdType c = 0; c < numCells; ++c)
   {
     if (m.Status[c] != StatusSplit)
@@ -741,7 +708,7 @@ int vtkZooCellDecomposition::RequestData(
       if (t.FaceSize[f] == 4 &&
         FaceNonPlanarity(m, ids, t.Faces[f], 4) <= this->PlanarityTolerance)
       {
-        planarQuads.emplace(MakeQuadKey(ids, t.Faces[f]), 0);
+        planarQuads.emplace(FaceKeyOf(ids, t.Faces[f], 4), 0);
       }
     }
   }
@@ -774,7 +741,7 @@ int vtkZooCellDecomposition::RequestData(
         if (t.FaceSize[f] == 4 && onSplitCell[ids[face[0]]] && onSplitCell[ids[face[1]]] &&
           onSplitCell[ids[face[2]]] && onSplitCell[ids[face[3]]])
         {
-          auto it = planarQuads.find(MakeQuadKey(ids, t.Faces[f]));
+          auto it = planarQuads.find(FaceKeyOf(ids, t.Faces[f], 4));
           if (it != planarQuads.end())
           {
             it->second = 1;
@@ -847,7 +814,7 @@ int vtkZooCellDecomposition::RequestData(
     {
       if (t.FaceSize[f] == 4)
       {
-        auto it = planarQuads.find(MakeQuadKey(ids, t.Faces[f]));
+        auto it = planarQuads.find(FaceKeyOf(ids, t.Faces[f], 4));
         whole[f] = it != planarQuads.end() && it->second == 1;
       }
     }

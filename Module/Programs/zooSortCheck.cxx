@@ -11,6 +11,7 @@
 #include "zooProgramCamera.h"
 #include "zooProgramReport.h"
 #include "zooRay.h"
+#include "zooReferenceRenderer.h"
 #include "zooRenderOptions.h"
 
 #include "vtkZooCellDecomposition.h"
@@ -295,44 +296,27 @@ int main(int argc, char* argv[])
     auto work = [&](int thread) {
       Totals& total = totals[thread];
       std::vector<zoo::Interval> inside;
+      std::vector<zoo::RayHit> rayHits;
       std::vector<Hit> hits;
       zoo::CellGeometry cell;
       for (int tile = nextTile++; tile < tiles; tile = nextTile++)
       {
         const int tx = tile % bins.TilesX;
         const int ty = tile / bins.TilesX;
-        const vtkIdType* first = bins.Cells.data() + bins.Offsets[tile];
-        const vtkIdType* last = bins.Cells.data() + bins.Offsets[tile + 1];
         for (int j = ty * bins.TileSize; j < std::min(options.Height, (ty + 1) * bins.TileSize); ++j)
         {
           for (int i = tx * bins.TileSize; i < std::min(options.Width, (tx + 1) * bins.TileSize);
                ++i)
           {
-            const zoo::Ray ray = rays.PixelRay(i, j);
+            zoo::CollectRayHits(grid, scalars.data(), bins, rays.PixelRay(i, j), i, j, cell,
+              inside, rayHits);
             hits.clear();
-            auto gather = [&](vtkIdType c) {
-              cell.Load(grid, c, scalars.data());
-              inside.clear();
-              cell.Intersect(ray, inside);
-              for (const zoo::Interval& interval : inside)
-              {
-                const double t0 = std::max(0.0, interval.T0);
-                if (interval.T1 - t0 > minLength)
-                {
-                  hits.push_back({ 0.5 * (t0 + interval.T1), c });
-                }
-              }
-            };
-            for (const vtkIdType* c = first; c != last; ++c)
+            for (const zoo::RayHit& hit : rayHits)
             {
-              if (bins.MayCover(*c, i, j))
+              if (hit.T1 - hit.T0 > minLength)
               {
-                gather(*c);
+                hits.push_back({ 0.5 * (hit.T0 + hit.T1), hit.Cell });
               }
-            }
-            for (vtkIdType c : bins.Everywhere)
-            {
-              gather(c);
             }
             if (hits.empty())
             {

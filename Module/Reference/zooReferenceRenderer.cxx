@@ -59,13 +59,6 @@ private:
   double T0, S0, Slope;
 };
 
-struct Hit
-{
-  double T0;
-  double T1;
-  vtkIdType Cell;
-};
-
 struct ThreadTotals
 {
   double MaxError = 0.0;
@@ -74,6 +67,41 @@ struct ThreadTotals
   vtkIdType Unconverged = 0;
   vtkIdType Failures = 0;
 };
+}
+
+void CollectRayHits(vtkUnstructuredGrid* grid, const double* scalars, const CellBins& bins,
+  const Ray& ray, int i, int j, CellGeometry& cell, std::vector<Interval>& scratch,
+  std::vector<RayHit>& hits)
+{
+  hits.clear();
+  auto gather = [&](vtkIdType c) {
+    cell.Load(grid, c, scalars);
+    scratch.clear();
+    cell.Intersect(ray, scratch);
+    for (const Interval& interval : scratch)
+    {
+      if (interval.T1 > 0.0)
+      {
+        hits.push_back({ std::max(0.0, interval.T0), interval.T1, c });
+      }
+    }
+  };
+  const int tile = (j / bins.TileSize) * bins.TilesX + i / bins.TileSize;
+  for (vtkIdType k = bins.Offsets[tile]; k < bins.Offsets[tile + 1]; ++k)
+  {
+    const vtkIdType c = bins.Cells[k];
+    if (bins.MayCover(c, i, j))
+    {
+      gather(c);
+    }
+  }
+  for (vtkIdType c : bins.Everywhere)
+  {
+    gather(c);
+  }
+  std::sort(hits.begin(), hits.end(), [](const RayHit& a, const RayHit& b) {
+    return a.T0 < b.T0 || (a.T0 == b.T0 && a.T1 < b.T1);
+  });
 }
 
 RenderResult Render(vtkUnstructuredGrid* grid, const double* scalars, const TransferFunction& tf,
@@ -118,55 +146,27 @@ RenderResult Render(vtkUnstructuredGrid* grid, const double* scalars, const Tran
   auto work = [&](int thread) {
     ThreadTotals& total = totals[thread];
     std::vector<Interval> inside;
-    std::vector<Hit> hits;
+    std::vector<RayHit> hits;
     CellGeometry cell;
     for (int tile = nextTile++; tile < tiles; tile = nextTile++)
     {
       const int tx = tile % bins.TilesX;
       const int ty = tile / bins.TilesX;
-      const vtkIdType* first = bins.Cells.data() + bins.Offsets[tile];
-      const vtkIdType* last = bins.Cells.data() + bins.Offsets[tile + 1];
       for (int j = ty * bins.TileSize; j < std::min(height, (ty + 1) * bins.TileSize); ++j)
       {
         for (int i = tx * bins.TileSize; i < std::min(width, (tx + 1) * bins.TileSize); ++i)
         {
           const Ray ray = camera.PixelRay(i, j);
-          hits.clear();
-          auto gather = [&](vtkIdType c) {
-            cell.Load(grid, c, scalars);
-            inside.clear();
-            cell.Intersect(ray, inside);
-            for (const Interval& interval : inside)
-            {
-              if (interval.T1 > 0.0)
-              {
-                hits.push_back({ std::max(0.0, interval.T0), interval.T1, c });
-              }
-            }
-          };
-          for (const vtkIdType* c = first; c != last; ++c)
-          {
-            if (bins.MayCover(*c, i, j))
-            {
-              gather(*c);
-            }
-          }
-          for (vtkIdType c : bins.Everywhere)
-          {
-            gather(c);
-          }
+          CollectRayHits(grid, scalars, bins, ray, i, j, cell, inside, hits);
           if (hits.empty())
           {
             continue;
           }
           ++total.PixelsHit;
-          std::sort(hits.begin(), hits.end(), [](const Hit& a, const Hit& b) {
-            return a.T0 < b.T0 || (a.T0 == b.T0 && a.T1 < b.T1);
-          });
           double color[3] = { 0, 0, 0 };
           double transmittance = 1.0;
           double error = 0.0;
-          for (const Hit& hit : hits)
+          for (const RayHit& hit : hits)
           {
             if (transmittance < negligible)
             {

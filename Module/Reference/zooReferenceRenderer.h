@@ -15,6 +15,25 @@ class vtkUnstructuredGrid;
 
 namespace zoo
 {
+class CellGeometry;
+struct CellBins;
+struct Interval;
+
+// One stretch of a ray inside one cell: from T0 (clipped to the eye, 0) to T1.
+struct RayHit
+{
+  double T0;
+  double T1;
+  vtkIdType Cell;
+};
+
+// Every stretch of the ray of pixel (i, j) inside a cell binned for that pixel, with T1 > 0, sorted
+// by entry (then exit). `cell` and `scratch` are the caller's, reused between pixels. The one
+// ray-collection step of zoo-reference and zoo-sortcheck.
+void CollectRayHits(vtkUnstructuredGrid* grid, const double* scalars, const CellBins& bins,
+  const Ray& ray, int i, int j, CellGeometry& cell, std::vector<Interval>& scratch,
+  std::vector<RayHit>& hits);
+
 struct RenderSettings
 {
   double Tolerance = 1e-7; // absolute, per pixel and channel
