@@ -22,7 +22,6 @@
 #include "zooCellTopology.h"
 #include "zooFaceAdjacency.h"
 
-#include <array>
 #include <cmath>
 #include <map>
 #include <memory>
