@@ -20,6 +20,7 @@ set(rendering_tests)
 vtk_add_test_cxx(ZooVolumeRenderingCxxTests rendering_tests
   TestZooCaptureVolume.cxx
   TestZooOSMesaRenderWindow.cxx
+  TestZooSegmentIntegral.cxx,NO_VALID
   TestZooTransferFunction.cxx,NO_VALID)
 vtk_test_cxx_executable(ZooVolumeRenderingCxxTests rendering_tests
   RENDERING_FACTORY DISABLE_FLOATING_POINT_EXCEPTIONS)

@@ -1,0 +1,691 @@
+// The one emission-absorption segment integrator of ZooVolume (header only, plain C++).
+//
+// Why: every rendering path (the projected-cell mapper, the ray paths, the programs) must give
+// the same colour for the same segment, and the textbook forms of this integral fail in double
+// and far worse in float: erf/erfi forms overflow and cancel for thick segments, 1 - Psi and
+// Psi - zeta by subtraction lose everything for thin ones. This header is the one place that
+// gets it right; nothing else in the rendering paths integrates a segment. Documents/
+// segment-integral.md gives the formulas, the branches and the measured errors.
+// (zoo-reference keeps its own independent quadrature on purpose: it is the judge.)
+//
+// The model (../shared/docs/DESIGN.md, "The optical model"): along a segment of length D the
+// extinction goes linearly from tau_f (front, nearest the eye) to tau_b; a = tau_f D,
+// c = tau_b D, b = c - a, E(x) = a x + b x^2 / 2 for x in [0, 1],
+//   Psi  = int_0^1 exp(-E(x)) dx,   zeta = exp(-(a + c) / 2),
+//   Front = 1 - Psi,  Back = Psi - zeta,  Transmittance = zeta,  Opacity = 1 - zeta,
+// and the premultiplied colour of the segment is C_f Front + C_b Back.
+#ifndef zooSegmentIntegral_h
+#define zooSegmentIntegral_h
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <type_traits>
+#include <vector>
+
+namespace zoo
+{
+namespace segment_detail
+{
+// The thin-segment series are complete up to total degree kSeriesDegree in a and c.
+constexpr int kSeriesDegree = 19;
+
+// Front = 1 - Psi = sum T[m][k] a^k c^m (the exact rationals, to 21 digits), stored by
+// columns: column m holds k = 0 .. kSeriesDegree - m.
+constexpr double kFrontSeries[] = {
+  // c^0: a^0 .. a^19
+  0.0, 3.33333333333333333333e-1, -6.66666666666666666667e-2, 9.52380952380952380952e-3,
+  -1.05820105820105820106e-3, 9.62000962000962000962e-5, -7.4000074000074000074e-6,
+  4.93333826667160000493e-7, -2.90196368627741176761e-8, 1.52734930856705882506e-9,
+  -7.27309194555742297646e-11, 3.16221388937279259846e-12, -1.26488555574911703938e-13,
+  4.68476131758932236809e-15, -1.61543493709976633382e-16, 5.21108044225731075427e-18,
+  -1.57911528553251841039e-19, 4.51175795866433831539e-21, -1.21939404288225359875e-22,
+  3.12665139200577845834e-24,
+  // c^1: a^0 .. a^18
+  1.66666666666666666667e-1, -7.5e-2, 1.72619047619047619048e-2, -2.68683862433862433862e-3,
+  3.16783910533910533911e-4, -3.00986629111629111629e-5, 2.39657140698807365474e-6,
+  -1.64295531368141662259e-7, 9.89120417473584398249e-9, -5.30925668464579314007e-10,
+  2.57140918748945469359e-11, -1.13466477257472864097e-12, 4.59833334501303781442e-14,
+  -1.72303365578821610756e-15, 6.00399954140691922957e-17, -1.95520562096628817976e-18,
+  5.97619266548112332683e-20, -1.72102322033331360406e-21, 4.68534104416164051254e-23,
+  // c^2: a^0 .. a^17
+  -2.5e-2, 1.19047619047619047619e-2, -2.85218253968253968254e-3, 4.5770202020202020202e-4,
+  -5.5290484977984977985e-5, 5.35922410922410922411e-6, -4.33952855253406723995e-7,
+  3.01813228618407926973e-8, -1.83998178305378981702e-9, 9.98629858001302517324e-11,
+  -4.88453470862835942535e-12, 2.17453388401196958523e-13, -8.8834379972756951082e-15,
+  3.35310273554229786219e-16, -1.17625276731846486747e-17, 3.85415712110958436575e-19,
+  -1.18478030530464219384e-20, 3.43004444351230195423e-22,
+  // c^3: a^0 .. a^16
+  2.97619047619047619048e-3, -1.44675925925925925926e-3, 3.52483164983164983165e-4,
+  -5.73645104895104895105e-5, 7.01338591963591963592e-6, -6.86935932225454284278e-7,
+  5.61378245161462395725e-8, -3.93653771003203100603e-9, 2.41765229111660163581e-10,
+  -1.32095716453610799016e-11, 6.50064954907260268556e-13, -2.91025465720987926867e-14,
+  1.19505643315370642527e-15, -4.53243940192763835572e-17, 1.59705092815439875331e-18,
+  -5.25475228530335736565e-20, 1.62162773352790241607e-21,
+  // c^4: a^0 .. a^15
+  -2.89351851851851851852e-4, 1.42045454545454545455e-4, -3.49043317793317793318e-5,
+  5.72344322344322344322e-6, -7.04470991120807297278e-7, 6.94198625478456489808e-8,
+  -5.704448618709992119e-9, 4.02030023768593338298e-10, -2.48055318369925265434e-11,
+  1.36113832113326648822e-12, -6.72506533370541283108e-14, 3.02190113092217057089e-15,
+  -1.2452131907492288128e-16, 4.73806555061562786538e-18, -1.67462981618519135461e-19,
+  5.52597215299901640339e-21,
+  // c^5: a^0 .. a^14
+  2.36742424242424242424e-5, -1.16853632478632478632e-5, 2.88556929181929181929e-6,
+  -4.75287771358543417367e-7, 5.87419345784122615908e-8, -5.81053914316701339405e-9,
+  4.79152739419287042341e-10, -3.38798497057613627344e-11, 2.09682248163458005129e-12,
+  -1.15388708958546722267e-13, 5.71652389994963840563e-15, -2.57527847458882606464e-16,
+  1.06374233205628589571e-17, -4.05684533225691464175e-19, 1.43698269270787267713e-20,
+  // c^6: a^0 .. a^13
+  -1.66933760683760683761e-6, 8.26719576719576719577e-7, -2.04780262799564270153e-7,
+  3.38267693164010243474e-8, -4.19196433548240608784e-9, 4.15698868941066373052e-10,
+  -3.43609377305997848523e-11, 2.43502464684173453631e-12, -1.51022740324724132031e-13,
+  8.32751917296882064349e-15, -4.13345388704315900541e-16, 1.86549816741748347595e-17,
+  -7.71899374390607219155e-19, 2.94871803445366483016e-20,
+  // c^7: a^0 .. a^12
+  1.03339947089947089947e-7, -5.12900472689075630252e-8, 1.27308629348425530056e-8,
+  -2.10705144834086981121e-9, 2.6159661206538760478e-10, -2.59867910249436841052e-11,
+  2.15159817764179129297e-12, -1.52717277283617470419e-13, 9.4860395766807023421e-15,
+  -5.23826671681686974904e-16, 2.60368382177717913307e-17, -1.17665435701530259868e-18,
+  4.87496156716962195814e-20,
+  // c^8: a^0 .. a^11
+  -5.69889414098972922502e-9, 2.83278363733407593057e-9, -7.0414907556589887417e-10,
+  1.16702368255163286219e-10, -1.45080190223459827497e-11, 1.44303200464193318461e-12,
+  -1.19621568839393117978e-13, 8.5004298022973363789e-15, -5.28594793897300766122e-16,
+  2.92208583731488399788e-17, -1.45393297587300581256e-18, 6.57718827075277563723e-20,
+  // c^9: a^0 .. a^10
+  2.83278363733407593057e-10, -1.40964709572100445116e-10, 3.50765581669707359838e-11,
+  -5.81928964102216668642e-12, 7.24136092457324033858e-13, -7.20932752746841370863e-14,
+  5.9816492677620678063e-15, -4.2543365078918641397e-16, 2.64777452364433066838e-17,
+  -1.46489553554190588605e-18, 7.29462081774903735382e-20,
+  // c^10: a^0 .. a^9
+  -1.28149735974636768288e-11, 6.38216076395424221511e-12, -1.58933531246804948496e-12,
+  2.63875275429255624729e-13, -3.28600869369829636927e-14, 3.27380869255025573955e-15,
+  -2.71819315133676549449e-16, 1.93456510810089201168e-17, -1.20480410744022492931e-18,
+  6.66988341108665056789e-20,
+  // c^11: a^0 .. a^8
+  5.31846730329520184593e-13, -2.65036953947544225322e-13, 6.60414237647069437193e-14,
+  -1.09712095284799332494e-14, 1.36701264956156059736e-15, -1.36269479107437267912e-16,
+  1.13203765281041545304e-17, -8.06108053370228998647e-19, 5.02284842988581267771e-20,
+  // c^12: a^0 .. a^7
+  -2.03874579959649404094e-14, 1.01646870350252551899e-14, -2.53401856590970911401e-15,
+  4.21161534955576394918e-16, -5.25004252615601302131e-17, 5.23576888826891553893e-18,
+  -4.35141010474420741179e-19, 3.09988475876031761257e-20,
+  // c^13: a^0 .. a^6
+  7.26049073930375370705e-16, -3.6213038785936209992e-16, 9.03119440403384047042e-17,
+  -1.50156822543289462778e-17, 1.87247848616697836239e-18, -1.86805189542229283727e-19,
+  1.55306585636712121772e-20,
+  // c^14: a^0 .. a^5
+  -2.41420258572908066614e-17, 1.20450537610569185923e-17, -3.00484739600230302241e-18,
+  4.99750540031915070093e-19, -6.23381081627418038578e-20, 6.22088238179076307684e-21,
+  // c^15: a^0 .. a^4
+  7.52815860066057412021e-19, -3.75695036226147969825e-19, 9.37473328160946590052e-20,
+  -1.5595443884866448838e-20, 1.94582732474251100926e-21,
+  // c^16: a^0 .. a^3
+  -2.20997080133028217544e-20, 1.10312828234469547245e-20, -2.7532197370498238685e-21,
+  4.58109958087820343719e-22,
+  // c^17: a^0 .. a^2
+  6.12849045747053040248e-22, -3.05964425992335038863e-22, 7.63770136479907304555e-23,
+  // c^18: a^0 .. a^1
+  -1.61033908417018441507e-23, 8.04082943512777643151e-24,
+  // c^19: a^0 .. a^0
+  4.02041471756388821575e-25,
+};
+// Back = Psi - zeta likewise.
+constexpr double kBackSeries[] = {
+  // c^0: a^0 .. a^19
+  0.0, 1.66666666666666666667e-1, -5.83333333333333333333e-2, 1.13095238095238095238e-2,
+  -1.54596560846560846561e-3, 1.6421657046657046657e-4, -1.43013814888814888815e-5,
+  1.05676537968204634871e-6, -6.78615635340512791493e-8, 3.85493960236768544302e-9,
+  -1.96383526091162983639e-10, 9.07026090820617164717e-12, -3.83197894324211806296e-13,
+  1.49185636785308126409e-14, -5.38575256151456759797e-16, 1.81262112197904690184e-17,
+  -5.71378835885741276857e-19, 1.69379586424825180933e-20, -4.73886056854742873699e-22,
+  1.25529660064933855831e-23,
+  // c^1: a^0 .. a^18
+  3.33333333333333333333e-1, -1.75e-1, 4.52380952380952380952e-2, -7.72982804232804232804e-3,
+  9.85299422799422799423e-4, -1.0010967042217042217e-4, 8.4541230374563707897e-6,
+  -6.10754071806461512344e-7, 3.85493960236768544302e-8, -2.16021878700279282003e-9,
+  1.08843130898474059766e-10, -4.98157262621475348185e-12, 2.08859891499431376973e-13,
+  -8.07862884227185139695e-15, 2.90019379516647504294e-16, -9.71344021005760170656e-18,
+  3.04883255564685325679e-19, -9.00383508024011460028e-21, 2.51059320129867711662e-22,
+  // c^2: a^0 .. a^17
+  -1.0e-1, 5.05952380952380952381e-2, -1.27728174603174603175e-2, 2.14646464646464646465e-3,
+  -2.70230348355348355348e-4, 2.71928592241092241092e-5, -2.27872075585770438712e-6,
+  1.63581077931810000953e-7, -1.02701682665493847862e-8, 5.72923128066712781777e-10,
+  -2.87547709847137922501e-11, 1.31160596129617357218e-12, -5.48273682401147436711e-14,
+  2.11510535096078708991e-15, -7.57523160594945254727e-17, 2.53174574564501403501e-18,
+  -7.93134925018277177985e-20, 2.33821013079212685566e-21,
+  // c^3: a^0 .. a^16
+  1.78571428571428571429e-2, -8.96990740740740740741e-3, 2.2516835016835016835e-3,
+  -3.76663267288267288267e-4, 4.72400863025863025863e-5, -4.73841128999676793794e-6,
+  3.95974444002372278946e-7, -2.83571957555764346024e-8, 1.77659311248886893695e-9,
+  -9.892144733244609235e-11, 4.95648599398309834403e-12, -2.25740678377462962431e-13,
+  9.42341127307803337129e-15, -3.63078210066559762464e-16, 1.29887563606254636046e-17,
+  -4.3364605343962850494e-19, 1.35719215256177875401e-20,
+  // c^4: a^0 .. a^15
+  -2.31481481481481481481e-3, 1.16003787878787878788e-3, -2.90616501554001554002e-4,
+  4.8530028998778998779e-5, -6.0772130366569704805e-6, 6.08748540229932128797e-7,
+  -5.08095849461048226958e-8, 3.63468665943246486276e-9, -2.27489260863073611023e-10,
+  1.26552390510926300432e-11, -6.33568215274240698262e-13, 2.88335019877730488188e-14,
+  -1.20278714420404459329e-15, 4.63122599601138903873e-17, -1.65576292947896365928e-18,
+  5.52482248835837434212e-20,
+  // c^5: a^0 .. a^14
+  2.36742424242424242424e-4, -1.1852297008547008547e-4, 2.9666514041514041514e-5,
+  -4.95005945086367880486e-6, 6.19426468199365516187e-7, -6.20063011346107643837e-8,
+  5.17225061706219443914e-9, -3.69791818614344457371e-10, 2.31326567883720337053e-11,
+  -1.28624902826404293088e-12, 6.43653629611798442516e-14, -2.9280124644106393325e-15,
+  1.220934230073338885e-16, -4.69934801784726036109e-18, 1.67952764182669552702e-19,
+  // c^6: a^0 .. a^13
+  -2.00320512820512820513e-5, 1.00239748677248677249e-5, -2.50789334831154684096e-6,
+  4.18285499202117494171e-7, -5.2322069229332408727e-8, 5.23570448754041510843e-9,
+  -4.36589341976190338605e-10, 3.12042810465004171392e-11, -1.95143386550916034769e-12,
+  1.08475625595580317119e-13, -5.42681184972314098756e-15, 2.46806710981618660154e-16,
+  -1.02890044862674550689e-17, 3.95932198911542670471e-19,
+  // c^7: a^0 .. a^12
+  1.44675925925925925926e-6, -7.23759555905695611578e-7, 1.81031537858808240645e-7,
+  -3.01866820172675957973e-8, 3.77512007113567059628e-9, -3.77684877295162136001e-10,
+  3.14877075157003603825e-11, -2.25009027224082193497e-12, 1.40689432268596760495e-13,
+  -7.81925509750039429382e-15, 3.91117250241332272105e-16, -1.77848951183985184666e-17,
+  7.41314945803879658138e-19,
+  // c^8: a^0 .. a^11
+  -9.11823062558356676004e-8, 4.56078165610786224821e-8, -1.1406000974037275729e-8,
+  1.90165597334536581431e-9, -2.37786773677720154816e-10, 2.3786447265364680572e-11,
+  -1.98283503699449136174e-12, 1.41675042042980126458e-13, -8.85737219643254066119e-15,
+  4.92221752200731239316e-16, -2.46181975528209981522e-17, 1.11932495950583606021e-18,
+  // c^9: a^0 .. a^10
+  5.09901054720133667502e-9, -2.55017974589527168892e-9, 6.37709555699872297526e-10,
+  -1.06311729336785005565e-10, 1.32922412797685724976e-11, -1.32954446194790551606e-12,
+  1.10821495500787069956e-13, -7.91764811839289485475e-15, 4.94964865337436772611e-16,
+  -2.75041383852292096303e-17, 1.37550548786106540228e-18,
+  // c^10: a^0 .. a^9
+  -2.56299471949273536575e-10, 1.28175062009414364487e-10, -3.20499703808741021905e-11,
+  5.34267567346110298785e-12, -6.6795878167431186288e-13, 6.68080781685792269177e-14,
+  -5.56833792329378033866e-15, 3.97808437378095143319e-16, -2.48673264212537790354e-17,
+  1.38175286192768927014e-18,
+  // c^11: a^0 .. a^8
+  1.1700628067249444061e-11, -5.85120044484193789749e-12, 1.46301792593266358698e-12,
+  -2.43872015421081821868e-13, 3.04883904691336587923e-14, -3.04927083276208467105e-15,
+  2.54141316127689340383e-16, -1.81554414220435920666e-17, 1.1348683579145056898e-18,
+  // c^12: a^0 .. a^7
+  -4.89298991903158569825e-13, 2.44678537914536499927e-13, -6.11767876714807296653e-14,
+  1.01973061712761634016e-14, -1.27480803801740734436e-15, 1.27495077439627831918e-16,
+  -1.06257628501836415469e-17, 7.59065713887972701594e-19,
+  // c^13: a^0 .. a^6
+  1.88772759221897596383e-14, -9.43953211020070540459e-15, 2.36010368047467847142e-15,
+  -3.93386921831507199743e-16, 4.91778470245625398903e-17, -4.91822736153072254154e-18,
+  4.09888720692408106595e-19,
+  // c^14: a^0 .. a^5
+  -6.75976724004142586518e-16, 3.38014321169659777997e-16, -8.4509996336676871125e-17,
+  1.40860567487479472878e-17, -1.76088780293474099088e-18, 1.76101708727957516397e-19,
+  // c^15: a^0 .. a^4
+  2.25844758019817223606e-17, -1.12929507947977419165e-17, 2.82341412493987781258e-18,
+  -4.70598132407795629759e-19, 5.88283697118402488153e-20,
+  // c^16: a^0 .. a^3
+  -7.07190656425690296141e-19, 3.53613899396049604223e-19, -8.84080758178243158684e-20,
+  1.47354393010578696124e-20,
+  // c^17: a^0 .. a^2
+  2.08368675553998033684e-20, -1.04188938745810931655e-20, 2.60483756149536632063e-21,
+  // c^18: a^0 .. a^1
+  -5.79722070301266389424e-22, 2.89871901136356340356e-22,
+  // c^19: a^0 .. a^0
+  1.52775759267427752199e-23,
+};
+
+// 1 / (n! (2n + 1)), n = 0 .. 19.
+constexpr double kDawsonSeries[] = {
+  1.0, 3.33333333333333333333e-1, 1.0e-1, 2.38095238095238095238e-2, 4.62962962962962962963e-3,
+  7.57575757575757575758e-4, 1.06837606837606837607e-4, 1.32275132275132275132e-5,
+  1.45891690009337068161e-6, 1.45038522231504687645e-7, 1.31225329638028050726e-8,
+  1.08922210371485733805e-9, 8.35070279514723959168e-11, 5.94779401363763503681e-12,
+  3.9554295164585257634e-13, 2.46682701026445692771e-14, 1.4483264643598137265e-15,
+  8.03273501241577360914e-17, 4.22140728880708823303e-18, 2.10785519144213582486e-19 };
+// exp(-(n h)^2), h = 1/4, n = 1, 3, .., 27.
+constexpr double kRybickiWeights[] = {
+  9.3941306281347578612e-1, 5.69782824730923009767e-1, 2.09611387151097822524e-1,
+  4.67706223839589836528e-2, 6.32971542748574657687e-3, 5.19574682154838481765e-4,
+  2.58681002226541212704e-5, 7.81148940830449079547e-7, 1.43072419185676883347e-8,
+  1.58939100945163665287e-10, 1.07092323825080764559e-12, 4.37661850287084989382e-15,
+  1.08485526404293780251e-17, 1.63101392267018567864e-20 };
+
+// Per-type constants. Real is float or double; float runs the same formulas in float.
+template <typename Real>
+struct Limits
+{
+  static_assert(std::is_same<Real, float>::value || std::is_same<Real, double>::value,
+    "zooSegmentIntegral: Real must be float or double");
+  static constexpr bool IsDouble = std::is_same<Real, double>::value;
+  static constexpr Real Eps = std::numeric_limits<Real>::epsilon();
+  // Erfcx: exp(x^2) erfc(x) below this, the asymptotic series from it on (the series needs 11
+  // terms at x = 12 in double, 7 at x = 6 in float; erfc underflows near 26.5 and 9.2).
+  static constexpr Real ErfcxAsymptotic = IsDouble ? Real(12) : Real(6);
+  // Above this exp(x^2) (in 2 exp(x^2) - erfcx(-x)) is formed as a product of two halves so that
+  // it overflows only when the product does: just below ln(max).
+  static constexpr Real ExpSplit =
+    Real(0.98 * 0.6931471805599453 * std::numeric_limits<Real>::max_exponent);
+};
+
+// Series orders of the thin-segment series by s = a + c (truncation error < eps / 5 up to each
+// bound, measured at 40 digits on a + c = bound).
+constexpr double kSeriesBound[] = { 1e-6, 1e-4, 1e-3, 1e-2, 0.05, 0.1, 0.25, 0.5, 1.0, 2.0 };
+constexpr int kSeriesOrderDouble[] = { 3, 4, 5, 6, 8, 9, 11, 13, 15, 19 };
+constexpr int kSeriesOrderFloat[] = { 2, 2, 3, 3, 4, 5, 6, 7, 9, 11 };
+constexpr int kSeriesTiers = 10;
+// The series is used for a + c <= kSeriesMax, on two pieces up to twice that, the closed forms
+// above.
+constexpr double kSeriesMax = 2.0;
+
+// exp(x^2) for x >= 0 with the rounding error of x*x put back (x^2 = hi + lo exactly).
+template <typename Real>
+inline Real ExpSquare(Real x)
+{
+  const Real hi = x * x;
+  const Real lo = std::fma(x, x, -hi);
+  if (hi < Limits<Real>::ExpSplit)
+  {
+    const Real e = std::exp(hi);
+    return e + e * lo;
+  }
+  if (!(hi <= 2 * Limits<Real>::ExpSplit))
+  {
+    return std::numeric_limits<Real>::infinity(); // far beyond the range (lo may be -inf here)
+  }
+  const Real t = std::exp(hi / 2); // finite here; the product overflows only if it must
+  return t * (t + t * lo);
+}
+
+// exp(-x^2) for x >= 0, likewise.
+template <typename Real>
+inline Real ExpMinusSquare(Real x)
+{
+  const Real hi = x * x;
+  const Real lo = std::fma(x, x, -hi);
+  const Real e = std::exp(-hi);
+  return e - e * lo;
+}
+
+template <typename Real>
+Real ErfcxT(Real x)
+{
+  if (x < 0)
+  {
+    // erfcx(x) = 2 exp(x^2) - erfcx(-x): the first term is >= 2 and the second <= 1.
+    const Real e2 = ExpSquare(-x);
+    const Real rest = ErfcxT(-x);
+    return (e2 + e2) - rest;
+  }
+  if (x < Limits<Real>::ErfcxAsymptotic)
+  {
+    return ExpSquare(x) * std::erfc(x);
+  }
+  // erfcx(x) ~ 1/(x sqrt(pi)) sum_n (-1)^n (2n-1)!! / (2x^2)^n: alternating, the error is below
+  // the first omitted term, which falls below eps/4 long before the terms start to grow.
+  const Real r = Real(1) / (2 * x * x);
+  Real term = 1;
+  Real sum = 1;
+  for (int n = 1; n < 40; ++n)
+  {
+    term *= -Real(2 * n - 1) * r;
+    sum += term;
+    if (std::fabs(term) < Limits<Real>::Eps / 4)
+    {
+      break;
+    }
+  }
+  return sum / (x * Real(1.7724538509055160273)); // sqrt(pi)
+}
+
+template <typename Real>
+Real DawsonT(Real x)
+{
+  const Real ax = std::fabs(x);
+  Real f;
+  if (ax < 1)
+  {
+    // F(x) = exp(-x^2) sum_n x^(2n+1) / (n! (2n+1)): positive terms, no cancellation.
+    const Real x2 = ax * ax;
+    Real sum = Real(kDawsonSeries[19]);
+    for (int n = 18; n >= 0; --n)
+    {
+      sum = sum * x2 + Real(kDawsonSeries[n]);
+    }
+    f = ax * sum * ExpMinusSquare(ax);
+  }
+  else if (ax < 10)
+  {
+    // Rybicki: F(x) = lim_{h->0} 1/sqrt(pi) sum_{n odd} exp(-(x - n h)^2) / n, with h = 1/4
+    // (sampling error ~exp(-(pi/(2h))^2) < 1e-17), summed around n0 = the even integer nearest
+    // x/h; terms up to |n| = 27 (the next is below 1e-18 of F). x - n0 h is exact.
+    const Real h = Real(0.25);
+    const int n0 = 2 * static_cast<int>(std::nearbyint(ax / (2 * h)));
+    const Real xp = ax - Real(n0) * h; // in [-h, h]
+    const Real q = std::exp(2 * h * xp);
+    const Real qinv = 1 / q;
+    const Real q2 = q * q;
+    const Real qinv2 = qinv * qinv;
+    Real up = q;      // q^n
+    Real down = qinv; // q^-n
+    Real sum = 0;
+    for (int i = 0; i < 14; ++i)
+    {
+      const int n = 2 * i + 1;
+      sum += Real(kRybickiWeights[i]) * (up / Real(n0 + n) + down / Real(n0 - n));
+      up *= q2;
+      down *= qinv2;
+    }
+    f = sum * std::exp(-xp * xp) * Real(0.56418958354775628695); // 1/sqrt(pi)
+  }
+  else
+  {
+    // F(x) ~ 1/(2x) sum_n (2n-1)!! / (2x^2)^n: positive terms whose ratio stays below 1/7 up to
+    // the cut, so the tail after the last term is below a sixth of it.
+    const Real r = Real(1) / (2 * ax * ax);
+    Real term = 1;
+    Real sum = 1;
+    for (int n = 1; n < 40; ++n)
+    {
+      term *= Real(2 * n - 1) * r;
+      sum += term;
+      if (term < Limits<Real>::Eps / 8)
+      {
+        break;
+      }
+    }
+    f = sum / (2 * ax);
+  }
+  return x < 0 ? -f : f;
+}
+
+// The series of a fixed order: the terms of total degree <= Order, Horner in c for all powers of
+// a in lockstep (independent, so they pipeline), then Horner in a. Fixed at compile time so that
+// it unrolls completely.
+template <int Order, typename Real>
+inline void SeriesOfOrder(Real a, Real c, Real& front, Real& back)
+{
+  Real pf[Order + 1]; // pf[k]: the coefficient of a^k in Front, a polynomial in c
+  Real pb[Order + 1];
+  for (int k = 0; k <= Order; ++k)
+  {
+    const int column = (Order - k) * (kSeriesDegree + 1) - ((Order - k) * (Order - k - 1)) / 2;
+    pf[k] = Real(kFrontSeries[column + k]);
+    pb[k] = Real(kBackSeries[column + k]);
+  }
+  for (int m = Order - 1; m >= 0; --m)
+  {
+    const int column = m * (kSeriesDegree + 1) - (m * (m - 1)) / 2;
+    for (int k = 0; k < Order - m; ++k)
+    {
+      pf[k] = pf[k] * c + Real(kFrontSeries[column + k]);
+      pb[k] = pb[k] * c + Real(kBackSeries[column + k]);
+    }
+  }
+  Real f = pf[Order];
+  Real b = pb[Order];
+  for (int k = Order - 1; k >= 0; --k)
+  {
+    f = f * a + pf[k];
+    b = b * a + pb[k];
+  }
+  front = f;
+  back = b;
+}
+
+// Front and Back of a thin segment (a + c <= kSeriesMax): power series in a and c whose
+// coefficients were derived exactly (Front = sum_n (-1)^(n+1)/n! int E^n, Back = sum_n
+// (-1)^(n+1)/n! int (E(1)^n - E^n)); the leading terms (2a + c)/6 and (a + 2c)/6 are positive and
+// dominate, so the sums keep relative accuracy however thin the segment. The order is the
+// smallest whose truncation error is below eps/5 for the a + c at hand (kSeriesBound).
+template <typename Real>
+inline void SeriesWeights(Real a, Real c, Real& front, Real& back)
+{
+  const Real s = a + c;
+  int tier = 0;
+  while (tier < kSeriesTiers - 1 && s > Real(kSeriesBound[tier]))
+  {
+    ++tier;
+  }
+  switch (Limits<Real>::IsDouble ? kSeriesOrderDouble[tier] : kSeriesOrderFloat[tier])
+  {
+    case 2: SeriesOfOrder<2>(a, c, front, back); break;
+    case 3: SeriesOfOrder<3>(a, c, front, back); break;
+    case 4: SeriesOfOrder<4>(a, c, front, back); break;
+    case 5: SeriesOfOrder<5>(a, c, front, back); break;
+    case 6: SeriesOfOrder<6>(a, c, front, back); break;
+    case 7: SeriesOfOrder<7>(a, c, front, back); break;
+    case 8: SeriesOfOrder<8>(a, c, front, back); break;
+    case 9: SeriesOfOrder<9>(a, c, front, back); break;
+    case 11: SeriesOfOrder<11>(a, c, front, back); break;
+    case 13: SeriesOfOrder<13>(a, c, front, back); break;
+    case 15: SeriesOfOrder<15>(a, c, front, back); break;
+    default: SeriesOfOrder<kSeriesDegree>(a, c, front, back); break;
+  }
+}
+} // namespace segment_detail
+
+// exp(x^2) erfc(x) for all real x, relative error ~1e-15 (see Documents/segment-integral.md);
+// +inf only where the value exceeds the double range (x below about -26.6).
+inline double Erfcx(double x)
+{
+  return segment_detail::ErfcxT<double>(x);
+}
+
+// Dawson's integral F(x) = exp(-x^2) int_0^x exp(t^2) dt for all real x, relative error ~1e-15.
+inline double Dawson(double x)
+{
+  return segment_detail::DawsonT<double>(x);
+}
+
+template <typename Real>
+struct SegmentWeights
+{
+  Real Front;         // weight of the front colour: 1 - Psi
+  Real Back;          // weight of the back colour: Psi - zeta
+  Real Transmittance; // zeta = exp(-(a + c) / 2)
+  Real Opacity;       // 1 - zeta
+};
+
+// The weights of one segment with optical depths a = tau_f D (front) and c = tau_b D (back),
+// both >= 0 (negative or NaN inputs count as 0; an infinite one makes the segment opaque at its
+// front). Real = double is the reference path; Real = float computes the same formulas in float
+// (the "float path"). Every branch keeps Front and Back to a relative accuracy (see the document
+// for the measured errors), however small they are.
+template <typename Real>
+SegmentWeights<Real> LinearSegmentWeights(Real a, Real c)
+{
+  using namespace segment_detail;
+  if (!(a > 0))
+  {
+    a = 0;
+  }
+  if (!(c > 0))
+  {
+    c = 0;
+  }
+  const Real s = a + c;
+  SegmentWeights<Real> w;
+  if (!(s <= std::numeric_limits<Real>::max()))
+  {
+    w.Front = 1;
+    w.Back = 0;
+    w.Transmittance = 0;
+    w.Opacity = 1;
+    return w;
+  }
+  // The depth (a + c)/2 = half + halfLo exactly (two-sum): exp(-depth) has a condition number of
+  // the depth itself, so the rounding of a + c would cost up to depth * eps (6e-14 at depth 560).
+  const Real half = s / 2;
+  const Real halfLo = ((a - (s - (s - a))) + (c - (s - a))) / 2;
+  const Real e = std::exp(-half);
+  w.Transmittance = e - e * halfLo;
+  w.Opacity = -std::expm1(-half) + e * halfLo;
+  if (s <= Real(kSeriesMax))
+  {
+    SeriesWeights(a, c, w.Front, w.Back);
+    return w;
+  }
+  if (s <= Real(2 * kSeriesMax))
+  {
+    // Two thin pieces, split at x0 where the optical depth E(x0) is half the total, so that each
+    // piece holds depth s/4 (a + c = s/2 <= kSeriesMax): E(x0) = s/4 gives the stable root
+    // x0 = (s/2) / (a + sqrt((a^2 + c^2)/2)), in [0.29, 0.71]. With tau_0 = a (1 - x0) + c x0 the
+    // extinction (times D) and C_0 = C_f (1 - x0) + C_b x0 the colour at the split,
+    //   Front = F1 + (1 - x0)(B1 + zeta1 F2),  Back = x0 (B1 + zeta1 F2) + zeta1 B2:
+    // sums of positive terms at the accuracy of the series.
+    const Real x0 = (s / 2) / (a + std::sqrt((a * a + c * c) / 2));
+    const Real y0 = 1 - x0;
+    const Real tau0 = a * y0 + c * x0;
+    Real front1, back1, front2, back2;
+    SeriesWeights(a * x0, tau0 * x0, front1, back1);
+    SeriesWeights(tau0 * y0, c * y0, front2, back2);
+    const Real zeta1 = std::exp(-(a * x0 + tau0 * x0) / 2);
+    const Real middle = back1 + zeta1 * front2; // the weight of C_0
+    w.Front = front1 + y0 * middle;
+    w.Back = x0 * middle + zeta1 * back2;
+    return w;
+  }
+  // Thick segment (a + c > 4): Psi from a closed form, then Front = 1 - Psi and Back = Psi - zeta
+  // (Psi < 0.6 and zeta < 0.14 here: these subtractions lose at most about a factor of 2).
+  const Real zeta = w.Transmittance;
+  const Real b = c - a; // exact when a and c are within a factor of two of each other
+  Real psi;
+  if (b == 0)
+  {
+    psi = -std::expm1(-a) / a;
+  }
+  else if (b > 0)
+  {
+    // Psi = sqrt(pi/(2b)) [erfcx(A) - zeta erfcx(C)], A = a/sqrt(2b), C = c/sqrt(2b). Since
+    // C^2 - A^2 = (a + c)/2, the bracket is exp(A^2) (erfc(A) - erfc(C)), and as the hazard of
+    // erfc exceeds 2t, erfc(C) < zeta erfc(A): no cancellation, also as b -> 0 (A, C -> inf).
+    const Real r = std::sqrt(2 * b);
+    psi = Real(1.7724538509055160273) / r * (ErfcxT(a / r) - zeta * ErfcxT(c / r));
+  }
+  else
+  {
+    // Psi = sqrt(2/|b|) [F(A) - zeta F(C)], A = a/sqrt(2|b|), C = c/sqrt(2|b|): the bracket is
+    // exp(-A^2) int_C^A exp(t^2) dt; for a + c > 4 the subtracted part is at most 0.21 of the
+    // first (near a + c = 4; it tends to zeta as b -> 0), so no cancellation.
+    const Real r = std::sqrt(-2 * b);
+    psi = 2 / r * (DawsonT(a / r) - zeta * DawsonT(c / r));
+  }
+  w.Front = 1 - psi;
+  w.Back = psi - zeta;
+  return w;
+}
+
+// A piecewise-linear transfer function: colour and extinction (per unit length) linear between
+// strictly increasing breakpoints Values, constant beyond the ends. All vectors have the size of
+// Values; Extinction >= 0 (a negative one counts as 0). An empty function is black and
+// transparent.
+struct LinearTransferFunction
+{
+  std::vector<double> Values;
+  std::vector<double> Red, Green, Blue, Extinction;
+
+  void Evaluate(double s, double rgb[3], double& extinction) const
+  {
+    const std::size_t n = this->Values.size();
+    if (n == 0)
+    {
+      rgb[0] = rgb[1] = rgb[2] = extinction = 0;
+      return;
+    }
+    // The first breakpoint above s; beyond the ends the end values (NaN takes the last).
+    const std::size_t i =
+      std::upper_bound(this->Values.begin(), this->Values.end(), s) - this->Values.begin();
+    if (i == 0 || i == n)
+    {
+      this->At(i == n ? n - 1 : 0, rgb, extinction);
+      return;
+    }
+    const double t = (s - this->Values[i - 1]) / (this->Values[i] - this->Values[i - 1]);
+    auto mix = [t, i](const std::vector<double>& v) { return v[i - 1] + t * (v[i] - v[i - 1]); };
+    rgb[0] = mix(this->Red);
+    rgb[1] = mix(this->Green);
+    rgb[2] = mix(this->Blue);
+    extinction = mix(this->Extinction);
+  }
+
+  // The values at breakpoint i.
+  void At(std::size_t i, double rgb[3], double& extinction) const
+  {
+    rgb[0] = this->Red[i];
+    rgb[1] = this->Green[i];
+    rgb[2] = this->Blue[i];
+    extinction = this->Extinction[i];
+  }
+};
+
+// The emission-absorption integral over one ray segment of `length` along which the scalar goes
+// linearly from sFront (the end nearest the eye) to sBack: the segment is split at every
+// breakpoint strictly between the two (found by binary search: O(log n + pieces)), each piece is
+// integrated exactly with LinearSegmentWeights<double> and the pieces are composited front to
+// back. rgba[0..2] is the premultiplied colour, rgba[3] = 1 - transmittance (formed from the
+// total optical depth, so it keeps its relative accuracy when small). length <= 0 gives zeros.
+inline void IntegrateLinearSegment(
+  const LinearTransferFunction& tf, double sFront, double sBack, double length, double rgba[4])
+{
+  rgba[0] = rgba[1] = rgba[2] = rgba[3] = 0;
+  if (!(length > 0) || tf.Values.empty())
+  {
+    return;
+  }
+  double rgbFront[3], tauFront, rgbBack[3], tauBack;
+  tf.Evaluate(sFront, rgbFront, tauFront);
+  double depth = 0;         // optical depth in front of the current piece
+  double transmittance = 1; // exp(-depth)
+  // Adds the piece from the current front (rgbFront, tauFront) to (rgbBack, tauBack).
+  auto piece = [&](double pieceLength) {
+    const SegmentWeights<double> w =
+      LinearSegmentWeights<double>(tauFront * pieceLength, tauBack * pieceLength);
+    for (int k = 0; k < 3; ++k)
+    {
+      rgba[k] += transmittance * (rgbFront[k] * w.Front + rgbBack[k] * w.Back);
+    }
+    depth += (std::max(tauFront, 0.0) + std::max(tauBack, 0.0)) * pieceLength / 2;
+    transmittance *= w.Transmittance;
+    for (int k = 0; k < 3; ++k)
+    {
+      rgbFront[k] = rgbBack[k];
+    }
+    tauFront = tauBack;
+  };
+  const std::vector<double>& v = tf.Values;
+  if (sFront != sBack && sFront == sFront && sBack == sBack)
+  {
+    const double span = sBack - sFront; // the scalar change over the whole segment
+    double at = sFront;                 // the scalar at the current piece's front
+    if (sFront < sBack)
+    {
+      // Breakpoints in (sFront, sBack), ascending.
+      for (std::size_t i = std::upper_bound(v.begin(), v.end(), sFront) - v.begin();
+           i < v.size() && v[i] < sBack; ++i)
+      {
+        tf.At(i, rgbBack, tauBack);
+        piece((v[i] - at) / span * length);
+        at = v[i];
+      }
+    }
+    else
+    {
+      // Breakpoints in (sBack, sFront), descending.
+      for (std::size_t i = std::lower_bound(v.begin(), v.end(), sFront) - v.begin();
+           i > 0 && v[i - 1] > sBack; --i)
+      {
+        tf.At(i - 1, rgbBack, tauBack);
+        piece((v[i - 1] - at) / span * length);
+        at = v[i - 1];
+      }
+    }
+    tf.Evaluate(sBack, rgbBack, tauBack);
+    piece((sBack - at) / span * length);
+  }
+  else
+  {
+    tf.Evaluate(sBack, rgbBack, tauBack);
+    piece(length);
+  }
+  rgba[3] = -std::expm1(-depth);
+}
+} // namespace zoo
+
+#endif
