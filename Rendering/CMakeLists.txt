@@ -1,16 +1,23 @@
 set(classes
   vtkZooOSMesaRenderWindow
+  vtkZooProjectedCellMapper
   vtkZooRenderCapture
   vtkZooTransferFunction)
 
-# Plain C++ headers of the module (the tests include them from the source tree).
+# The algorithms behind the mapper, plain C++ that the tests use from the source tree.
+set(sources
+  zooCellRasterizer.cxx)
 set(private_headers
+  zooCellRasterizer.h
   zooSegmentIntegral.h)
 
 vtk_module_add_module(ZooVolume::Rendering
   CLASSES ${classes}
+  SOURCES ${sources}
   PRIVATE_HEADERS ${private_headers})
 # OSMesa is not linked here: its gl* symbols must come first in the process's lookup order, which
 # only the preload library (Module/OSMesaPreload) linked first, or loaded first, can ensure. The
 # window finds OSMesa's entry points at run time and says so loudly when they are missing.
 vtk_module_link(ZooVolume::Rendering PRIVATE ${CMAKE_DL_LIBS})
+find_package(Threads REQUIRED)
+vtk_module_link(ZooVolume::Rendering PRIVATE Threads::Threads)

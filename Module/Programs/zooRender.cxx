@@ -1,5 +1,6 @@
-// zoo-render: direct volume rendering of an unstructured grid with one of VTK's own unstructured
-// volume mappers (the peers ZooVolume is measured against), headless through OSMesa by default.
+// zoo-render: direct volume rendering of an unstructured grid with ZooVolume's projected-cell
+// mapper (--mapper zoo) or one of VTK's own unstructured volume mappers (the peers ZooVolume is
+// measured against), headless through OSMesa by default.
 // Writes a PNG over a background, the volume alone as float premultiplied RGBA EXR, and a JSON
 // file of timings and facts. Every failure is one line "zoo-render: error: ..." and exit status 1;
 // VTK's own errors are caught by an output window and turned into such a line.
@@ -9,12 +10,14 @@
 // (shared with zoo-reference, as is zooMeshInput under zooRenderInput).
 //
 // Choices (see --help):
+// - zoo takes every linear zoo cell as it is (its own decomposition splits what must be split) and
+//   writes its own float image as the EXR, the float framebuffer it composites in.
 // - Default mapper vtk-bunyk (exact ordering along each ray). vtk-zsweep is the only peer that
 //   draws hexahedra, wedges and pyramids as they are; vtk-pt, vtk-bunyk and vtk-bunyk-ppi accept
 //   tetrahedra only: any other input is first split by vtkDataSetTriangleFilter (TetrahedraOnly),
 //   as ParaView does, and the stats say so.
 // - Cells beyond the four linear zoo cells (quadratic and higher-order cells, pentagonal and
-//   hexagonal prisms, polyhedra) are tetrahedralized for every mapper, vtk-zsweep included: its
+//   hexagonal prisms, polyhedra) are tetrahedralized for every peer, vtk-zsweep included: its
 //   face list keeps the first three points of each face only, so a pentagon or a curved quadratic
 //   face would be drawn as one triangle (holes). A warning says so.
 // - Cell scalars are averaged to the points (vtkCellDataToPointData): the peers integrate linear
@@ -30,7 +33,10 @@
 #include "zooRenderOptions.h"
 #include "zooRenderPeers.h"
 
+#include "vtkZooCellDecomposition.h"
+#include "vtkZooEXRWriter.h"
 #include "vtkZooOSMesaRenderWindow.h"
+#include "vtkZooProjectedCellMapper.h"
 #include "vtkZooRenderCapture.h"
 #include "vtkZooVisibilitySort.h"
 
@@ -44,6 +50,7 @@
 #include "vtkSmartPointer.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkVolume.h"
+#include "vtkVolumeCollection.h"
 #include "vtk_jsoncpp.h"
 
 #include <dlfcn.h>
@@ -200,6 +207,9 @@ struct ZooRenderFrames
   double MedianSeconds = 0.0; // of frames 2..N (the first frame's time if there is one frame)
   vtkNew<vtkZooRenderCapture> Capture;
   vtkImageData* Image = nullptr; // owned by Capture
+  // zoo: a copy of the mapper's float image of the first frame (the EXR), and its facts then.
+  vtkSmartPointer<vtkImageData> MapperImage;
+  Json::Value MapperStats;
   double NonBackground = 0.0;
   std::string RendererName;
 };
@@ -213,6 +223,42 @@ double TimedRender(const ZooRenderView& view, const std::string& mapper)
   const auto stop = std::chrono::steady_clock::now();
   CheckVTKErrors("rendering with " + mapper);
   return std::chrono::duration<double>(stop - start).count();
+}
+
+// zoo: keeps the first frame's float image and the mapper's facts of that frame.
+void RecordZooFrame(const ZooRenderView& view, ZooRenderFrames& frames)
+{
+  vtkVolume* volume = vtkVolume::SafeDownCast(view.Renderer->GetVolumes()->GetItemAsObject(0));
+  auto* zoo = volume ? vtkZooProjectedCellMapper::SafeDownCast(volume->GetMapper()) : nullptr;
+  if (!zoo)
+  {
+    return;
+  }
+  if (zoo->GetFloatImage())
+  {
+    frames.MapperImage = vtkSmartPointer<vtkImageData>::New();
+    frames.MapperImage->DeepCopy(zoo->GetFloatImage());
+  }
+  Json::Value& m = frames.MapperStats;
+  m["projection"] = "software";
+  m["threads"] = zoo->GetNumberOfThreads();
+  m["cells_drawn"] = static_cast<Json::Int64>(zoo->GetNumberOfCellsDrawn());
+  m["cells_traced"] = static_cast<Json::Int64>(zoo->GetNumberOfCellsTraced());
+  m["cells_transparent"] = static_cast<Json::Int64>(zoo->GetNumberOfTransparentCells());
+  m["cells_culled"] = static_cast<Json::Int64>(zoo->GetNumberOfCulledCells());
+  m["segments"] = static_cast<Json::Int64>(zoo->GetNumberOfSegments());
+  m["decomposition_s"] = zoo->GetDecompositionSeconds();
+  m["sort_s"] = zoo->GetSortSeconds();
+  m["projection_s"] = zoo->GetProjectionSeconds();
+  vtkZooCellDecomposition* d = zoo->GetDecomposition();
+  m["decomposed_cells"] = static_cast<Json::Int64>(d->GetNumberOfOutputCells());
+  m["cells_split"] = static_cast<Json::Int64>(d->GetNumberOfCellsSplit());
+  if (zoo->GetSortMode() != vtkZooProjectedCellMapper::SORT_CELL_CENTER)
+  {
+    vtkZooVisibilitySort* sort = zoo->GetVisibilitySort();
+    m["sort_used"] = sort->GetLastSortMode() == vtkZooVisibilitySort::Sxmpvo ? "sxmpvo" : "mpvo";
+    m["cells_in_cycles"] = static_cast<Json::Int64>(sort->GetNumberOfCellsInCycles());
+  }
 }
 
 // Renders --frames frames, turning the camera by --azimuth between them; captures the first.
@@ -242,6 +288,7 @@ void RenderFrames(
     frames.Seconds.push_back(TimedRender(view, options.Mapper));
     if (f == 0)
     {
+      RecordZooFrame(view, frames);
       frames.Image = frames.Capture->Capture(view.Window);
       CheckVTKErrors("reading the image back");
       if (!frames.Image)
@@ -281,7 +328,19 @@ void WriteImages(
   }
   if (!options.EXR.empty())
   {
-    if (!frames.Capture->WriteEXR(options.EXR.c_str()))
+    if (frames.MapperImage)
+    {
+      // zoo's own float framebuffer: the volume image before it is drawn into the 8-bit window.
+      vtkNew<vtkZooEXRWriter> exr;
+      exr->SetInputData(frames.MapperImage);
+      exr->SetFileName(options.EXR.c_str());
+      exr->Write();
+      if (exr->GetErrorCode() != 0)
+      {
+        Fail("writing " + options.EXR + ": " + zoo::LastVTKError("failed"));
+      }
+    }
+    else if (!frames.Capture->WriteEXR(options.EXR.c_str()))
     {
       Fail("writing " + options.EXR + ": " + zoo::LastVTKError("failed"));
     }
@@ -308,7 +367,11 @@ void WriteStats(const ZooRenderOptions& options, const ZooRenderInput& input,
   }
   Json::Value stats(Json::objectValue);
   stats["mapper"] = options.Mapper;
-  stats["sort"] = options.Mapper == "vtk-pt" ? options.Sort : "per-ray";
+  stats["sort"] = options.Sort;
+  if (!frames.MapperStats.isNull())
+  {
+    stats["zoo"] = frames.MapperStats;
+  }
   stats["input"] = input.Path;
   stats["array"] = scalars.Name;
   stats["array_association"] = scalars.OnCells ? "cell" : "point";
@@ -363,11 +426,24 @@ void WriteStats(const ZooRenderOptions& options, const ZooRenderInput& input,
 }
 }
 
-// vtk-pt with ZooVolume's exact sort instead of its own cell-centre sort: the drop-in through
-// vtkProjectedTetrahedraMapper::SetVisibilitySort (SXMPVO needs the render resolution).
+// zoo: its sort mode and threads. vtk-pt with ZooVolume's exact sort instead of its own
+// cell-centre sort: the drop-in through vtkProjectedTetrahedraMapper::SetVisibilitySort (SXMPVO
+// needs the render resolution).
 void UseVisibilitySort(const ZooRenderOptions& options, const ZooRenderVolume& volume)
 {
-  if (options.Sort == "centroid")
+  if (auto* zoo = vtkZooProjectedCellMapper::SafeDownCast(volume.Volume->GetMapper()))
+  {
+    zoo->SetSortMode(options.Sort == "centroid" ? vtkZooProjectedCellMapper::SORT_CELL_CENTER
+        : options.Sort == "mpvo"               ? vtkZooProjectedCellMapper::SORT_MPVO
+        : options.Sort == "sxmpvo"             ? vtkZooProjectedCellMapper::SORT_SXMPVO
+                                               : vtkZooProjectedCellMapper::SORT_AUTO);
+    if (options.Threads > 0)
+    {
+      zoo->SetNumberOfThreads(options.Threads);
+    }
+    return;
+  }
+  if (options.Mapper != "vtk-pt" || options.Sort == "centroid")
   {
     return;
   }
@@ -393,9 +469,17 @@ int main(int argc, char* argv[])
     std::cout << ZooRenderUsage();
     return 0;
   }
-  if (options.Sort != "centroid" && options.Mapper != "vtk-pt")
+  if (!options.Sort.empty() && options.Mapper != "vtk-pt" && options.Mapper != "zoo")
   {
-    Fail("--sort applies to vtk-pt, the peer that takes a vtkVisibilitySort");
+    Fail("--sort applies to zoo and to vtk-pt, the peer that takes a vtkVisibilitySort");
+  }
+  if (options.Threads > 0 && options.Mapper != "zoo")
+  {
+    Fail("--threads applies to zoo");
+  }
+  if (options.Sort.empty())
+  {
+    options.Sort = ZooRenderDefaultSort(options.Mapper);
   }
   if (options.Window == "osmesa")
   {

@@ -45,24 +45,36 @@ bool ParseInt(const std::string& text, long minimum, long maximum, int& value)
 
 const std::vector<std::string>& ZooRenderMapperNames()
 {
-  static const std::vector<std::string> names = { "vtk-pt", "vtk-bunyk", "vtk-bunyk-ppi",
+  static const std::vector<std::string> names = { "zoo", "vtk-pt", "vtk-bunyk", "vtk-bunyk-ppi",
     "vtk-zsweep" };
   return names;
+}
+
+std::string ZooRenderDefaultSort(const std::string& mapper)
+{
+  if (mapper == "zoo")
+  {
+    return "auto";
+  }
+  return mapper == "vtk-pt" ? "centroid" : "per-ray";
 }
 
 std::string ZooRenderUsage()
 {
   std::ostringstream s;
   s << "Usage: zoo-render [options]\n"
-       "Direct volume rendering of an unstructured grid with one of VTK's own unstructured volume\n"
-       "mappers (the peers ZooVolume is measured against), headless through OSMesa.\n"
+       "Direct volume rendering of an unstructured grid with ZooVolume's projected-cell mapper or\n"
+       "one of VTK's own unstructured volume mappers (the peers it is measured against), headless\n"
+       "through OSMesa.\n"
        "\n"
        "  --input FILE        .vtu (XML) or .vtk (legacy) unstructured grid; default: the bundled\n"
        "                      su2_knowles_beam_mixed.vtu (hexahedra, wedges, pyramids)\n"
        "  --array NAME        point or cell scalars; default: the active point scalars, else the\n"
        "                      first 1-component point array, else the active/first cell array.\n"
        "                      Cell arrays are averaged to the points; vectors use their magnitude\n"
-       "  --mapper NAME       vtk-pt         vtkProjectedTetrahedraMapper (OpenGL)\n"
+       "  --mapper NAME       zoo            vtkZooProjectedCellMapper: any linear zoo cells,\n"
+       "                                     exact sort and exact integration\n"
+       "                      vtk-pt         vtkProjectedTetrahedraMapper (OpenGL)\n"
        "                      vtk-bunyk      "
        "vtkUnstructuredGridVolumeRayCastMapper, linear integrator\n"
        "                      vtk-bunyk-ppi  the same with partial pre-integration\n"
@@ -97,8 +109,11 @@ std::string ZooRenderUsage()
        "  --stats FILE.json   timings and facts of the run (default zoo-render.json)\n"
        "                      An empty FILE for --output, --exr or --stats skips that output.\n"
        "  --window osmesa|x   headless OSMesa (default) or an X window (needs DISPLAY)\n"
-       "  --sort NAME         vtk-pt's visibility sort: centroid (VTK's vtkCellCenterDepthSort,\n"
-       "                      default) or vtkZooVisibilitySort in mode auto, mpvo or sxmpvo\n"
+       "  --sort NAME         the visibility sort of zoo and vtk-pt: centroid (VTK's\n"
+       "                      vtkCellCenterDepthSort, vtk-pt's default) or vtkZooVisibilitySort in\n"
+       "                      mode auto (zoo's default), mpvo or sxmpvo\n"
+       "  --projection MODE   zoo's cell projection: software (the one built so far, default)\n"
+       "  --threads N         zoo's projection threads (default: the hardware's concurrency)\n"
        "  --help              this text\n"
        "The images are those of the first frame; with --frames N > 1 the stats give the median\n"
        "of frames 2..N as median_frame_s. NaN or infinite scalars are reported and drawn\n"
@@ -134,7 +149,7 @@ bool ZooParseRenderOptions(int argc, char* argv[], ZooRenderOptions& o, std::str
       arg == "--frames" || arg == "--azimuth" || arg == "--start-azimuth" ||
       arg == "--elevation" || arg == "--zoom" || arg == "--dolly" || arg == "--background" ||
       arg == "--tf" || arg == "--output" || arg == "--exr" || arg == "--stats" ||
-      arg == "--window" || arg == "--sort")
+      arg == "--window" || arg == "--sort" || arg == "--projection" || arg == "--threads")
     {
       if (!value(v))
       {
@@ -265,6 +280,23 @@ bool ZooParseRenderOptions(int argc, char* argv[], ZooRenderOptions& o, std::str
           return false;
         }
         o.Sort = v;
+      }
+      else if (arg == "--projection")
+      {
+        if (v != "software")
+        {
+          error = "bad --projection '" + v + "': expected software (the only projection built so far)";
+          return false;
+        }
+        o.Projection = v;
+      }
+      else if (arg == "--threads")
+      {
+        if (!ParseInt(v, 1, 1024, o.Threads))
+        {
+          error = "bad --threads '" + v + "': expected an integer from 1 to 1024";
+          return false;
+        }
       }
     }
     else

@@ -25,12 +25,18 @@ struct ZooRenderOptions
   std::string EXR = "zoo-render.exr";    // --exr FILE.exr
   std::string Stats = "zoo-render.json"; // --stats FILE.json
   std::string Window = "osmesa";  // --window osmesa|x
-  std::string Sort = "centroid";  // --sort centroid|auto|mpvo|sxmpvo (vtk-pt's visibility sort)
+  std::string Sort;               // --sort centroid|auto|mpvo|sxmpvo (empty: the mapper's default)
+  std::string Projection = "software"; // --projection (zoo only)
+  int Threads = 0;                // --threads N (zoo only; 0: the hardware's concurrency)
   bool Help = false;              // --help
 };
 
 // The mapper names --mapper accepts, in the order --help lists them.
 const std::vector<std::string>& ZooRenderMapperNames();
+
+// The sort a mapper uses without --sort: centroid for vtk-pt, auto for zoo, "per-ray" for the
+// ray casters (which take no --sort).
+std::string ZooRenderDefaultSort(const std::string& mapper);
 
 // Parses argv into options. Returns false with a one-line reason in `error` on a bad command line.
 bool ZooParseRenderOptions(int argc, char* argv[], ZooRenderOptions& options, std::string& error);

@@ -3,6 +3,7 @@
 #include "zooProgramReport.h"
 #include "zooRenderInput.h"
 
+#include "vtkZooProjectedCellMapper.h"
 #include "vtkZooTransferFunction.h"
 
 #include "vtkCellData.h"
@@ -89,6 +90,10 @@ void HideNonFiniteBelowNodes(const vtkZooTransferFunction* tf, vtkVolumeProperty
 
 vtkSmartPointer<vtkUnstructuredGridVolumeMapper> NewPeerMapper(const std::string& name)
 {
+  if (name == "zoo")
+  {
+    return vtkSmartPointer<vtkZooProjectedCellMapper>::New();
+  }
   if (name == "vtk-pt")
   {
     return vtkSmartPointer<vtkProjectedTetrahedraMapper>::New();
@@ -124,7 +129,11 @@ ZooRenderCells ZooPrepareCellsForPeer(
   work->GetPointData()->SetScalars(scalars.Values);
 
   ZooRenderCells cells;
-  if (mapper != "vtk-zsweep")
+  if (mapper == "zoo")
+  {
+    // Every linear zoo cell as it is: the mapper's own decomposition splits what must be split.
+  }
+  else if (mapper != "vtk-zsweep")
   {
     // vtk-pt and the Bunyk mappers accept linear tetrahedra only.
     cells.Tetrahedralized = !input.AllTets;
@@ -169,7 +178,9 @@ ZooRenderVolume ZooBuildPeerVolume(const std::string& mapper, const std::string&
   cells.Grid->GetBounds(bounds);
   vtkSmartPointer<vtkZooTransferFunction> tf = zoo::ReadTransferFunction(tfFile, bounds);
   vtkNew<vtkVolumeProperty> property;
-  const bool rayIntegrator = mapper != "vtk-pt"; // colour nodes at the opacity nodes
+  // VTK's ray integrators need colour nodes at the opacity nodes; vtk-pt and zoo read both
+  // functions between their nodes.
+  const bool rayIntegrator = mapper != "vtk-pt" && mapper != "zoo";
   tf->Apply(property, scalars.Range, rayIntegrator);
   if (scalars.NonFinite > 0)
   {

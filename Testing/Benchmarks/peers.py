@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The peer table: every shared dataset with every VTK peer through zoo-render.
+"""The peer table: every shared dataset with ZooVolume's mapper and every VTK peer through zoo-render.
 
     python3 Testing/Benchmarks/peers.py [--data DIR] [--frames N] [--size WxH] [--out DIR]
     python3 Testing/Benchmarks/peers.py --table build/benchmarks/peers/peers.json
@@ -30,7 +30,7 @@ DATASETS = [
     ("PentaHexa.vtk", "scalar2"),
     ("Quadratic_CylinderQuadratic.vtk", "pressure"),
 ]
-MAPPERS = ["vtk-pt", "vtk-bunyk", "vtk-bunyk-ppi", "vtk-zsweep"]
+MAPPERS = ["zoo", "vtk-pt", "vtk-bunyk", "vtk-bunyk-ppi", "vtk-zsweep"]
 
 
 def main():

@@ -19,7 +19,9 @@ set(_vtk_build_test ZooVolume::Rendering)
 set(rendering_tests)
 vtk_add_test_cxx(ZooVolumeRenderingCxxTests rendering_tests
   TestZooCaptureVolume.cxx
+  TestZooCellRasterizer.cxx,NO_VALID
   TestZooOSMesaRenderWindow.cxx
+  TestZooProjectedCellMapper.cxx
   TestZooSegmentIntegral.cxx,NO_VALID
   TestZooTransferFunction.cxx,NO_VALID)
 vtk_test_cxx_executable(ZooVolumeRenderingCxxTests rendering_tests

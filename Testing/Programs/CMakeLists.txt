@@ -47,7 +47,7 @@ zoo_render_test(Default EXPECT success
     -DCELL_TYPE=hexahedron=3680 -DFRAMES=1 "-DEXPECT_STDOUT=zoo-render: vtk-bunyk.*wrote")
 
 # Every peer on the same small tetrahedral mesh: nothing to convert, a clearly visible image.
-foreach (_mapper vtk-pt vtk-bunyk vtk-bunyk-ppi vtk-zsweep)
+foreach (_mapper zoo vtk-pt vtk-bunyk vtk-bunyk-ppi vtk-zsweep)
   zoo_render_test(PostTet-${_mapper} EXPECT success
     ARGS --input "${_zoo_data}/vtk_post_tet.vtu" --mapper ${_mapper} --size 256x256 ${_stats}
     CHECKS ${_files} -DMAPPER=${_mapper} -DMIN_FRACTION=0.2 -DRENDERED_CELLS=8750
@@ -83,6 +83,38 @@ foreach (_mapper vtk-zsweep vtk-bunyk-ppi)
       --size 256x256 ${_stats}
     CHECKS ${_files} -DMIN_FRACTION=0.05 -DTETRAHEDRALIZED=true -DMIN_RENDERED_CELLS=1522
       -DCELL_TYPE=quadratictetra=1522)
+endforeach ()
+
+# zoo takes every linear zoo cell as it is (its own decomposition splits only what it must):
+# hexahedra, the mixed beam, pentagonal and hexagonal prisms, quadratic tetrahedra (drawn by their
+# corners for now), NaN scalars, the camera inside the mesh, a parallel view, and the sorts.
+zoo_render_test(DiskHex-zoo EXPECT success
+  ARGS --input "${_zoo_data}/disk_out_ref_hex.vtu" --mapper zoo --size 256x256 ${_stats}
+  CHECKS ${_files} -DMAPPER=zoo -DMIN_FRACTION=0.05 -DRENDERED_CELLS=7472 -DTETRAHEDRALIZED=false
+    -DSORT=auto)
+zoo_render_test(Beam-zoo EXPECT success
+  ARGS --mapper zoo --size 256x256 ${_stats}
+  CHECKS ${_files} -DMIN_FRACTION=0.05 -DTETRAHEDRALIZED=false -DRENDERED_CELLS=11744)
+zoo_render_test(PentaHexa-zoo EXPECT success
+  ARGS --input "${_zoo_data}/PentaHexa.vtk" --mapper zoo --size 256x256 ${_stats}
+  CHECKS ${_files} -DMIN_FRACTION=0.05 -DTETRAHEDRALIZED=false -DRENDERED_CELLS=210
+    -DCELL_TYPE=pentagonalprism=60)
+zoo_render_test(QuadraticTet-zoo EXPECT success
+  ARGS --input "${_zoo_data}/Quadratic_CylinderQuadratic.vtk" --mapper zoo --size 256x256
+    ${_stats}
+  CHECKS ${_files} -DMIN_FRACTION=0.05 -DTETRAHEDRALIZED=false -DRENDERED_CELLS=1522)
+zoo_render_test(NaNScalars-zoo EXPECT success
+  ARGS --input "${_zoo_bad}/nan_scalars.vtu" --mapper zoo --size 128x128 ${_stats}
+  CHECKS ${_files} -DMIN_FRACTION=0.05 -DNON_FINITE=2
+    "-DEXPECT_STDERR=zoo-render: warning: array s has 2 NaN or infinite values")
+zoo_render_test(DollyInside-zoo EXPECT success
+  ARGS --input "${_zoo_data}/disk_out_ref_hex.vtu" --mapper zoo --dolly 8 --size 128x128 ${_stats}
+  CHECKS ${_files} -DMIN_FRACTION=0.2)
+foreach (_sort mpvo sxmpvo centroid)
+  zoo_render_test(PostTet-zoo-${_sort} EXPECT success
+    ARGS --input "${_zoo_data}/vtk_post_tet.vtu" --mapper zoo --sort ${_sort} --parallel
+      --threads 1 --size 128x128 ${_stats}
+    CHECKS ${_files} -DMIN_FRACTION=0.2 -DSORT=${_sort})
 endforeach ()
 
 # Cell scalars are averaged to the points, with a warning.
@@ -155,7 +187,7 @@ zoo_render_test(NoScalars EXPECT failure ARGS --input "${_zoo_bad}/no_scalars.vt
 zoo_render_test(UnknownArray EXPECT failure ARGS --array Bogus
   CHECKS "-DEXPECT_STDERR=${_e}unknown array 'Bogus' \\(available: point: .*Von_Mises_Stress")
 zoo_render_test(UnknownMapper EXPECT failure ARGS --mapper vtk-raycast
-  CHECKS "-DEXPECT_STDERR=${_e}unknown mapper 'vtk-raycast' \\(known: vtk-pt")
+  CHECKS "-DEXPECT_STDERR=${_e}unknown mapper 'vtk-raycast' \\(known: zoo, vtk-pt")
 zoo_render_test(BadSize EXPECT failure ARGS --size 512
   CHECKS "-DEXPECT_STDERR=${_e}bad --size '512'")
 zoo_render_test(BadSizeZero EXPECT failure ARGS --size 0x512
@@ -243,7 +275,13 @@ zoo_render_test(PostTet-vtk-pt-sort-auto EXPECT success
   CHECKS ${_files} -DMAPPER=vtk-pt -DMIN_FRACTION=0.2 -DRENDERED_CELLS=8750
     -DTETRAHEDRALIZED=false -DSORT=auto)
 zoo_render_test(SortNeedsPT EXPECT failure ARGS --mapper vtk-bunyk --sort auto
-  CHECKS "-DEXPECT_STDERR=${_e}--sort applies to vtk-pt")
+  CHECKS "-DEXPECT_STDERR=${_e}--sort applies to zoo and to vtk-pt")
+zoo_render_test(ThreadsNeedZoo EXPECT failure ARGS --mapper vtk-pt --threads 2
+  CHECKS "-DEXPECT_STDERR=${_e}--threads applies to zoo")
+zoo_render_test(BadThreads EXPECT failure ARGS --mapper zoo --threads 0
+  CHECKS "-DEXPECT_STDERR=${_e}bad --threads '0'")
+zoo_render_test(BadProjection EXPECT failure ARGS --mapper zoo --projection hardware
+  CHECKS "-DEXPECT_STDERR=${_e}bad --projection 'hardware'")
 zoo_render_test(BadSort EXPECT failure ARGS --mapper vtk-pt --sort random
   CHECKS "-DEXPECT_STDERR=${_e}bad --sort 'random'")
 

@@ -29,3 +29,4 @@ zoo_add_python_test(slab_accuracy test_slab_accuracy.py
   ENVIRONMENT "ZOO_RENDER=$<TARGET_FILE:zoo-render>")
 zoo_add_python_test(cell_decomposition test_cell_decomposition.py)
 zoo_add_python_test(visibility_sort test_visibility_sort.py)
+zoo_add_python_test(projected_cell_mapper test_projected_cell_mapper.py ENVIRONMENT "DISPLAY=")

@@ -61,3 +61,37 @@ zoo_reference_test(AgreesWithBunyk
   ARGS --input "${_zoo_ref_data}/vtk_post_tet.vtu" --size 128x128 --exr ref.exr --stats ref.json
   CHECKS -DSTATS=ref.json -DEXR=ref.exr -DMIN_PIXELS_HIT=5000 -DPEER=vtk-bunyk
     -DMAX_RMSE=0.03 -DMAX_ABS=0.70)
+
+# vtkZooProjectedCellMapper (zoo-render --mapper zoo, software projection) against zoo-reference.
+# Scenes where the mapper's model is exact (tetrahedra; hexahedra with a field linear in space,
+# so that trilinear is linear): one tetrahedron (perspective and parallel) and one hexahedron with
+# a transfer function of four colour and four opacity nodes inside the scalar range, the slab of
+# 16 hexahedra, and the tetrahedral vtk_post_tet.vtu from two views. Measured (this machine,
+# 2026-12-15): the float EXRs are bit-identical (RMSE 0) in all six; the bounds leave room for
+# rounding only.
+set(_zoo_single_tf "${_zoo_ref_data}/single_cells_tf.json")
+foreach (_case IN ITEMS
+    "SingleTet|single_tet.vtu|--tf;${_zoo_single_tf}"
+    "SingleTetParallel|single_tet.vtu|--tf;${_zoo_single_tf};--parallel"
+    "SingleHex|single_hex.vtu|--tf;${_zoo_single_tf}"
+    "Slab|slab_hex.vtu|"
+    "TetMesh|vtk_post_tet.vtu|--size;128x128"
+    "TetMeshParallel|vtk_post_tet.vtu|--size;128x128;--parallel;--elevation;60")
+  string(REPLACE "|" ";" _parts "${_case}")
+  list(GET _parts 0 _name)
+  list(GET _parts 1 _mesh)
+  list(SUBLIST _parts 2 -1 _extra)
+  zoo_reference_test(ZooSoftware${_name}
+    ARGS --input "${_zoo_ref_data}/${_mesh}" --size 64x64 ${_extra} --exr ref.exr --stats ref.json
+    CHECKS -DSTATS=ref.json -DEXR=ref.exr -DMIN_PIXELS_HIT=200 -DPEER=zoo
+      -DMAX_RMSE=1e-6 -DMAX_ABS=1e-5)
+endforeach ()
+# The eye inside the slab (dolly 30): the cells around the eye cross the near plane and are
+# clipped at it (traced per pixel), while zoo-reference integrates from the eye itself. Measured
+# (2026-12-15): RMSE 4.6e-4, max 1.0e-3, the same order over all pixels (the stretch between the
+# eye and the near plane missing); the bounds are a little above.
+zoo_reference_test(ZooSoftwareCameraInside
+  ARGS --input "${_zoo_ref_data}/slab_hex.vtu" --size 64x64 --dolly 30 --exr ref.exr
+    --stats ref.json
+  CHECKS -DSTATS=ref.json -DEXR=ref.exr -DMIN_PIXELS_HIT=4000 -DMIN_BEHIND_EYE=1 -DPEER=zoo
+    -DMAX_RMSE=6e-4 -DMAX_ABS=1.3e-3)

@@ -1,0 +1,527 @@
+#include "vtkZooProjectedCellMapper.h"
+
+#include "zooCellRasterizer.h"
+#include "zooSegmentIntegral.h"
+
+#include "vtkZooCellDecomposition.h"
+#include "vtkZooVisibilitySort.h"
+
+#include "vtkCamera.h"
+#include "vtkCellArray.h"
+#include "vtkCellCenterDepthSort.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkIdTypeArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkMatrix4x4.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLRayCastImageDisplayHelper.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <set>
+#include <thread>
+#include <vector>
+
+namespace
+{
+double SecondsSince(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// Samples per segment of a transfer function whose segments are not linear.
+constexpr int NonLinearSamples = 64;
+}
+
+struct vtkZooProjectedCellMapper::vtkInternals
+{
+  vtkNew<vtkZooCellDecomposition> Decomposition;
+  vtkNew<vtkZooVisibilitySort> Sort;
+  vtkNew<vtkCellCenterDepthSort> CenterSort;
+  vtkSmartPointer<vtkOpenGLRayCastImageDisplayHelper> Display;
+
+  // The cells drawn (the decomposition's output, or a presorted input) and what was derived
+  // from them, with the times they were derived at.
+  vtkUnstructuredGrid* Cells = nullptr;
+  bool Presorted = false;
+  vtkMTimeType TopologyTime = 0;
+  vtkUnstructuredGrid* TopologyOf = nullptr;
+  std::vector<vtkIdType> Offsets, Connectivity;
+  vtkMTimeType PointsTime = 0;
+  std::vector<double> WorldPoints;
+  vtkMTimeType ScalarsTime = 0;
+  vtkDataArray* ScalarsOf = nullptr;
+  std::vector<double> Scalars;
+  bool CellScalars = false;
+  vtkMTimeType PropertyTime = 0;
+  vtkVolumeProperty* PropertyOf = nullptr;
+  zoo::LinearTransferFunction TransferFunction;
+
+  std::vector<vtkIdType> Order;
+  std::vector<double> Image;
+  std::vector<unsigned short> DisplayImage;
+  vtkNew<vtkImageData> FloatImage;
+  bool HaveImage = false;
+};
+
+vtkStandardNewMacro(vtkZooProjectedCellMapper);
+
+vtkZooProjectedCellMapper::vtkZooProjectedCellMapper()
+  : Internals(new vtkInternals)
+{
+  this->NumberOfThreads = std::max(1u, std::thread::hardware_concurrency());
+}
+
+vtkZooProjectedCellMapper::~vtkZooProjectedCellMapper() = default;
+
+vtkZooCellDecomposition* vtkZooProjectedCellMapper::GetDecomposition()
+{
+  return this->Internals->Decomposition;
+}
+
+vtkZooVisibilitySort* vtkZooProjectedCellMapper::GetVisibilitySort()
+{
+  return this->Internals->Sort;
+}
+
+vtkImageData* vtkZooProjectedCellMapper::GetFloatImage()
+{
+  return this->Internals->HaveImage ? this->Internals->FloatImage.Get() : nullptr;
+}
+
+void vtkZooProjectedCellMapper::ReleaseGraphicsResources(vtkWindow* window)
+{
+  if (this->Internals->Display)
+  {
+    this->Internals->Display->ReleaseGraphicsResources(window);
+  }
+}
+
+namespace
+{
+// The cell offsets and connectivity of `grid` as vtkIdType arrays.
+void FlattenCells(vtkUnstructuredGrid* grid, std::vector<vtkIdType>& offsets,
+  std::vector<vtkIdType>& connectivity)
+{
+  vtkCellArray* cells = grid->GetCells();
+  const vtkIdType n = grid->GetNumberOfCells();
+  offsets.resize(n + 1);
+  connectivity.resize(cells ? cells->GetNumberOfConnectivityIds() : 0);
+  if (!cells)
+  {
+    std::fill(offsets.begin(), offsets.end(), 0);
+    return;
+  }
+  vtkDataArray* off = cells->GetOffsetsArray();
+  vtkDataArray* conn = cells->GetConnectivityArray();
+  for (vtkIdType i = 0; i <= n; ++i)
+  {
+    offsets[i] = static_cast<vtkIdType>(off->GetComponent(i, 0));
+  }
+  for (vtkIdType i = 0; i < static_cast<vtkIdType>(connectivity.size()); ++i)
+  {
+    connectivity[i] = static_cast<vtkIdType>(conn->GetComponent(i, 0));
+  }
+}
+
+// The volume property's first colour and opacity functions as one piecewise-linear function of
+// colour and extinction: breakpoints at every node of both, and NonLinearSamples more in every
+// segment that is not linear (midpoint, sharpness, colour space).
+void BuildTransferFunction(vtkVolumeProperty* property, zoo::LinearTransferFunction& tf)
+{
+  const bool gray = property->GetColorChannels(0) == 1;
+  vtkColorTransferFunction* color = gray ? nullptr : property->GetRGBTransferFunction(0);
+  vtkPiecewiseFunction* grayFunction = gray ? property->GetGrayTransferFunction(0) : nullptr;
+  vtkPiecewiseFunction* opacity = property->GetScalarOpacity(0);
+  const double unit = std::max(property->GetScalarOpacityUnitDistance(0), 1e-300);
+
+  std::set<double> values;
+  auto addPiecewise = [&values](vtkPiecewiseFunction* f) {
+    double node[4];
+    const int n = f->GetSize();
+    for (int i = 0; i < n; ++i)
+    {
+      f->GetNodeValue(i, node);
+      values.insert(node[0]);
+      const bool linear = node[2] == 0.5 && node[3] == 0.0;
+      if (!linear && i + 1 < n)
+      {
+        double next[4];
+        f->GetNodeValue(i + 1, next);
+        for (int k = 1; k < NonLinearSamples; ++k)
+        {
+          values.insert(node[0] + (next[0] - node[0]) * k / NonLinearSamples);
+        }
+      }
+    }
+  };
+  addPiecewise(opacity);
+  if (gray)
+  {
+    addPiecewise(grayFunction);
+  }
+  else
+  {
+    double node[6];
+    const int n = color->GetSize();
+    const bool rgbSpace = color->GetColorSpace() == VTK_CTF_RGB;
+    for (int i = 0; i < n; ++i)
+    {
+      color->GetNodeValue(i, node);
+      values.insert(node[0]);
+      const bool linear = rgbSpace && node[4] == 0.5 && node[5] == 0.0;
+      if (!linear && i + 1 < n)
+      {
+        double next[6];
+        color->GetNodeValue(i + 1, next);
+        for (int k = 1; k < NonLinearSamples; ++k)
+        {
+          values.insert(node[0] + (next[0] - node[0]) * k / NonLinearSamples);
+        }
+      }
+    }
+  }
+  tf.Values.assign(values.begin(), values.end());
+  const std::size_t n = tf.Values.size();
+  tf.Red.resize(n);
+  tf.Green.resize(n);
+  tf.Blue.resize(n);
+  tf.Extinction.resize(n);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const double s = tf.Values[i];
+    double rgb[3];
+    if (gray)
+    {
+      rgb[0] = rgb[1] = rgb[2] = grayFunction->GetValue(s);
+    }
+    else
+    {
+      color->GetColor(s, rgb);
+    }
+    tf.Red[i] = rgb[0];
+    tf.Green[i] = rgb[1];
+    tf.Blue[i] = rgb[2];
+    tf.Extinction[i] = std::max(0.0, opacity->GetValue(s)) / unit;
+  }
+  if (n == 0)
+  {
+    // No nodes at all: nothing is opaque.
+    tf.Values = { 0.0 };
+    tf.Red = tf.Green = tf.Blue = tf.Extinction = { 0.0 };
+  }
+}
+}
+
+void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
+{
+  vtkInternals& in = *this->Internals;
+  this->NumberOfCellsDrawn = this->NumberOfCellsTraced = this->NumberOfTransparentCells = 0;
+  this->NumberOfCulledCells = this->NumberOfSegments = 0;
+  this->DecompositionSeconds = this->SortSeconds = this->ProjectionSeconds = 0.0;
+  if (!ren || !vol)
+  {
+    return;
+  }
+  if (this->GetNumberOfInputConnections(0) == 0)
+  {
+    vtkErrorMacro(<< "No input: nothing drawn");
+    return;
+  }
+  this->GetInputAlgorithm()->Update();
+  vtkUnstructuredGrid* input = vtkUnstructuredGrid::SafeDownCast(this->GetInput());
+  if (!input)
+  {
+    vtkErrorMacro(<< "The input is a "
+                  << (this->GetInput() ? this->GetInput()->GetClassName() : "null data set")
+                  << ", not a vtkUnstructuredGrid: nothing drawn");
+    return;
+  }
+  if (input->GetNumberOfCells() == 0)
+  {
+    vtkWarningMacro(<< "The input has no cells: nothing drawn");
+    return;
+  }
+  this->InvokeEvent(vtkCommand::VolumeMapperRenderStartEvent, nullptr);
+
+  // 1. The cells: a presorted input as it is, anything else through the decomposition.
+  vtkIdTypeArray* presorted =
+    vtkIdTypeArray::SafeDownCast(input->GetFieldData()->GetArray("VisibilityOrder"));
+  in.Presorted = presorted && presorted->GetNumberOfComponents() == 1 &&
+    presorted->GetNumberOfTuples() == input->GetNumberOfCells();
+  if (in.Presorted)
+  {
+    in.Cells = input;
+  }
+  else
+  {
+    const auto start = std::chrono::steady_clock::now();
+    if (in.Decomposition->GetInput() != input)
+    {
+      in.Decomposition->SetInputData(input);
+    }
+    const vtkMTimeType before = in.Decomposition->GetOutput()->GetMTime();
+    in.Decomposition->Update();
+    if (in.Decomposition->GetOutput()->GetMTime() != before)
+    {
+      this->DecompositionSeconds = SecondsSince(start);
+    }
+    in.Cells = in.Decomposition->GetOutput();
+    if (in.Decomposition->GetErrorCode() != 0 || in.Cells->GetNumberOfCells() == 0)
+    {
+      vtkErrorMacro(<< "The decomposition of the input left no cells to draw (see its messages)");
+      this->InvokeEvent(vtkCommand::VolumeMapperRenderEndEvent, nullptr);
+      return;
+    }
+  }
+  vtkUnstructuredGrid* cells = in.Cells;
+
+  // 2. What is derived from the cells, each redone only when its source changed.
+  if (in.TopologyOf != cells || in.TopologyTime < cells->GetMTime())
+  {
+    FlattenCells(cells, in.Offsets, in.Connectivity);
+    in.TopologyOf = cells;
+    in.TopologyTime = cells->GetMTime();
+  }
+  vtkPoints* points = cells->GetPoints();
+  vtkMatrix4x4* matrix = vol->GetMatrix();
+  const vtkMTimeType pointsTime = std::max({ points->GetMTime(), matrix->GetMTime(), in.TopologyTime });
+  if (in.PointsTime != pointsTime)
+  {
+    const vtkIdType np = points->GetNumberOfPoints();
+    in.WorldPoints.resize(3 * np);
+    for (vtkIdType i = 0; i < np; ++i)
+    {
+      double p[4] = { 0, 0, 0, 1 };
+      points->GetPoint(i, p);
+      double w[4];
+      matrix->MultiplyPoint(p, w);
+      for (int k = 0; k < 3; ++k)
+      {
+        in.WorldPoints[3 * i + k] = w[k] / w[3];
+      }
+    }
+    in.PointsTime = pointsTime;
+  }
+  int cellFlag = 0;
+  vtkDataArray* scalars = vtkAbstractMapper::GetScalars(
+    cells, this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
+  if (!scalars)
+  {
+    vtkErrorMacro(<< "No scalars to render (scalar mode " << this->GetScalarModeAsString()
+                  << (this->ArrayAccessMode == VTK_GET_ARRAY_BY_NAME
+                         ? ", array \"" + std::string(this->ArrayName ? this->ArrayName : "") + "\""
+                         : std::string())
+                  << "): nothing drawn");
+    this->InvokeEvent(vtkCommand::VolumeMapperRenderEndEvent, nullptr);
+    return;
+  }
+  if (in.ScalarsOf != scalars || in.ScalarsTime < std::max(scalars->GetMTime(), in.TopologyTime))
+  {
+    const vtkIdType n = scalars->GetNumberOfTuples();
+    in.Scalars.resize(n);
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      in.Scalars[i] = scalars->GetComponent(i, 0);
+    }
+    in.ScalarsOf = scalars;
+    in.ScalarsTime = std::max(scalars->GetMTime(), in.TopologyTime);
+    in.CellScalars = cellFlag == 1;
+  }
+  vtkVolumeProperty* property = vol->GetProperty();
+  if (in.PropertyOf != property || in.PropertyTime < property->GetMTime())
+  {
+    BuildTransferFunction(property, in.TransferFunction);
+    in.PropertyOf = property;
+    in.PropertyTime = property->GetMTime();
+  }
+
+  // 3. The view.
+  int width = 0, height = 0, x0 = 0, y0 = 0;
+  ren->GetTiledSizeAndOrigin(&width, &height, &x0, &y0);
+  if (width <= 0 || height <= 0)
+  {
+    this->InvokeEvent(vtkCommand::VolumeMapperRenderEndEvent, nullptr);
+    return;
+  }
+  vtkCamera* camera = ren->GetActiveCamera();
+  zoo::RasterView view;
+  vtkMatrix4x4* composite = camera->GetCompositeProjectionTransformMatrix(
+    static_cast<double>(width) / height, -1.0, 1.0);
+  for (int r = 0; r < 4; ++r)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      view.Composite[4 * r + c] = composite->GetElement(r, c);
+    }
+  }
+  view.Width = width;
+  view.Height = height;
+  view.Parallel = camera->GetParallelProjection() != 0;
+  camera->GetPosition(view.Eye);
+  camera->GetDirectionOfProjection(view.ViewDirection);
+  std::vector<float> depth;
+  if (this->UseDepthBuffer && ren->GetRenderWindow())
+  {
+    float* z = ren->GetRenderWindow()->GetZbufferData(x0, y0, x0 + width - 1, y0 + height - 1);
+    if (z)
+    {
+      depth.assign(z, z + static_cast<std::size_t>(width) * height);
+      delete[] z;
+      view.OpaqueDepth = depth.data();
+    }
+  }
+
+  // 4. The order.
+  const auto sortStart = std::chrono::steady_clock::now();
+  in.Order.clear();
+  in.Order.reserve(cells->GetNumberOfCells());
+  if (in.Presorted)
+  {
+    const vtkIdType nc = cells->GetNumberOfCells();
+    for (vtkIdType i = 0; i < nc; ++i)
+    {
+      const vtkIdType id = presorted->GetValue(i);
+      if (id < 0 || id >= nc)
+      {
+        vtkErrorMacro(<< "VisibilityOrder holds cell id " << id << " at " << i
+                      << ", outside [0, " << nc << "): nothing drawn");
+        this->InvokeEvent(vtkCommand::VolumeMapperRenderEndEvent, nullptr);
+        return;
+      }
+      in.Order.push_back(id);
+    }
+  }
+  else
+  {
+    vtkVisibilitySort* sort = in.Sort;
+    if (this->SortMode == SORT_CELL_CENTER)
+    {
+      sort = in.CenterSort;
+    }
+    else
+    {
+      in.Sort->SetSortMode(this->SortMode == SORT_MPVO
+          ? vtkZooVisibilitySort::Mpvo
+          : (this->SortMode == SORT_SXMPVO ? vtkZooVisibilitySort::Sxmpvo : vtkZooVisibilitySort::Auto));
+      in.Sort->SetViewportSize(width, height);
+    }
+    if (sort->GetInput() != cells)
+    {
+      sort->SetInput(cells);
+    }
+    sort->SetCamera(camera);
+    sort->SetModelTransform(matrix);
+    sort->SetDirectionToBackToFront();
+    sort->SetMaxCellsReturned(1 << 16);
+    sort->InitTraversal();
+    while (vtkIdTypeArray* block = sort->GetNextCells())
+    {
+      const vtkIdType* ids = block->GetPointer(0);
+      in.Order.insert(in.Order.end(), ids, ids + block->GetNumberOfTuples());
+    }
+  }
+  this->SortSeconds = SecondsSince(sortStart);
+
+  // 5. The projection.
+  const auto projectionStart = std::chrono::steady_clock::now();
+  zoo::RasterMesh mesh;
+  mesh.Points = in.WorldPoints.data();
+  mesh.NumberOfPoints = points->GetNumberOfPoints();
+  mesh.Offsets = in.Offsets.data();
+  mesh.Connectivity = in.Connectivity.data();
+  mesh.Types = cells->GetCellTypesArray()->GetPointer(0);
+  mesh.NumberOfCells = cells->GetNumberOfCells();
+  mesh.Scalars = in.Scalars.data();
+  mesh.CellScalars = in.CellScalars;
+  if (static_cast<vtkIdType>(in.Scalars.size()) !=
+    (in.CellScalars ? mesh.NumberOfCells : mesh.NumberOfPoints))
+  {
+    vtkErrorMacro(<< "The scalar array has " << in.Scalars.size() << " tuples for "
+                  << (in.CellScalars ? mesh.NumberOfCells : mesh.NumberOfPoints)
+                  << (in.CellScalars ? " cells" : " points") << ": nothing drawn");
+    this->InvokeEvent(vtkCommand::VolumeMapperRenderEndEvent, nullptr);
+    return;
+  }
+  zoo::RasterSettings settings;
+  settings.Threads = this->NumberOfThreads;
+  vtkRenderWindow* window = ren->GetRenderWindow();
+  settings.Abort = [window] { return window && window->CheckAbortStatus(); };
+  settings.Progress = [this](double fraction) {
+    this->InvokeEvent(vtkCommand::VolumeMapperRenderProgressEvent, &fraction);
+  };
+  in.Image.assign(static_cast<std::size_t>(width) * height * 4, 0.0);
+  const zoo::RasterStatistics stats = zoo::RasterizeCells(mesh, in.Order.data(),
+    static_cast<vtkIdType>(in.Order.size()), in.TransferFunction, view, settings, in.Image);
+  this->NumberOfCellsDrawn = stats.CellsDrawn;
+  this->NumberOfCellsTraced = stats.CellsTraced;
+  this->NumberOfTransparentCells = stats.CellsTransparent;
+  this->NumberOfCulledCells = stats.CellsCulled;
+  this->NumberOfSegments = stats.SegmentsIntegrated;
+  if (stats.CellsUndrawable > 0)
+  {
+    vtkErrorMacro(<< stats.CellsUndrawable << " cells of types without faces reached the projection");
+  }
+
+  // 6. The float image, and the same drawn over the scene.
+  in.FloatImage->SetDimensions(width, height, 1);
+  vtkNew<vtkFloatArray> rgba;
+  rgba->SetName("RGBA");
+  rgba->SetNumberOfComponents(4);
+  rgba->SetNumberOfTuples(static_cast<vtkIdType>(width) * height);
+  float* out = rgba->GetPointer(0);
+  in.DisplayImage.resize(in.Image.size());
+  for (std::size_t i = 0; i < in.Image.size(); ++i)
+  {
+    out[i] = static_cast<float>(in.Image[i]);
+    const double clamped = std::min(1.0, std::max(0.0, in.Image[i]));
+    in.DisplayImage[i] = static_cast<unsigned short>(std::lround(clamped * 65535.0));
+  }
+  in.FloatImage->GetPointData()->SetScalars(rgba);
+  in.HaveImage = true;
+  this->ProjectionSeconds = SecondsSince(projectionStart);
+
+  if (!in.Display)
+  {
+    in.Display = vtkSmartPointer<vtkOpenGLRayCastImageDisplayHelper>::New();
+    in.Display->SetPreMultipliedColors(1);
+  }
+  int size[2] = { width, height };
+  int origin[2] = { 0, 0 };
+  in.Display->RenderTexture(vol, ren, size, size, size, origin, -1.0f, in.DisplayImage.data());
+  this->InvokeEvent(vtkCommand::VolumeMapperRenderEndEvent, nullptr);
+}
+
+void vtkZooProjectedCellMapper::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  static const char* sortNames[] = { "Auto", "Mpvo", "Sxmpvo", "CellCenter" };
+  os << indent << "SortMode: " << sortNames[this->SortMode] << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+  os << indent << "UseDepthBuffer: " << (this->UseDepthBuffer ? "On" : "Off") << "\n";
+  os << indent << "NumberOfCellsDrawn: " << this->NumberOfCellsDrawn << "\n";
+  os << indent << "NumberOfCellsTraced: " << this->NumberOfCellsTraced << "\n";
+  os << indent << "NumberOfTransparentCells: " << this->NumberOfTransparentCells << "\n";
+  os << indent << "NumberOfCulledCells: " << this->NumberOfCulledCells << "\n";
+  os << indent << "NumberOfSegments: " << this->NumberOfSegments << "\n";
+  os << indent << "DecompositionSeconds: " << this->DecompositionSeconds << "\n";
+  os << indent << "SortSeconds: " << this->SortSeconds << "\n";
+  os << indent << "ProjectionSeconds: " << this->ProjectionSeconds << "\n";
+}

@@ -1,0 +1,167 @@
+/**
+ * @class   vtkZooProjectedCellMapper
+ * @brief   Projected-cell volume mapper for linear zoo meshes, exact order and exact integration.
+ *
+ * Renders any linear unstructured grid (tetrahedra, hexahedra, voxels, wedges, pyramids,
+ * pentagonal and hexagonal prisms, in any mix) by projecting its cells one by one in visibility
+ * order and compositing them back to front:
+ *
+ * 1. vtkZooCellDecomposition turns the input into convex cells with planar faces that share whole
+ *    faces (kept as they are where they already are; run again only when the input changes).
+ *    An input that already carries a "VisibilityOrder" field array of one id per cell (the output
+ *    of vtkZooVisibilitySortFilter) is taken as it is, in that order, with no decomposition and no
+ *    sort.
+ * 2. vtkZooVisibilitySort orders the cells exactly (MPVO, SXMPVO for non-convex meshes; see
+ *    SetSortMode); the adjacency is built once per mesh. The cell-centre order of VTK's
+ *    vtkCellCenterDepthSort can be chosen for comparison.
+ * 3. Software projection (the projection mode this class has so far): per cell, the front faces
+ *    are scan-converted into a front buffer and the back faces into a back buffer (scalar and
+ *    distance along the ray per pixel, perspective-correct); every pixel covered by both gets the
+ *    ray segment between them integrated exactly -- scalar linear along the segment, split at every
+ *    node of the colour and opacity functions, each piece by the closed form of
+ *    zooSegmentIntegral.h -- and composited, premultiplied, over what lies behind, in double. The
+ *    image is spread over rows interleaved between NumberOfThreads threads. It is drawn into the
+ *    render window over the opaque geometry, which hides the parts of the volume behind it (the
+ *    window's depth buffer is read), and kept as a float image (GetFloatImage()).
+ *
+ * The transfer function is the volume property's first colour and scalar-opacity functions with
+ * extinction = opacity / scalar-opacity unit distance, in world units (the volume's matrix
+ * included). Functions with non-linear segments (midpoint other than 0.5 or sharpness other than
+ * 0, or a colour space other than RGB) are sampled at 64 points per segment and treated as
+ * piecewise linear between the samples. Point or cell scalars are chosen with the usual
+ * vtkAbstractMapper scalar mode and array selection; the first component is used. A cell touching
+ * a NaN or infinite scalar is transparent and counted. Cells crossing the near plane are clipped
+ * at it (traced per pixel), not culled.
+ *
+ * @sa vtkZooCellDecomposition vtkZooVisibilitySort vtkZooVisibilitySortFilter
+ * vtkUnstructuredGridVolumeMapper vtkProjectedTetrahedraMapper
+ */
+#ifndef vtkZooProjectedCellMapper_h
+#define vtkZooProjectedCellMapper_h
+
+#include "vtkUnstructuredGridVolumeMapper.h"
+#include "vtkZooVolumeRenderingModule.h" // For export macro
+
+#include <memory> // For std::unique_ptr
+
+#if defined(VTK_ABI_NAMESPACE_BEGIN)
+VTK_ABI_NAMESPACE_BEGIN
+#endif
+class vtkImageData;
+class vtkRenderer;
+class vtkVolume;
+class vtkWindow;
+#if defined(VTK_ABI_NAMESPACE_BEGIN)
+VTK_ABI_NAMESPACE_END
+#endif
+class vtkZooCellDecomposition;
+class vtkZooVisibilitySort;
+
+class VTKZOOVOLUMERENDERING_EXPORT vtkZooProjectedCellMapper
+  : public vtkUnstructuredGridVolumeMapper
+{
+public:
+  static vtkZooProjectedCellMapper* New();
+  vtkTypeMacro(vtkZooProjectedCellMapper, vtkUnstructuredGridVolumeMapper);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  void Render(vtkRenderer* ren, vtkVolume* vol) override;
+  void ReleaseGraphicsResources(vtkWindow* window) override;
+
+  enum SortModes
+  {
+    SORT_AUTO = 0,       ///< exact: MPVO for a convex mesh, SXMPVO otherwise (the default)
+    SORT_MPVO = 1,       ///< exact for convex meshes
+    SORT_SXMPVO = 2,     ///< exact for non-convex and disconnected meshes
+    SORT_CELL_CENTER = 3 ///< VTK's vtkCellCenterDepthSort, for comparisons (not exact)
+  };
+
+  ///@{
+  /**
+   * How the cells are ordered (default SORT_AUTO).
+   */
+  vtkSetClampMacro(SortMode, int, SORT_AUTO, SORT_CELL_CENTER);
+  vtkGetMacro(SortMode, int);
+  void SetSortModeToAuto() { this->SetSortMode(SORT_AUTO); }
+  void SetSortModeToMpvo() { this->SetSortMode(SORT_MPVO); }
+  void SetSortModeToSxmpvo() { this->SetSortMode(SORT_SXMPVO); }
+  void SetSortModeToCellCenter() { this->SetSortMode(SORT_CELL_CENTER); }
+  ///@}
+
+  ///@{
+  /**
+   * Threads of the projection (default: the hardware's concurrency; at least 1).
+   */
+  vtkSetClampMacro(NumberOfThreads, int, 1, 1024);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
+  ///@{
+  /**
+   * Whether opaque geometry already drawn hides the volume behind it (default on): the
+   * window's depth buffer is read before the cells are projected.
+   */
+  vtkSetMacro(UseDepthBuffer, bool);
+  vtkGetMacro(UseDepthBuffer, bool);
+  vtkBooleanMacro(UseDepthBuffer, bool);
+  ///@}
+
+  /**
+   * The decomposition filter run on the input (to set its options, or read its statistics).
+   */
+  vtkZooCellDecomposition* GetDecomposition();
+
+  /**
+   * The exact sort (to read its statistics: cycles, SXMPVO edges, adjacency).
+   */
+  vtkZooVisibilitySort* GetVisibilitySort();
+
+  /**
+   * The last render's volume image: RGBA floats, premultiplied, over a transparent black
+   * background, the size of the renderer's viewport (row 0 at the bottom), or nullptr before the
+   * first render. Opaque geometry is not in it, only its hiding of the volume.
+   */
+  vtkImageData* GetFloatImage();
+
+  ///@{
+  /**
+   * Facts of the last render: cells projected (of them traced per pixel because they cross the
+   * near plane), cells made transparent by NaN or infinite scalars, cells outside the view,
+   * ray segments integrated, and the seconds spent decomposing (0 when the decomposition was
+   * reused), sorting and projecting.
+   */
+  vtkGetMacro(NumberOfCellsDrawn, vtkIdType);
+  vtkGetMacro(NumberOfCellsTraced, vtkIdType);
+  vtkGetMacro(NumberOfTransparentCells, vtkIdType);
+  vtkGetMacro(NumberOfCulledCells, vtkIdType);
+  vtkGetMacro(NumberOfSegments, vtkIdType);
+  vtkGetMacro(DecompositionSeconds, double);
+  vtkGetMacro(SortSeconds, double);
+  vtkGetMacro(ProjectionSeconds, double);
+  ///@}
+
+protected:
+  vtkZooProjectedCellMapper();
+  ~vtkZooProjectedCellMapper() override;
+
+  int SortMode = SORT_AUTO;
+  int NumberOfThreads = 1;
+  bool UseDepthBuffer = true;
+  vtkIdType NumberOfCellsDrawn = 0;
+  vtkIdType NumberOfCellsTraced = 0;
+  vtkIdType NumberOfTransparentCells = 0;
+  vtkIdType NumberOfCulledCells = 0;
+  vtkIdType NumberOfSegments = 0;
+  double DecompositionSeconds = 0.0;
+  double SortSeconds = 0.0;
+  double ProjectionSeconds = 0.0;
+
+private:
+  vtkZooProjectedCellMapper(const vtkZooProjectedCellMapper&) = delete;
+  void operator=(const vtkZooProjectedCellMapper&) = delete;
+
+  struct vtkInternals;
+  std::unique_ptr<vtkInternals> Internals;
+};
+
+#endif

@@ -1,0 +1,857 @@
+#include "zooCellRasterizer.h"
+
+#include "zooCellTopology.h"
+#include "zooSegmentIntegral.h"
+
+#include "vtkCellType.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <thread>
+
+namespace zoo
+{
+namespace
+{
+constexpr int MaxCellPoints = 12;
+
+// A point after the projection: pixel coordinates, 1 / w, and z + w in clip space (> 0 beyond
+// the near plane, seen from the eye).
+struct ProjectedPoint
+{
+  double X, Y;       // pixels, (0, 0) the bottom-left corner of the image
+  double InvW;       // 1 / w
+  double NearSide;   // z + w: > 0 beyond the near plane
+  bool Finite;
+};
+
+// The face tables of all cell types, looked up once.
+struct FaceTables
+{
+  FaceTables()
+  {
+    for (int type = 0; type < VTK_NUMBER_OF_CELL_TYPES; ++type)
+    {
+      Known[type] = GetCellFaceTable(type, Tables[type]);
+    }
+  }
+  bool Known[VTK_NUMBER_OF_CELL_TYPES];
+  CellFaceTable Tables[VTK_NUMBER_OF_CELL_TYPES];
+};
+
+const FaceTables& GetFaceTables()
+{
+  static const FaceTables tables;
+  return tables;
+}
+
+// An affine function of the pixel position: value = C + X x + Y y.
+struct Plane2
+{
+  double C, X, Y;
+  double operator()(double x, double y) const { return C + X * x + Y * y; }
+};
+
+// Per-pixel entry or exit of the current cell: the distance along the ray and the scalar there.
+struct Sample
+{
+  double T;
+  double S;
+};
+
+// How the pixel measures distance along its ray: from the eye (perspective) or from the plane of
+// the eye (parallel); both give the segment length as a difference.
+struct RayMeasure
+{
+  bool Parallel;
+  double Eye[3];
+  double View[3];
+  double operator()(const double p[3]) const
+  {
+    const double d[3] = { p[0] - Eye[0], p[1] - Eye[1], p[2] - Eye[2] };
+    return Parallel ? Dot(d, View) : Norm(d);
+  }
+};
+
+class Projector
+{
+public:
+  Projector(const RasterMesh& mesh, const LinearTransferFunction& tf, const RasterView& view,
+    const RasterSettings& settings, std::vector<double>& rgba)
+    : Mesh(mesh)
+    , TF(tf)
+    , View(view)
+    , Settings(settings)
+    , Image(rgba)
+  {
+    this->Measure.Parallel = view.Parallel;
+    for (int k = 0; k < 3; ++k)
+    {
+      this->Measure.Eye[k] = view.Eye[k];
+      this->Measure.View[k] = view.ViewDirection[k];
+    }
+    this->Invert(view.Composite, this->Inverse);
+    // Cells with a corner projected further out than this are traced: their scan conversion
+    // would interpolate over huge distances.
+    this->Guard = 64.0 * std::max(view.Width, view.Height) + 64.0;
+  }
+
+  RasterStatistics Run(const vtkIdType* order, vtkIdType n)
+  {
+    const int threads = std::max(1, this->Settings.Threads);
+    this->ProjectPoints(threads);
+    std::vector<RasterStatistics> stats(threads);
+    // Worker 0 runs on the calling thread, the one that may poll Abort and report Progress.
+    std::vector<std::thread> pool;
+    for (int t = 1; t < threads; ++t)
+    {
+      pool.emplace_back([&, t] { this->Worker(t, threads, order, n, stats[t]); });
+    }
+    this->Worker(0, threads, order, n, stats[0]);
+    for (auto& th : pool)
+    {
+      th.join();
+    }
+    RasterStatistics total = stats[0]; // cell counts are made by thread 0 alone
+    for (int t = 1; t < threads; ++t)
+    {
+      total.SegmentsIntegrated += stats[t].SegmentsIntegrated;
+    }
+    return total;
+  }
+
+private:
+  static void Invert(const double m[16], double inv[16])
+  {
+    // Gauss-Jordan with partial pivoting on a copy.
+    double a[4][8];
+    for (int r = 0; r < 4; ++r)
+    {
+      for (int c = 0; c < 4; ++c)
+      {
+        a[r][c] = m[4 * r + c];
+        a[r][c + 4] = r == c ? 1.0 : 0.0;
+      }
+    }
+    for (int c = 0; c < 4; ++c)
+    {
+      int pivot = c;
+      for (int r = c + 1; r < 4; ++r)
+      {
+        if (std::fabs(a[r][c]) > std::fabs(a[pivot][c]))
+        {
+          pivot = r;
+        }
+      }
+      std::swap(a[c], a[pivot]);
+      const double d = a[c][c];
+      for (int k = 0; k < 8; ++k)
+      {
+        a[c][k] /= d;
+      }
+      for (int r = 0; r < 4; ++r)
+      {
+        if (r != c)
+        {
+          const double f = a[r][c];
+          for (int k = 0; k < 8; ++k)
+          {
+            a[r][k] -= f * a[c][k];
+          }
+        }
+      }
+    }
+    for (int r = 0; r < 4; ++r)
+    {
+      for (int c = 0; c < 4; ++c)
+      {
+        inv[4 * r + c] = a[r][c + 4];
+      }
+    }
+  }
+
+  void Unproject(double ndcX, double ndcY, double ndcZ, double out[3]) const
+  {
+    const double* m = this->Inverse;
+    double h[4];
+    for (int r = 0; r < 4; ++r)
+    {
+      h[r] = m[4 * r] * ndcX + m[4 * r + 1] * ndcY + m[4 * r + 2] * ndcZ + m[4 * r + 3];
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      out[k] = h[k] / h[3];
+    }
+  }
+
+  void ProjectPoints(int threads)
+  {
+    const vtkIdType np = this->Mesh.NumberOfPoints;
+    this->Projected.resize(np);
+    auto work = [this, np, threads](int t) {
+      const double* m = this->View.Composite;
+      const double w2 = 0.5 * this->View.Width;
+      const double h2 = 0.5 * this->View.Height;
+      for (vtkIdType i = t; i < np; i += threads)
+      {
+        const double* p = this->Mesh.Points + 3 * i;
+        double c[4];
+        for (int r = 0; r < 4; ++r)
+        {
+          c[r] = m[4 * r] * p[0] + m[4 * r + 1] * p[1] + m[4 * r + 2] * p[2] + m[4 * r + 3];
+        }
+        ProjectedPoint& q = this->Projected[i];
+        q.NearSide = c[2] + c[3];
+        q.Finite = std::isfinite(c[0]) && std::isfinite(c[1]) && std::isfinite(c[2]) &&
+          std::isfinite(c[3]);
+        if (c[3] > 0.0)
+        {
+          q.InvW = 1.0 / c[3];
+          q.X = (c[0] * q.InvW + 1.0) * w2;
+          q.Y = (c[1] * q.InvW + 1.0) * h2;
+        }
+        else
+        {
+          q.InvW = 0.0;
+          q.X = q.Y = std::numeric_limits<double>::infinity();
+        }
+      }
+    };
+    std::vector<std::thread> pool;
+    for (int t = 1; t < threads; ++t)
+    {
+      pool.emplace_back(work, t);
+    }
+    work(0);
+    for (auto& th : pool)
+    {
+      th.join();
+    }
+  }
+
+  // --- per thread ---------------------------------------------------------------------------
+  struct ThreadState
+  {
+    int Index = 0;
+    int Count = 1;
+    std::vector<Sample> Front, Back;
+    std::vector<std::uint32_t> FrontStamp, BackStamp;
+    std::vector<double> OpaqueT; // per owned pixel; +inf where nothing opaque
+    std::uint32_t Stamp = 0;
+    int OwnedRows = 0;
+    std::vector<std::ptrdiff_t> RowStart; // per image row: its first pixel in the buffers, or -1
+    std::vector<int> NextOwned;           // per image row: the first owned row at or after it
+  };
+
+  bool Owns(const ThreadState& ts, int row) const { return ts.RowStart[row] >= 0; }
+
+  // Index of pixel (i, j) in the thread's buffers (j must be an owned row).
+  static std::size_t Local(const ThreadState& ts, int i, int j)
+  {
+    return static_cast<std::size_t>(ts.RowStart[j]) + i;
+  }
+
+  // Whether the thread owns a row of [j0, j1].
+  bool OwnsAny(const ThreadState& ts, int j0, int j1) const
+  {
+    return ts.NextOwned[j0] <= j1;
+  }
+
+  void Worker(int index, int count, const vtkIdType* order, vtkIdType n, RasterStatistics& stats)
+  {
+    ThreadState ts;
+    ts.Index = index;
+    ts.Count = count;
+    const int stripes = (this->View.Height + this->Settings.StripeRows - 1) / this->Settings.StripeRows;
+    const int ownedStripes = (stripes + count - 1 - index) / count;
+    ts.OwnedRows = ownedStripes * this->Settings.StripeRows;
+    ts.RowStart.assign(this->View.Height, -1);
+    ts.NextOwned.assign(this->View.Height + 1, this->View.Height);
+    for (int j = 0; j < this->View.Height; ++j)
+    {
+      const int stripe = j / this->Settings.StripeRows;
+      if (stripe % count == index)
+      {
+        const int localRow = (stripe / count) * this->Settings.StripeRows + j % this->Settings.StripeRows;
+        ts.RowStart[j] = static_cast<std::ptrdiff_t>(localRow) * this->View.Width;
+      }
+    }
+    for (int j = this->View.Height - 1; j >= 0; --j)
+    {
+      ts.NextOwned[j] = ts.RowStart[j] >= 0 ? j : ts.NextOwned[j + 1];
+    }
+    const std::size_t pixels = static_cast<std::size_t>(ts.OwnedRows) * this->View.Width;
+    ts.Front.resize(pixels);
+    ts.Back.resize(pixels);
+    ts.FrontStamp.assign(pixels, 0);
+    ts.BackStamp.assign(pixels, 0);
+    this->PrepareOpaque(ts);
+
+    const FaceTables& tables = GetFaceTables();
+    const bool countCells = index == 0;
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      if ((k & 1023) == 0)
+      {
+        if (index == 0)
+        {
+          if (this->Settings.Abort && this->Settings.Abort())
+          {
+            this->Aborted = true;
+          }
+          if (this->Settings.Progress)
+          {
+            this->Settings.Progress(static_cast<double>(k) / n);
+          }
+        }
+        if (this->Aborted)
+        {
+          break;
+        }
+      }
+      const vtkIdType cell = order[k];
+      const int type = this->Mesh.Types[cell];
+      if (type < 0 || type >= VTK_NUMBER_OF_CELL_TYPES || !tables.Known[type])
+      {
+        stats.CellsUndrawable += countCells ? 1 : 0;
+        continue;
+      }
+      const CellFaceTable& table = tables.Tables[type];
+      const vtkIdType* ids = this->Mesh.Connectivity + this->Mesh.Offsets[cell];
+      const vtkIdType npts = this->Mesh.Offsets[cell + 1] - this->Mesh.Offsets[cell];
+      if (npts < table.NumberOfPoints || table.NumberOfPoints > MaxCellPoints)
+      {
+        stats.CellsUndrawable += countCells ? 1 : 0;
+        continue;
+      }
+      double s[MaxCellPoints];
+      bool finite = true;
+      for (int v = 0; v < table.NumberOfPoints; ++v)
+      {
+        s[v] = this->Mesh.CellScalars ? this->Mesh.Scalars[cell] : this->Mesh.Scalars[ids[v]];
+        finite = finite && std::isfinite(s[v]);
+      }
+      if (!finite)
+      {
+        stats.CellsTransparent += countCells ? 1 : 0;
+        continue;
+      }
+      // Where the cell lies against the near plane and the guard band.
+      bool allBeyond = true;
+      bool anyBeyond = false;
+      bool inGuard = true;
+      bool finitePoints = true;
+      for (int v = 0; v < table.NumberOfPoints; ++v)
+      {
+        const ProjectedPoint& q = this->Projected[ids[v]];
+        finitePoints = finitePoints && q.Finite;
+        const bool beyond = q.NearSide > 0.0 && q.InvW > 0.0;
+        allBeyond = allBeyond && beyond;
+        anyBeyond = anyBeyond || beyond;
+        inGuard = inGuard && std::fabs(q.X) < this->Guard && std::fabs(q.Y) < this->Guard;
+      }
+      if (!finitePoints || !anyBeyond)
+      {
+        stats.CellsCulled += countCells ? 1 : 0;
+        continue;
+      }
+      int box[4];
+      if (!this->PixelBox(ids, table.NumberOfPoints, allBeyond && inGuard, box))
+      {
+        stats.CellsCulled += countCells ? 1 : 0;
+        continue;
+      }
+      const bool scan = allBeyond && inGuard;
+      stats.CellsDrawn += countCells ? 1 : 0;
+      stats.CellsTraced += countCells && !scan ? 1 : 0;
+      if (!this->OwnsAny(ts, box[2], box[3]))
+      {
+        continue; // another thread's rows
+      }
+      if (++ts.Stamp == 0) // wrapped: clear the stamps once every 2^32 cells
+      {
+        std::fill(ts.FrontStamp.begin(), ts.FrontStamp.end(), 0);
+        std::fill(ts.BackStamp.begin(), ts.BackStamp.end(), 0);
+        ts.Stamp = 1;
+      }
+      if (scan)
+      {
+        this->ScanConvert(ts, ids, table, s, box);
+        stats.SegmentsIntegrated += this->Composite(ts, box);
+      }
+      else
+      {
+        stats.SegmentsIntegrated += this->Trace(ts, ids, table, s, box);
+      }
+    }
+  }
+
+  // The pixels whose centres the cell may cover: [box[0], box[1]] x [box[2], box[3]]. For a cell
+  // reaching before the near plane, the box of the part beyond it (its corners there and the
+  // points where its corner-to-corner segments cross the plane). False when empty.
+  bool PixelBox(const vtkIdType* ids, int npts, bool projectable, int box[4]) const
+  {
+    double lo[2] = { std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity() };
+    double hi[2] = { -lo[0], -lo[1] };
+    auto include = [&lo, &hi](double x, double y) {
+      lo[0] = std::min(lo[0], x);
+      lo[1] = std::min(lo[1], y);
+      hi[0] = std::max(hi[0], x);
+      hi[1] = std::max(hi[1], y);
+    };
+    if (projectable)
+    {
+      for (int v = 0; v < npts; ++v)
+      {
+        include(this->Projected[ids[v]].X, this->Projected[ids[v]].Y);
+      }
+    }
+    else
+    {
+      double clip[MaxCellPoints][4];
+      const double* m = this->View.Composite;
+      for (int v = 0; v < npts; ++v)
+      {
+        const double* p = this->Mesh.Points + 3 * ids[v];
+        for (int r = 0; r < 4; ++r)
+        {
+          clip[v][r] = m[4 * r] * p[0] + m[4 * r + 1] * p[1] + m[4 * r + 2] * p[2] + m[4 * r + 3];
+        }
+      }
+      const double w2 = 0.5 * this->View.Width;
+      const double h2 = 0.5 * this->View.Height;
+      auto includeClip = [&](const double c[4]) {
+        if (c[3] <= 0.0)
+        {
+          // On the near plane with w <= 0 only for a degenerate projection: covers everything.
+          include(-this->Guard, -this->Guard);
+          include(this->Guard, this->Guard);
+          return;
+        }
+        include((c[0] / c[3] + 1.0) * w2, (c[1] / c[3] + 1.0) * h2);
+      };
+      for (int v = 0; v < npts; ++v)
+      {
+        const double dv = clip[v][2] + clip[v][3];
+        if (dv > 0.0)
+        {
+          includeClip(clip[v]);
+        }
+        for (int u = v + 1; u < npts; ++u)
+        {
+          const double du = clip[u][2] + clip[u][3];
+          if ((dv > 0.0) != (du > 0.0))
+          {
+            const double f = dv / (dv - du);
+            double c[4];
+            for (int r = 0; r < 4; ++r)
+            {
+              c[r] = clip[v][r] + f * (clip[u][r] - clip[v][r]);
+            }
+            includeClip(c);
+          }
+        }
+      }
+    }
+    // Pixel i has its centre at i + 0.5.
+    const double x0 = std::max(0.0, std::ceil(lo[0] - 0.5));
+    const double x1 = std::min(this->View.Width - 1.0, std::floor(hi[0] - 0.5));
+    const double y0 = std::max(0.0, std::ceil(lo[1] - 0.5));
+    const double y1 = std::min(this->View.Height - 1.0, std::floor(hi[1] - 0.5));
+    if (!(x0 <= x1 && y0 <= y1))
+    {
+      return false;
+    }
+    box[0] = static_cast<int>(x0);
+    box[1] = static_cast<int>(x1);
+    box[2] = static_cast<int>(y0);
+    box[3] = static_cast<int>(y1);
+    return true;
+  }
+
+  // The corners of face f split into a fan from the corner of lowest point id.
+  template <typename F>
+  static void ForEachTriangle(const vtkIdType* ids, const CellFaceTable& table, int f, F&& visit)
+  {
+    const int* face = table.Faces[f];
+    const int m = table.FaceSize[f];
+    const int first = LowestCorner(ids, face, m);
+    for (int k = 1; k + 1 < m; ++k)
+    {
+      visit(face[first], face[(first + k) % m], face[(first + k + 1) % m]);
+    }
+  }
+
+  void ScanConvert(ThreadState& ts, const vtkIdType* ids, const CellFaceTable& table,
+    const double* s, const int box[4])
+  {
+    for (int f = 0; f < table.NumberOfFaces; ++f)
+    {
+      ForEachTriangle(ids, table, f, [&](int a, int b, int c) {
+        this->ScanTriangle(ts, ids, s, a, b, c, box);
+      });
+    }
+  }
+
+  static bool TopLeft(double dx, double dy) { return dy < 0.0 || (dy == 0.0 && dx > 0.0); }
+
+  // Scan-converts triangle (a, b, c) of a face (outward order) at the pixel centres of `box`.
+  // Each edge function is evaluated with the edge's corners in a fixed order (lower point id
+  // first), so the two triangles sharing an edge get bit-identical values and decide a pixel on it
+  // the same way (top-left rule on that fixed direction). A pixel left of all three directed edges
+  // sees the triangle turned towards the eye (front), right of all three turned away (back).
+  void ScanTriangle(ThreadState& ts, const vtkIdType* ids, const double* s, int a, int b, int c,
+    const int box[4])
+  {
+    const int corner[3] = { a, b, c };
+    const ProjectedPoint* q[3] = { &this->Projected[ids[a]], &this->Projected[ids[b]],
+      &this->Projected[ids[c]] };
+    const double ex0 = q[1]->X - q[0]->X, ey0 = q[1]->Y - q[0]->Y;
+    const double ex1 = q[2]->X - q[0]->X, ey1 = q[2]->Y - q[0]->Y;
+    const double det = ex0 * ey1 - ey0 * ex1;
+    if (det == 0.0 || !std::isfinite(det))
+    {
+      return;
+    }
+    const double minX = std::min({ q[0]->X, q[1]->X, q[2]->X });
+    const double maxX = std::max({ q[0]->X, q[1]->X, q[2]->X });
+    const double minY = std::min({ q[0]->Y, q[1]->Y, q[2]->Y });
+    const double maxY = std::max({ q[0]->Y, q[1]->Y, q[2]->Y });
+    const int i0 = std::max(box[0], static_cast<int>(std::ceil(minX - 0.5)));
+    const int i1 = std::min(box[1], static_cast<int>(std::floor(maxX - 0.5)));
+    const int j0 = std::max(box[2], static_cast<int>(std::ceil(minY - 0.5)));
+    const int j1 = std::min(box[3], static_cast<int>(std::floor(maxY - 0.5)));
+    if (i0 > i1 || j0 > j1)
+    {
+      return;
+    }
+    struct Edge
+    {
+      double X0, Y0, DX, DY;
+      bool Inclusive; // a pixel exactly on the edge counts as left of its fixed direction
+      bool Reversed;  // the triangle runs the edge against its fixed direction
+    };
+    Edge edges[3];
+    for (int e = 0; e < 3; ++e)
+    {
+      int u = e, v = (e + 1) % 3;
+      const bool reversed = ids[corner[u]] > ids[corner[v]];
+      if (reversed)
+      {
+        std::swap(u, v);
+      }
+      const double dx = q[v]->X - q[u]->X, dy = q[v]->Y - q[u]->Y;
+      edges[e] = { q[u]->X, q[u]->Y, dx, dy, TopLeft(dx, dy), reversed };
+    }
+    // Perspective-correct interpolation: 1/w and value/w are affine in the pixel position. Set
+    // up at the first pixel covered (most triangles of a fine mesh cover none).
+    Plane2 pInvW, pS, pP[3];
+    bool ready = false;
+    auto setUp = [&]() {
+      auto plane = [&](double v0, double v1, double v2) {
+        // v(x, y) = v0 + l1 (v1 - v0) + l2 (v2 - v0), with l1, l2 the barycentrics of q1, q2.
+        const double d1 = v1 - v0, d2 = v2 - v0;
+        Plane2 p;
+        p.X = (d1 * ey1 - d2 * ey0) / det;
+        p.Y = (d2 * ex0 - d1 * ex1) / det;
+        p.C = v0 - p.X * q[0]->X - p.Y * q[0]->Y;
+        return p;
+      };
+      const double iw[3] = { q[0]->InvW, q[1]->InvW, q[2]->InvW };
+      const double* pw[3] = { this->Mesh.Points + 3 * ids[a], this->Mesh.Points + 3 * ids[b],
+        this->Mesh.Points + 3 * ids[c] };
+      pInvW = plane(iw[0], iw[1], iw[2]);
+      pS = plane(s[a] * iw[0], s[b] * iw[1], s[c] * iw[2]);
+      for (int k = 0; k < 3; ++k)
+      {
+        pP[k] = plane(pw[0][k] * iw[0], pw[1][k] * iw[1], pw[2][k] * iw[2]);
+      }
+      ready = true;
+    };
+    for (int j = j0; j <= j1; ++j)
+    {
+      if (!this->Owns(ts, j))
+      {
+        continue;
+      }
+      const double y = j + 0.5;
+      for (int i = i0; i <= i1; ++i)
+      {
+        const double x = i + 0.5;
+        int left = 0;
+        for (const Edge& e : edges)
+        {
+          const double value = e.DX * (y - e.Y0) - e.DY * (x - e.X0);
+          const bool onLeft = value > 0.0 || (value == 0.0 && e.Inclusive);
+          left += onLeft != e.Reversed ? 1 : 0;
+        }
+        if (left != 0 && left != 3)
+        {
+          continue;
+        }
+        const bool front = left == 3;
+        if (!ready)
+        {
+          setUp();
+        }
+        const double w = 1.0 / pInvW(x, y);
+        const double p[3] = { pP[0](x, y) * w, pP[1](x, y) * w, pP[2](x, y) * w };
+        const Sample sample{ this->Measure(p), pS(x, y) * w };
+        const std::size_t at = this->Local(ts, i, j);
+        std::vector<Sample>& buffer = front ? ts.Front : ts.Back;
+        std::uint32_t& stamp = front ? ts.FrontStamp[at] : ts.BackStamp[at];
+        if (stamp != ts.Stamp)
+        {
+          stamp = ts.Stamp;
+          buffer[at] = sample;
+        }
+        else if (front ? sample.T < buffer[at].T : sample.T > buffer[at].T)
+        {
+          // A second face turned the same way (a slightly non-convex cell): keep the outermost.
+          buffer[at] = sample;
+        }
+      }
+    }
+  }
+
+  // Integrates every pixel of the box that the current cell's front and back faces both cover.
+  vtkIdType Composite(ThreadState& ts, const int box[4])
+  {
+    vtkIdType segments = 0;
+    for (int j = box[2]; j <= box[3]; ++j)
+    {
+      if (!this->Owns(ts, j))
+      {
+        continue;
+      }
+      for (int i = box[0]; i <= box[1]; ++i)
+      {
+        const std::size_t at = this->Local(ts, i, j);
+        if (ts.FrontStamp[at] == ts.Stamp && ts.BackStamp[at] == ts.Stamp)
+        {
+          segments += this->IntegratePixel(ts, i, j, at, ts.Front[at], ts.Back[at]);
+        }
+      }
+    }
+    return segments;
+  }
+
+  void PrepareOpaque(ThreadState& ts)
+  {
+    if (!this->View.OpaqueDepth)
+    {
+      return;
+    }
+    ts.OpaqueT.assign(static_cast<std::size_t>(ts.OwnedRows) * this->View.Width,
+      std::numeric_limits<double>::infinity());
+    for (int j = 0; j < this->View.Height; ++j)
+    {
+      if (!this->Owns(ts, j))
+      {
+        continue;
+      }
+      for (int i = 0; i < this->View.Width; ++i)
+      {
+        const float depth = this->View.OpaqueDepth[static_cast<std::size_t>(j) * this->View.Width + i];
+        if (depth < 1.0f)
+        {
+          double p[3];
+          this->Unproject(2.0 * (i + 0.5) / this->View.Width - 1.0,
+            2.0 * (j + 0.5) / this->View.Height - 1.0, 2.0 * depth - 1.0, p);
+          ts.OpaqueT[this->Local(ts, i, j)] = this->Measure(p);
+        }
+      }
+    }
+  }
+
+  // The segment from `front` to `back` on the ray of pixel (i, j), cut at opaque geometry,
+  // integrated and composited over the pixel. Returns 1 when a segment was integrated.
+  int IntegratePixel(ThreadState& ts, int i, int j, std::size_t at, Sample front, Sample back)
+  {
+    if (!(back.T > front.T))
+    {
+      return 0;
+    }
+    if (!ts.OpaqueT.empty())
+    {
+      const double opaque = ts.OpaqueT[at];
+      if (opaque <= front.T)
+      {
+        return 0;
+      }
+      if (opaque < back.T)
+      {
+        back.S = front.S + (back.S - front.S) * (opaque - front.T) / (back.T - front.T);
+        back.T = opaque;
+      }
+    }
+    double seg[4];
+    IntegrateLinearSegment(this->TF, front.S, back.S, back.T - front.T, seg);
+    double* dst = this->Image.data() + 4 * (static_cast<std::size_t>(j) * this->View.Width + i);
+    const double zeta = 1.0 - seg[3];
+    for (int k = 0; k < 4; ++k)
+    {
+      dst[k] = seg[k] + zeta * dst[k];
+    }
+    return 1;
+  }
+
+  // Ray-traces a convex cell with planar faces over its box: each ray (from the near plane) is
+  // clipped against the face planes; entry and exit scalars come from the faces hit.
+  vtkIdType Trace(ThreadState& ts, const vtkIdType* ids, const CellFaceTable& table,
+    const double* s, const int box[4])
+  {
+    double normal[8][3];
+    double centre[8][3];
+    for (int f = 0; f < table.NumberOfFaces; ++f)
+    {
+      const double* corners[6];
+      for (int k = 0; k < table.FaceSize[f]; ++k)
+      {
+        corners[k] = this->Mesh.Points + 3 * ids[table.Faces[f][k]];
+      }
+      PolygonPlane(corners, table.FaceSize[f], normal[f], centre[f]);
+    }
+    vtkIdType segments = 0;
+    for (int j = box[2]; j <= box[3]; ++j)
+    {
+      if (!this->Owns(ts, j))
+      {
+        continue;
+      }
+      for (int i = box[0]; i <= box[1]; ++i)
+      {
+        const double ndcX = 2.0 * (i + 0.5) / this->View.Width - 1.0;
+        const double ndcY = 2.0 * (j + 0.5) / this->View.Height - 1.0;
+        double origin[3], far[3], dir[3];
+        this->Unproject(ndcX, ndcY, -1.0, origin);
+        this->Unproject(ndcX, ndcY, 1.0, far);
+        Sub(far, origin, dir);
+        double uIn = -std::numeric_limits<double>::infinity();
+        double uOut = std::numeric_limits<double>::infinity();
+        int fIn = -1, fOut = -1;
+        bool miss = false;
+        for (int f = 0; f < table.NumberOfFaces && !miss; ++f)
+        {
+          double toCentre[3];
+          Sub(centre[f], origin, toCentre);
+          const double num = Dot(normal[f], toCentre);
+          const double den = Dot(normal[f], dir);
+          if (den < 0.0)
+          {
+            const double u = num / den;
+            if (u > uIn)
+            {
+              uIn = u;
+              fIn = f;
+            }
+          }
+          else if (den > 0.0)
+          {
+            const double u = num / den;
+            if (u < uOut)
+            {
+              uOut = u;
+              fOut = f;
+            }
+          }
+          else if (num < 0.0)
+          {
+            miss = true; // parallel to the face, outside it
+          }
+        }
+        if (miss || fIn < 0 || fOut < 0 || !(uIn < uOut) || uOut <= 0.0)
+        {
+          continue;
+        }
+        double pIn[3], pOut[3];
+        for (int k = 0; k < 3; ++k)
+        {
+          pIn[k] = origin[k] + uIn * dir[k];
+          pOut[k] = origin[k] + uOut * dir[k];
+        }
+        Sample front{ this->Measure(pIn), this->FaceScalar(ids, table, s, fIn, normal[fIn], pIn) };
+        const Sample back{ this->Measure(pOut), this->FaceScalar(ids, table, s, fOut, normal[fOut], pOut) };
+        if (uIn < 0.0)
+        {
+          // Clipped at the near plane: the scalar runs linearly from the entry face to the exit.
+          const double tNear = this->Measure(origin);
+          const double f = (0.0 - uIn) / (uOut - uIn);
+          front.S = front.S + f * (back.S - front.S);
+          front.T = tNear;
+        }
+        segments += this->IntegratePixel(ts, i, j, this->Local(ts, i, j), front, back);
+      }
+    }
+    return segments;
+  }
+
+  // The scalar at point p of face f, interpolated linearly on the triangle of its fan that holds p
+  // (the same triangles the scan conversion draws).
+  double FaceScalar(const vtkIdType* ids, const CellFaceTable& table, const double* s, int f,
+    const double* normal, const double* p) const
+  {
+    double best = -std::numeric_limits<double>::infinity();
+    double value = s[table.Faces[f][0]];
+    ForEachTriangle(ids, table, f, [&](int a, int b, int c) {
+      const double* pa = this->Mesh.Points + 3 * ids[a];
+      const double* pb = this->Mesh.Points + 3 * ids[b];
+      const double* pc = this->Mesh.Points + 3 * ids[c];
+      double e0[3], e1[3], n[3], ta[3], tb[3], tc[3];
+      Sub(pb, pa, e0);
+      Sub(pc, pa, e1);
+      Cross(e0, e1, n);
+      const double area = Dot(n, normal);
+      if (area == 0.0)
+      {
+        return;
+      }
+      double da[3], db[3], dc[3];
+      Sub(pa, p, da);
+      Sub(pb, p, db);
+      Sub(pc, p, dc);
+      Cross(db, dc, ta);
+      Cross(dc, da, tb);
+      Cross(da, db, tc);
+      const double la = Dot(ta, normal) / area;
+      const double lb = Dot(tb, normal) / area;
+      const double lc = Dot(tc, normal) / area;
+      const double worst = std::min({ la, lb, lc });
+      if (worst > best)
+      {
+        best = worst;
+        value = la * s[a] + lb * s[b] + lc * s[c];
+      }
+    });
+    return value;
+  }
+
+  const RasterMesh& Mesh;
+  const LinearTransferFunction& TF;
+  const RasterView& View;
+  const RasterSettings& Settings;
+  std::vector<double>& Image;
+  RayMeasure Measure;
+  double Inverse[16];
+  double Guard;
+  std::vector<ProjectedPoint> Projected;
+  std::atomic<bool> Aborted{ false };
+};
+}
+
+RasterStatistics RasterizeCells(const RasterMesh& mesh, const vtkIdType* order, vtkIdType n,
+  const LinearTransferFunction& tf, const RasterView& view, const RasterSettings& settings,
+  std::vector<double>& rgba)
+{
+  rgba.resize(static_cast<std::size_t>(view.Width) * view.Height * 4, 0.0);
+  if (view.Width <= 0 || view.Height <= 0 || n <= 0)
+  {
+    return RasterStatistics();
+  }
+  Projector projector(mesh, tf, view, settings, rgba);
+  return projector.Run(order, n);
+}
+}

@@ -1,0 +1,85 @@
+// Software cell projection of vtkZooProjectedCellMapper (plain C++, testable alone): cells arrive
+// back to front; for each one the front faces are scan-converted into a front buffer and the back
+// faces into a back buffer (scalar and distance along the ray per pixel), and every pixel covered
+// by both integrates the ray segment between them exactly (zooSegmentIntegral.h) and composites it
+// over what lies behind.
+//
+// Coverage is decided by edge functions evaluated with each edge's corners in a fixed order (lower
+// point id first) and a top-left rule on that direction, so the two triangles sharing an edge
+// decide every pixel centre the same way, bit for bit: the faces of a closed cell cover each pixel
+// of its silhouette equally often turned towards and away from the eye, and neighbouring cells,
+// which split shared quadrilaterals along the same diagonal (the one from the corner of lowest
+// point id), neither overlap nor leave cracks. Values are interpolated perspective-correctly.
+//
+// Cells reaching in front of the near plane (or projecting far outside the image) are traced
+// instead: each pixel ray is clipped against the cell's face planes and the near plane, and the
+// entry and exit scalars are interpolated on the faces hit, as the scan conversion would.
+#ifndef zooCellRasterizer_h
+#define zooCellRasterizer_h
+
+#include "vtkType.h" // For vtkIdType
+
+#include <functional>
+#include <vector>
+
+namespace zoo
+{
+struct LinearTransferFunction;
+
+// The cells: world-space points, VTK-style offsets (n + 1) and connectivity, cell types, scalars
+// per point or per cell (a cell touching a NaN or infinite scalar is transparent).
+struct RasterMesh
+{
+  const double* Points = nullptr;
+  vtkIdType NumberOfPoints = 0;
+  const vtkIdType* Offsets = nullptr;
+  const vtkIdType* Connectivity = nullptr;
+  const unsigned char* Types = nullptr;
+  vtkIdType NumberOfCells = 0;
+  const double* Scalars = nullptr;
+  bool CellScalars = false;
+};
+
+// The view: the world -> normalized device matrix (row-major, as vtkMatrix4x4 stores it), the image
+// size, and optionally the window depth (in [0, 1], row 0 at the bottom) of opaque geometry
+// already drawn, which hides what lies behind it.
+struct RasterView
+{
+  double Composite[16];
+  int Width = 0;
+  int Height = 0;
+  bool Parallel = false;
+  double Eye[3] = { 0, 0, 0 };           // perspective: the camera position
+  double ViewDirection[3] = { 0, 0, -1 }; // parallel: the unit direction of projection
+  const float* OpaqueDepth = nullptr;
+};
+
+struct RasterStatistics
+{
+  vtkIdType CellsDrawn = 0;        // scan-converted or traced
+  vtkIdType CellsTraced = 0;       // of those, traced (near plane or far outside the image)
+  vtkIdType CellsTransparent = 0;  // a NaN or infinite scalar
+  vtkIdType CellsCulled = 0;       // wholly before the near plane or outside the image
+  vtkIdType CellsUndrawable = 0;   // a type without a face table (the mapper decomposes first)
+  vtkIdType SegmentsIntegrated = 0;
+};
+
+struct RasterSettings
+{
+  int Threads = 1;
+  // Rows are dealt to the threads in stripes of this many, round robin (load balance).
+  int StripeRows = 8;
+  // Called on the calling thread between cells (every 1024): Abort returning true stops every
+  // thread (the image is then partial); Progress gets the fraction of the cells done.
+  std::function<bool()> Abort;
+  std::function<void(double)> Progress;
+};
+
+// Projects the cells `order[0..n)` (back to front) and composites them into `rgba` (Width x Height
+// x 4, premultiplied, row 0 at the bottom), which holds what lies behind them (zeros to start).
+RasterStatistics RasterizeCells(const RasterMesh& mesh, const vtkIdType* order, vtkIdType n,
+  const LinearTransferFunction& tf, const RasterView& view, const RasterSettings& settings,
+  std::vector<double>& rgba);
+}
+
+#endif

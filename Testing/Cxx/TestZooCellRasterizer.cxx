@@ -1,0 +1,377 @@
+// The software cell projection alone (zooCellRasterizer.h), on meshes whose answer is known in
+// closed form: a box cut into hexahedra and into tetrahedra (six per hexahedron, sharing the
+// diagonals of the lowest-id rule) under a constant extinction, where each pixel's opacity must be
+// 1 - exp(-tau L) with L the chord of its ray through the box. A crack or a pixel covered twice
+// at a shared edge shows as a chord of the wrong length. Also: the camera inside the box (cells
+// clipped at the near plane), opaque geometry cutting the rays, NaN scalars, and threads.
+#include "zooCellRasterizer.h"
+#include "zooSegmentIntegral.h"
+#include "zooTestSupport.h"
+
+#include "vtkCamera.h"
+#include "vtkCellType.h"
+#include "vtkMatrix4x4.h"
+#include "vtkNew.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace
+{
+// A box [0, nx] x [0, ny] x [0, nz] of unit cells, as hexahedra or as tetrahedra.
+struct BoxMesh
+{
+  std::vector<double> Points;
+  std::vector<vtkIdType> Offsets{ 0 };
+  std::vector<vtkIdType> Connectivity;
+  std::vector<unsigned char> Types;
+  std::vector<double> Scalars;
+  double Size[3];
+
+  zoo::RasterMesh View() const
+  {
+    zoo::RasterMesh m;
+    m.Points = this->Points.data();
+    m.NumberOfPoints = static_cast<vtkIdType>(this->Points.size() / 3);
+    m.Offsets = this->Offsets.data();
+    m.Connectivity = this->Connectivity.data();
+    m.Types = this->Types.data();
+    m.NumberOfCells = static_cast<vtkIdType>(this->Types.size());
+    m.Scalars = this->Scalars.data();
+    return m;
+  }
+};
+
+BoxMesh MakeBox(int nx, int ny, int nz, bool tets, double scale)
+{
+  BoxMesh box;
+  box.Size[0] = nx * scale;
+  box.Size[1] = ny * scale;
+  box.Size[2] = nz * scale;
+  auto id = [&](int i, int j, int k) { return static_cast<vtkIdType>((k * (ny + 1) + j) * (nx + 1) + i); };
+  for (int k = 0; k <= nz; ++k)
+  {
+    for (int j = 0; j <= ny; ++j)
+    {
+      for (int i = 0; i <= nx; ++i)
+      {
+        box.Points.insert(box.Points.end(), { i * scale, j * scale, k * scale });
+        box.Scalars.push_back(0.5);
+      }
+    }
+  }
+  for (int k = 0; k < nz; ++k)
+  {
+    for (int j = 0; j < ny; ++j)
+    {
+      for (int i = 0; i < nx; ++i)
+      {
+        const vtkIdType h[8] = { id(i, j, k), id(i + 1, j, k), id(i + 1, j + 1, k), id(i, j + 1, k),
+          id(i, j, k + 1), id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1), id(i, j + 1, k + 1) };
+        if (!tets)
+        {
+          box.Connectivity.insert(box.Connectivity.end(), h, h + 8);
+          box.Offsets.push_back(static_cast<vtkIdType>(box.Connectivity.size()));
+          box.Types.push_back(VTK_HEXAHEDRON);
+          continue;
+        }
+        // Kuhn's six tetrahedra around the diagonal h0-h6, the same in every hexahedron, so
+        // neighbours split their shared face along the same diagonal.
+        const int t[6][4] = { { 0, 1, 2, 6 }, { 0, 2, 3, 6 }, { 0, 3, 7, 6 }, { 0, 7, 4, 6 },
+          { 0, 4, 5, 6 }, { 0, 5, 1, 6 } };
+        for (const auto& tet : t)
+        {
+          const vtkIdType ids[4] = { h[tet[0]], h[tet[1]], h[tet[2]], h[tet[3]] };
+          box.Connectivity.insert(box.Connectivity.end(), ids, ids + 4);
+          box.Offsets.push_back(static_cast<vtkIdType>(box.Connectivity.size()));
+          box.Types.push_back(VTK_TETRA);
+        }
+      }
+    }
+  }
+  return box;
+}
+
+// A constant colour and extinction.
+zoo::LinearTransferFunction Constant(double tau)
+{
+  zoo::LinearTransferFunction tf;
+  tf.Values = { 0.0, 1.0 };
+  tf.Red = { 1.0, 1.0 };
+  tf.Green = { 0.5, 0.5 };
+  tf.Blue = { 0.25, 0.25 };
+  tf.Extinction = { tau, tau };
+  return tf;
+}
+
+struct Scene
+{
+  vtkNew<vtkCamera> Camera;
+  zoo::RasterView View;
+  double Inverse[16];
+
+  void Update(int width, int height)
+  {
+    vtkMatrix4x4* m = this->Camera->GetCompositeProjectionTransformMatrix(
+      static_cast<double>(width) / height, -1.0, 1.0);
+    vtkNew<vtkMatrix4x4> inverse;
+    vtkMatrix4x4::Invert(m, inverse);
+    for (int r = 0; r < 4; ++r)
+    {
+      for (int c = 0; c < 4; ++c)
+      {
+        this->View.Composite[4 * r + c] = m->GetElement(r, c);
+        this->Inverse[4 * r + c] = inverse->GetElement(r, c);
+      }
+    }
+    this->View.Width = width;
+    this->View.Height = height;
+    this->View.Parallel = this->Camera->GetParallelProjection() != 0;
+    this->Camera->GetPosition(this->View.Eye);
+    this->Camera->GetDirectionOfProjection(this->View.ViewDirection);
+  }
+
+  void Unproject(double x, double y, double z, double out[3]) const
+  {
+    double h[4];
+    for (int r = 0; r < 4; ++r)
+    {
+      h[r] = this->Inverse[4 * r] * x + this->Inverse[4 * r + 1] * y + this->Inverse[4 * r + 2] * z +
+        this->Inverse[4 * r + 3];
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      out[k] = h[k] / h[3];
+    }
+  }
+
+  // The chord of pixel (i, j)'s ray through the box [0, size], from the near plane on and (with
+  // `stop`) up to the ray parameter stop(ray point) in [0, 1] of the near-far segment.
+  double Chord(int i, int j, const double size[3], double farFraction = 1.0) const
+  {
+    const double x = 2.0 * (i + 0.5) / this->View.Width - 1.0;
+    const double y = 2.0 * (j + 0.5) / this->View.Height - 1.0;
+    double a[3], b[3];
+    this->Unproject(x, y, -1.0, a);
+    this->Unproject(x, y, 1.0, b);
+    double u0 = 0.0, u1 = farFraction;
+    for (int k = 0; k < 3; ++k)
+    {
+      const double d = b[k] - a[k];
+      if (d == 0.0)
+      {
+        if (a[k] < 0.0 || a[k] > size[k])
+        {
+          return 0.0;
+        }
+        continue;
+      }
+      double lo = (0.0 - a[k]) / d, hi = (size[k] - a[k]) / d;
+      if (lo > hi)
+      {
+        std::swap(lo, hi);
+      }
+      u0 = std::max(u0, lo);
+      u1 = std::min(u1, hi);
+    }
+    if (u1 <= u0)
+    {
+      return 0.0;
+    }
+    const double len = std::sqrt((b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1]) +
+      (b[2] - a[2]) * (b[2] - a[2]));
+    return (u1 - u0) * len;
+  }
+};
+
+std::vector<vtkIdType> Identity(vtkIdType n)
+{
+  std::vector<vtkIdType> order(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    order[i] = i;
+  }
+  return order;
+}
+
+// Largest |alpha - (1 - exp(-tau L))| over the image, and the pixels not within `pixelTolerance`
+// of that answer, skipping pixels whose centre lies within `margin` pixels of the silhouette
+// (where the snapped coverage may legitimately differ), estimated by the chord's neighbours.
+struct ChordError
+{
+  double Max = 0.0;
+  int Bad = 0;
+  int Covered = 0;
+};
+
+ChordError CompareChords(const Scene& scene, const std::vector<double>& rgba, double tau,
+  const double size[3], double tolerance, double farFraction = 1.0)
+{
+  ChordError e;
+  const int w = scene.View.Width, h = scene.View.Height;
+  for (int j = 1; j + 1 < h; ++j)
+  {
+    for (int i = 1; i + 1 < w; ++i)
+    {
+      const double chord = scene.Chord(i, j, size, farFraction);
+      // Skip the silhouette: a neighbour on the other side of it.
+      bool edge = false;
+      for (int dj = -1; dj <= 1 && !edge; ++dj)
+      {
+        for (int di = -1; di <= 1 && !edge; ++di)
+        {
+          edge = (scene.Chord(i + di, j + dj, size, farFraction) > 0.0) != (chord > 0.0);
+        }
+      }
+      if (edge)
+      {
+        continue;
+      }
+      const double expected = -std::expm1(-tau * chord);
+      const double got = rgba[4 * (static_cast<std::size_t>(j) * w + i) + 3];
+      const double err = std::fabs(got - expected);
+      e.Max = std::max(e.Max, err);
+      e.Bad += err > tolerance ? 1 : 0;
+      e.Covered += chord > 0.0 ? 1 : 0;
+    }
+  }
+  return e;
+}
+}
+
+int TestZooCellRasterizer(int, char*[])
+{
+  const double tau = 0.7;
+  const zoo::LinearTransferFunction tf = Constant(tau);
+  for (bool tets : { false, true })
+  {
+    const BoxMesh box = MakeBox(5, 4, 3, tets, 0.25);
+    const zoo::RasterMesh mesh = box.View();
+    const std::vector<vtkIdType> order = Identity(mesh.NumberOfCells);
+    const char* kind = tets ? "tetrahedra" : "hexahedra";
+
+    // Outside the box, perspective and parallel, oblique views.
+    for (bool parallel : { false, true })
+    {
+      Scene scene;
+      scene.Camera->SetFocalPoint(0.6, 0.5, 0.35);
+      scene.Camera->SetPosition(3.1, 2.2, 2.7);
+      scene.Camera->SetViewUp(0, 0, 1);
+      scene.Camera->SetParallelProjection(parallel);
+      scene.Camera->SetParallelScale(0.9);
+      scene.Camera->SetClippingRange(0.5, 10.0);
+      scene.Update(97, 83);
+      zoo::RasterSettings settings;
+      std::vector<double> rgba;
+      const zoo::RasterStatistics stats =
+        zoo::RasterizeCells(mesh, order.data(), mesh.NumberOfCells, tf, scene.View, settings, rgba);
+      const ChordError e = CompareChords(scene, rgba, tau, box.Size, 1e-9);
+      std::cout << kind << (parallel ? " parallel" : " perspective") << ": max error " << e.Max
+                << " over " << e.Covered << " covered pixels, " << stats.SegmentsIntegrated
+                << " segments\n";
+      ZOO_CHECK(e.Covered > 1000, "the box covers the image");
+      ZOO_CHECK(e.Bad == 0, std::string(kind) + ": every pixel's opacity is that of its chord (" +
+          std::to_string(e.Bad) + " off, max " + std::to_string(e.Max) + ")");
+      ZOO_CHECK(stats.CellsDrawn == mesh.NumberOfCells && stats.CellsTraced == 0, "all drawn, none traced");
+
+      // Threads deal rows among themselves: the same image, bit for bit.
+      settings.Threads = 3;
+      settings.StripeRows = 5;
+      std::vector<double> threaded;
+      zoo::RasterizeCells(mesh, order.data(), mesh.NumberOfCells, tf, scene.View, settings, threaded);
+      ZOO_CHECK(threaded == rgba, "three threads give the same image as one");
+
+      // Opaque geometry at 35% of the near-far range (through the middle of the box) hides the
+      // rest of each ray.
+      std::vector<float> depth(static_cast<std::size_t>(scene.View.Width) * scene.View.Height);
+      const double farFraction = 0.35;
+      for (int j = 0; j < scene.View.Height; ++j)
+      {
+        for (int i = 0; i < scene.View.Width; ++i)
+        {
+          // The window depth of the point at `farFraction` of the near-far segment.
+          const double x = 2.0 * (i + 0.5) / scene.View.Width - 1.0;
+          const double y = 2.0 * (j + 0.5) / scene.View.Height - 1.0;
+          double a[3], b[3], p[3];
+          scene.Unproject(x, y, -1.0, a);
+          scene.Unproject(x, y, 1.0, b);
+          for (int k = 0; k < 3; ++k)
+          {
+            p[k] = a[k] + farFraction * (b[k] - a[k]);
+          }
+          const double* m = scene.View.Composite;
+          const double z = m[8] * p[0] + m[9] * p[1] + m[10] * p[2] + m[11];
+          const double ww = m[12] * p[0] + m[13] * p[1] + m[14] * p[2] + m[15];
+          depth[static_cast<std::size_t>(j) * scene.View.Width + i] = static_cast<float>(0.5 * (z / ww + 1.0));
+        }
+      }
+      scene.View.OpaqueDepth = depth.data();
+      std::vector<double> cut;
+      settings.Threads = 1;
+      zoo::RasterizeCells(mesh, order.data(), mesh.NumberOfCells, tf, scene.View, settings, cut);
+      // Float depths put the cut within about 1e-7 of the range: the tolerance says so.
+      const ChordError ec = CompareChords(scene, cut, tau, box.Size, 2e-5, farFraction);
+      std::cout << "  cut by opaque geometry: max error " << ec.Max << "\n";
+      ZOO_CHECK(ec.Bad == 0 && ec.Covered > 100, std::string(kind) + ": opaque geometry cuts the rays");
+      double before = 0.0, after = 0.0;
+      for (std::size_t p = 3; p < rgba.size(); p += 4)
+      {
+        before += rgba[p];
+        after += cut[p];
+      }
+      ZOO_CHECK(after < 0.9 * before, "the cut removes opacity");
+    }
+
+    // The eye inside the box: the cells around it reach behind the near plane and are traced.
+    {
+      Scene scene;
+      scene.Camera->SetPosition(0.61, 0.52, 0.37);
+      scene.Camera->SetFocalPoint(1.3, 0.9, 0.5);
+      scene.Camera->SetViewUp(0, 0, 1);
+      scene.Camera->SetViewAngle(70.0);
+      scene.Camera->SetClippingRange(0.01, 10.0);
+      scene.Update(64, 48);
+      zoo::RasterSettings settings;
+      std::vector<double> rgba;
+      const zoo::RasterStatistics stats =
+        zoo::RasterizeCells(mesh, order.data(), mesh.NumberOfCells, tf, scene.View, settings, rgba);
+      const ChordError e = CompareChords(scene, rgba, tau, box.Size, 1e-9);
+      std::cout << kind << " camera inside: max error " << e.Max << ", traced " << stats.CellsTraced
+                << ", culled " << stats.CellsCulled << "\n";
+      ZOO_CHECK(stats.CellsTraced > 0, "cells crossing the near plane are traced");
+      ZOO_CHECK(e.Covered > 64 * 40, "inside the box every ray has a chord");
+      ZOO_CHECK(e.Bad == 0, std::string(kind) + ": inside the box each opacity is that of its chord (max error " +
+          std::to_string(e.Max) + ")");
+    }
+  }
+
+  // A NaN scalar makes its cells transparent, and they are counted.
+  {
+    BoxMesh box = MakeBox(2, 1, 1, false, 1.0);
+    box.Scalars[0] = std::numeric_limits<double>::quiet_NaN();
+    const zoo::RasterMesh mesh = box.View();
+    const std::vector<vtkIdType> order = Identity(mesh.NumberOfCells);
+    Scene scene;
+    scene.Camera->SetFocalPoint(1.0, 0.5, 0.5);
+    scene.Camera->SetPosition(1.0, 0.5, 6.0);
+    scene.Camera->SetClippingRange(1.0, 10.0);
+    scene.Update(40, 40);
+    std::vector<double> rgba;
+    const zoo::RasterStatistics stats = zoo::RasterizeCells(
+      mesh, order.data(), mesh.NumberOfCells, tf, scene.View, zoo::RasterSettings(), rgba);
+    ZOO_CHECK(stats.CellsTransparent == 1 && stats.CellsDrawn == 1, "one cell transparent, one drawn");
+    int opaqueLeft = 0, opaqueRight = 0;
+    for (int j = 0; j < 40; ++j)
+    {
+      for (int i = 0; i < 40; ++i)
+      {
+        const double a = rgba[4 * (j * 40 + i) + 3];
+        (i < 20 ? opaqueLeft : opaqueRight) += a > 0.0 ? 1 : 0;
+      }
+    }
+    ZOO_CHECK(opaqueLeft == 0 && opaqueRight > 50, "only the finite cell (x > 1) is drawn");
+  }
+  return zootest::Failures() == 0 ? 0 : 1;
+}

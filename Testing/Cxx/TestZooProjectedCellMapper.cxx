@@ -1,0 +1,253 @@
+// vtkZooProjectedCellMapper in a VTK scene: the mixed mesh su2_knowles_beam_mixed.vtu
+// (hexahedra, wedges, pyramids, drawn as they are) with an opaque sphere cutting into it, through
+// the headless window. Checks: the image matches the baseline and is not blank; the sphere hides
+// the volume behind it (the float image loses opacity where the sphere is in front); a second
+// render of an unchanged scene reuses the decomposition; a changed transfer function changes the
+// image; progress events arrive; threads do not change the image; and bad input is refused with a
+// clear message (not an unstructured grid, no scalars, no cells).
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkRegressionTestImage.h"
+#include "vtkRenderer.h"
+#include "vtkSphereSource.h"
+#include "vtkTestUtilities.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+#include "vtkXMLUnstructuredGridReader.h"
+#include "vtkZooCellDecomposition.h"
+#include "vtkZooOSMesaRenderWindow.h"
+#include "vtkZooProjectedCellMapper.h"
+#include "vtkZooTransferFunction.h"
+#include "vtkZooVisibilitySortFilter.h"
+
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+
+#include "zooTestSupport.h"
+
+#include <cstdlib>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace
+{
+// Counts VolumeMapperRenderProgressEvent and keeps the last fraction.
+class ProgressCounter : public vtkCommand
+{
+public:
+  static ProgressCounter* New() { return new ProgressCounter; }
+  void Execute(vtkObject*, unsigned long, void* data) override
+  {
+    ++this->Count;
+    this->Last = data ? *static_cast<double*>(data) : -1.0;
+  }
+  int Count = 0;
+  double Last = -1.0;
+};
+
+std::vector<float> Pixels(vtkImageData* image)
+{
+  std::vector<float> out;
+  if (!image)
+  {
+    return out;
+  }
+  vtkFloatArray* a = vtkFloatArray::SafeDownCast(image->GetPointData()->GetScalars());
+  if (a)
+  {
+    out.assign(a->GetPointer(0), a->GetPointer(0) + a->GetNumberOfValues());
+  }
+  return out;
+}
+
+double TotalAlpha(const std::vector<float>& rgba)
+{
+  double sum = 0.0;
+  for (std::size_t i = 3; i < rgba.size(); i += 4)
+  {
+    sum += rgba[i];
+  }
+  return sum;
+}
+}
+
+int TestZooProjectedCellMapper(int argc, char* argv[])
+{
+  char* meshPath = vtkTestUtilities::ExpandDataFileName(argc, argv, "su2_knowles_beam_mixed.vtu");
+  vtkNew<vtkXMLUnstructuredGridReader> reader;
+  reader->SetFileName(meshPath);
+  delete[] meshPath;
+  reader->Update();
+  vtkUnstructuredGrid* grid = reader->GetOutput();
+  ZOO_CHECK(grid->GetNumberOfCells() == 11744);
+  double range[2];
+  grid->GetPointData()->GetScalars()->GetRange(range);
+
+  vtkNew<vtkZooTransferFunction> transfer;
+  transfer->SetDefault();
+  transfer->SetUnitDistance(vtkZooTransferFunction::DefaultUnitDistance(grid->GetBounds()));
+  vtkNew<vtkVolumeProperty> property;
+  transfer->Apply(property, range, false);
+
+  vtkNew<vtkZooProjectedCellMapper> mapper;
+  mapper->SetInputConnection(reader->GetOutputPort());
+  vtkNew<ProgressCounter> progress;
+  mapper->AddObserver(vtkCommand::VolumeMapperRenderProgressEvent, progress);
+  vtkNew<vtkVolume> volume;
+  volume->SetMapper(mapper);
+  volume->SetProperty(property);
+
+  // An opaque sphere at the mesh's centre, big enough to stick out of it.
+  double bounds[6];
+  grid->GetBounds(bounds);
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetCenter(0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]),
+    0.5 * (bounds[4] + bounds[5]));
+  sphere->SetRadius(0.3 * (bounds[3] - bounds[2]));
+  sphere->SetThetaResolution(32);
+  sphere->SetPhiResolution(32);
+  vtkNew<vtkPolyDataMapper> sphereMapper;
+  sphereMapper->SetInputConnection(sphere->GetOutputPort());
+  vtkNew<vtkActor> sphereActor;
+  sphereActor->SetMapper(sphereMapper);
+
+  vtkNew<vtkRenderer> renderer;
+  renderer->AddVolume(volume);
+  renderer->SetBackground(0, 0, 0);
+  renderer->SetBackgroundAlpha(0);
+  vtkNew<vtkZooOSMesaRenderWindow> window;
+  window->SetAlphaBitPlanes(1);
+  window->SetMultiSamples(0);
+  window->SetSize(300, 300);
+  window->AddRenderer(renderer);
+  renderer->ResetCamera();
+  renderer->GetActiveCamera()->Azimuth(30);
+  renderer->GetActiveCamera()->Elevation(20);
+  renderer->ResetCameraClippingRange();
+
+  // The volume alone first.
+  window->Render();
+  const std::vector<float> alone = Pixels(mapper->GetFloatImage());
+  ZOO_CHECK(alone.size() == 300u * 300u * 4u, "a float image of the viewport's size");
+  const double aloneAlpha = TotalAlpha(alone);
+  std::cout << "volume alone: total alpha " << aloneAlpha << ", cells drawn "
+            << mapper->GetNumberOfCellsDrawn() << ", decomposition "
+            << mapper->GetDecomposition()->GetNumberOfOutputCells() << " cells, "
+            << progress->Count << " progress events\n";
+  ZOO_CHECK(aloneAlpha > 0.05 * 300 * 300, "the volume covers a good part of the image");
+  ZOO_CHECK(mapper->GetNumberOfCellsDrawn() > 10000, "the cells are drawn");
+  ZOO_CHECK(mapper->GetDecomposition()->GetNumberOfOutputCells() < 2 * 11744,
+    "the decomposition keeps most cells as they are");
+  ZOO_CHECK(progress->Count > 0 && progress->Last >= 0.0 && progress->Last <= 1.0,
+    "progress events with fractions");
+
+  // Unchanged scene: the decomposition is reused, the image is the same.
+  window->Render();
+  ZOO_CHECK(mapper->GetDecompositionSeconds() == 0.0, "the decomposition is reused");
+  ZOO_CHECK(Pixels(mapper->GetFloatImage()) == alone, "the same scene gives the same image");
+
+  // One thread or three: the same image.
+  mapper->SetNumberOfThreads(3);
+  window->Render();
+  ZOO_CHECK(Pixels(mapper->GetFloatImage()) == alone, "threads do not change the image");
+  mapper->SetNumberOfThreads(1);
+
+  // The visibility-sorting filter's output (the decomposed mesh with its order attached) drawn
+  // as it is: the same order, so the same image.
+  vtkNew<vtkZooVisibilitySortFilter> sortFilter;
+  sortFilter->SetInputData(mapper->GetDecomposition()->GetOutput());
+  sortFilter->SetCamera(renderer->GetActiveCamera());
+  sortFilter->SetViewportSize(300, 300);
+  vtkNew<vtkZooProjectedCellMapper> presorted;
+  presorted->SetInputConnection(sortFilter->GetOutputPort());
+  volume->SetMapper(presorted);
+  window->Render();
+  ZOO_CHECK(presorted->GetSortSeconds() < 0.5 && Pixels(presorted->GetFloatImage()) == alone,
+    "the sorting filter's order gives the same image");
+  ZOO_CHECK(presorted->GetDecomposition()->GetNumberOfInputCells() == 0,
+    "a presorted input is not decomposed again");
+  volume->SetMapper(mapper);
+
+  // The opaque sphere hides the volume behind it.
+  renderer->AddActor(sphereActor);
+  renderer->ResetCameraClippingRange();
+  window->Render();
+  const std::vector<float> withSphere = Pixels(mapper->GetFloatImage());
+  const double sphereAlpha = TotalAlpha(withSphere);
+  std::cout << "with the sphere: total alpha " << sphereAlpha << "\n";
+  ZOO_CHECK(sphereAlpha < 0.95 * aloneAlpha, "the sphere hides part of the volume");
+  ZOO_CHECK(sphereAlpha > 0.3 * aloneAlpha, "the volume in front of the sphere stays");
+  const int retVal = vtkRegressionTestImage(window);
+  ZOO_CHECK(retVal != vtkRegressionTester::FAILED, "the image matches the baseline");
+
+  // A different transfer function: a different image.
+  property->GetScalarOpacity()->RemoveAllPoints();
+  property->GetScalarOpacity()->AddPoint(range[0], 0.0);
+  property->GetScalarOpacity()->AddPoint(range[1], 1.0);
+  window->Render();
+  ZOO_CHECK(Pixels(mapper->GetFloatImage()) != withSphere, "a new opacity function is used");
+
+  // Bad input: clear messages, nothing drawn, nothing crashes.
+  {
+    vtkNew<zootest::MessageCounter> messages;
+    vtkNew<vtkZooProjectedCellMapper> bad;
+    bad->AddObserver(vtkCommand::ErrorEvent, messages);
+    bad->AddObserver(vtkCommand::WarningEvent, messages);
+    vtkNew<vtkVolume> badVolume;
+    badVolume->SetMapper(bad);
+    badVolume->SetProperty(property);
+    vtkNew<vtkRenderer> badRenderer;
+    badRenderer->AddVolume(badVolume);
+    window->AddRenderer(badRenderer);
+    badRenderer->SetActiveCamera(renderer->GetActiveCamera());
+
+    // VTK's superclass refuses the data set.
+    vtkNew<vtkImageData> notAGrid;
+    notAGrid->SetDimensions(2, 2, 2);
+    bad->SetInputData(notAGrid);
+    ZOO_CHECK(messages->ErrorText.find("requires vtkUnstructuredGridBase") != std::string::npos,
+      "an image data input is refused: " + messages->ErrorText);
+
+    messages->Reset();
+    vtkNew<vtkUnstructuredGrid> noScalars;
+    noScalars->CopyStructure(grid);
+    bad->SetInputData(noScalars);
+    window->Render();
+    ZOO_CHECK(messages->Errors == 1 && messages->Last.find("No scalars") != std::string::npos,
+      "a grid without scalars is refused: " + messages->Last);
+
+    messages->Reset();
+    vtkNew<vtkUnstructuredGrid> badOrder;
+    badOrder->ShallowCopy(sortFilter->GetOutput());
+    vtkNew<vtkIdTypeArray> order;
+    order->DeepCopy(sortFilter->GetOutput()->GetFieldData()->GetArray("VisibilityOrder"));
+    order->SetValue(5, order->GetNumberOfTuples() + 7);
+    vtkNew<vtkFieldData> fields;
+    fields->AddArray(order);
+    badOrder->SetFieldData(fields);
+    bad->SetInputData(badOrder);
+    window->Render();
+    ZOO_CHECK(messages->Errors == 1 && messages->Last.find("VisibilityOrder holds cell id") != std::string::npos,
+      "an order with an id out of range is refused: " + messages->Last);
+
+    vtkNew<vtkUnstructuredGrid> empty;
+    bad->SetInputData(empty);
+    window->Render();
+    ZOO_CHECK(messages->Warnings >= 1 && messages->Last.find("no cells") != std::string::npos,
+      "an empty grid is reported: " + messages->Last);
+    ZOO_CHECK(bad->GetNumberOfCellsDrawn() == 0, "nothing drawn from an empty grid");
+    window->RemoveRenderer(badRenderer);
+  }
+  return zootest::Failures() == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}
