@@ -6,9 +6,15 @@ set(classes
 
 # The algorithms behind the mapper, plain C++ that the tests use from the source tree.
 set(sources
-  zooCellRasterizer.cxx)
+  zooCellFans.cxx
+  zooCellProjection.cxx
+  zooCellRasterizer.cxx
+  zooFanCompositor.cxx)
 set(private_headers
+  zooCellFans.h
+  zooCellProjection.h
   zooCellRasterizer.h
+  zooFanCompositor.h
   zooSegmentIntegral.h)
 
 vtk_module_add_module(ZooVolume::Rendering

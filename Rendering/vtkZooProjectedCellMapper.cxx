@@ -1,6 +1,8 @@
 #include "vtkZooProjectedCellMapper.h"
 
+#include "zooCellFans.h"
 #include "zooCellRasterizer.h"
+#include "zooFanCompositor.h"
 #include "zooSegmentIntegral.h"
 
 #include "vtkZooCellDecomposition.h"
@@ -21,6 +23,7 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLRayCastImageDisplayHelper.h"
+#include "vtkOpenGLRenderWindow.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -56,6 +59,8 @@ struct vtkZooProjectedCellMapper::vtkInternals
   vtkNew<vtkZooVisibilitySort> Sort;
   vtkNew<vtkCellCenterDepthSort> CenterSort;
   vtkSmartPointer<vtkOpenGLRayCastImageDisplayHelper> Display;
+  zoo::FanCompositor Compositor;
+  bool WarnedNoHardware = false;
 
   // The cells drawn (the decomposition's output, or a presorted input) and what was derived
   // from them, with the times they were derived at.
@@ -79,7 +84,63 @@ struct vtkZooProjectedCellMapper::vtkInternals
   std::vector<unsigned short> DisplayImage;
   vtkNew<vtkImageData> FloatImage;
   bool HaveImage = false;
+
+  zoo::FanStatistics ProjectHardware(vtkZooProjectedCellMapper* self, vtkRenderer* ren,
+    const zoo::RasterMesh& mesh, const zoo::RasterView& view, int threads);
 };
+
+// Hardware projection: blocks of cells, in order; `threads` of them are built at once, then drawn
+// in order by the calling thread (the one holding the OpenGL context).
+zoo::FanStatistics vtkZooProjectedCellMapper::vtkInternals::ProjectHardware(
+  vtkZooProjectedCellMapper* self, vtkRenderer* ren, const zoo::RasterMesh& mesh,
+  const zoo::RasterView& view, int threads)
+{
+  vtkInternals& in = *this;
+  std::vector<zoo::ProjectedPoint> projected;
+  zoo::ProjectPoints(mesh, view, threads, projected);
+  const vtkIdType blockCells = 16384;
+  const vtkIdType n = static_cast<vtkIdType>(in.Order.size());
+  std::vector<std::vector<zoo::FanVertex>> blocks(threads);
+  std::vector<zoo::FanStatistics> stats(threads);
+  vtkRenderWindow* window = ren->GetRenderWindow();
+  for (vtkIdType start = 0; start < n; start += blockCells * threads)
+  {
+    auto build = [&](int t) {
+      const vtkIdType begin = std::min(n, start + t * blockCells);
+      const vtkIdType end = std::min(n, begin + blockCells);
+      blocks[t].clear();
+      zoo::BuildCellFans(mesh, projected, in.TransferFunction, view, in.Order.data(), begin, end,
+        blocks[t], stats[t]);
+    };
+    std::vector<std::thread> pool;
+    for (int t = 1; t < threads; ++t)
+    {
+      pool.emplace_back(build, t);
+    }
+    build(0);
+    for (auto& th : pool)
+    {
+      th.join();
+    }
+    for (int t = 0; t < threads; ++t)
+    {
+      in.Compositor.Draw(blocks[t]);
+    }
+    double fraction = static_cast<double>(std::min(n, start + blockCells * threads)) / n;
+    self->InvokeEvent(vtkCommand::VolumeMapperRenderProgressEvent, &fraction);
+    if (window && window->CheckAbortStatus())
+    {
+      break;
+    }
+  }
+  in.Compositor.End(in.Image);
+  zoo::FanStatistics total;
+  for (const auto& s : stats)
+  {
+    total.Add(s);
+  }
+  return total;
+}
 
 vtkStandardNewMacro(vtkZooProjectedCellMapper);
 
@@ -108,6 +169,7 @@ vtkImageData* vtkZooProjectedCellMapper::GetFloatImage()
 
 void vtkZooProjectedCellMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
+  this->Internals->Compositor.ReleaseGraphicsResources(window);
   if (this->Internals->Display)
   {
     this->Internals->Display->ReleaseGraphicsResources(window);
@@ -460,24 +522,57 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     this->InvokeEvent(vtkCommand::VolumeMapperRenderEndEvent, nullptr);
     return;
   }
-  zoo::RasterSettings settings;
-  settings.Threads = this->NumberOfThreads;
   vtkRenderWindow* window = ren->GetRenderWindow();
-  settings.Abort = [window] { return window && window->CheckAbortStatus(); };
-  settings.Progress = [this](double fraction) {
-    this->InvokeEvent(vtkCommand::VolumeMapperRenderProgressEvent, &fraction);
-  };
   in.Image.assign(static_cast<std::size_t>(width) * height * 4, 0.0);
-  const zoo::RasterStatistics stats = zoo::RasterizeCells(mesh, in.Order.data(),
-    static_cast<vtkIdType>(in.Order.size()), in.TransferFunction, view, settings, in.Image);
-  this->NumberOfCellsDrawn = stats.CellsDrawn;
-  this->NumberOfCellsTraced = stats.CellsTraced;
-  this->NumberOfTransparentCells = stats.CellsTransparent;
-  this->NumberOfCulledCells = stats.CellsCulled;
-  this->NumberOfSegments = stats.SegmentsIntegrated;
-  if (stats.CellsUndrawable > 0)
+  bool hardware = this->ProjectionMode == PROJECTION_HARDWARE;
+  std::string problem;
+  auto* glWindow = vtkOpenGLRenderWindow::SafeDownCast(window);
+  if (hardware &&
+    (!glWindow || !in.Compositor.Begin(glWindow, width, height, view.OpaqueDepth, problem)))
   {
-    vtkErrorMacro(<< stats.CellsUndrawable << " cells of types without faces reached the projection");
+    if (!in.WarnedNoHardware)
+    {
+      vtkWarningMacro(<< "Hardware projection is not available ("
+                      << (glWindow ? problem : std::string("not an OpenGL window"))
+                      << "): projecting in software");
+      in.WarnedNoHardware = true;
+    }
+    hardware = false;
+  }
+  this->LastProjectionMode = hardware ? PROJECTION_HARDWARE : PROJECTION_SOFTWARE;
+  if (hardware)
+  {
+    const zoo::FanStatistics total =
+      in.ProjectHardware(this, ren, mesh, view, this->NumberOfThreads);
+    this->NumberOfCellsDrawn = total.CellsDrawn;
+    this->NumberOfCellsTraced = total.CellsClipped;
+    this->NumberOfTransparentCells = total.CellsTransparent;
+    this->NumberOfCulledCells = total.CellsCulled;
+    this->NumberOfSegments = total.Integrations;
+    if (total.CellsUndrawable > 0)
+    {
+      vtkErrorMacro(<< total.CellsUndrawable << " cells of types without faces reached the projection");
+    }
+  }
+  else
+  {
+    zoo::RasterSettings settings;
+    settings.Threads = this->NumberOfThreads;
+    settings.Abort = [window] { return window && window->CheckAbortStatus(); };
+    settings.Progress = [this](double fraction) {
+      this->InvokeEvent(vtkCommand::VolumeMapperRenderProgressEvent, &fraction);
+    };
+    const zoo::RasterStatistics stats = zoo::RasterizeCells(mesh, in.Order.data(),
+      static_cast<vtkIdType>(in.Order.size()), in.TransferFunction, view, settings, in.Image);
+    this->NumberOfCellsDrawn = stats.CellsDrawn;
+    this->NumberOfCellsTraced = stats.CellsTraced;
+    this->NumberOfTransparentCells = stats.CellsTransparent;
+    this->NumberOfCulledCells = stats.CellsCulled;
+    this->NumberOfSegments = stats.SegmentsIntegrated;
+    if (stats.CellsUndrawable > 0)
+    {
+      vtkErrorMacro(<< stats.CellsUndrawable << " cells of types without faces reached the projection");
+    }
   }
 
   // 6. The float image, and the same drawn over the scene.
@@ -512,6 +607,8 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 void vtkZooProjectedCellMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "ProjectionMode: "
+     << (this->ProjectionMode == PROJECTION_HARDWARE ? "Hardware" : "Software") << "\n";
   static const char* sortNames[] = { "Auto", "Mpvo", "Sxmpvo", "CellCenter" };
   os << indent << "SortMode: " << sortNames[this->SortMode] << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";

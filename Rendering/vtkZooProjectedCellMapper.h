@@ -14,7 +14,14 @@
  * 2. vtkZooVisibilitySort orders the cells exactly (MPVO, SXMPVO for non-convex meshes; see
  *    SetSortMode); the adjacency is built once per mesh. The cell-centre order of VTK's
  *    vtkCellCenterDepthSort can be chosen for comparison.
- * 3. Software projection (the projection mode this class has so far): per cell, the front faces
+ * 3. Hardware projection (the default, PROJECTION_HARDWARE): per cell, the image-plane silhouette
+ *    is divided into the polygons where one front face lies over one back face; at every polygon
+ *    vertex the segment from the front to the back face is integrated exactly; the polygons go
+ *    to OpenGL as triangle fans carrying the segment's mean colour, mean extinction and
+ *    thickness, and each fragment takes alpha = 1 - exp(-extinction * thickness), composited
+ *    back to front, premultiplied, into a float framebuffer (zooCellFans.h, zooFanCompositor.h).
+ *    Threads build blocks of fans; the calling thread draws them in order.
+ *    Software projection (PROJECTION_SOFTWARE): per cell, the front faces
  *    are scan-converted into a front buffer and the back faces into a back buffer (scalar and
  *    distance along the ray per pixel, perspective-correct); every pixel covered by both gets the
  *    ray segment between them integrated exactly -- scalar linear along the segment, split at every
@@ -67,6 +74,28 @@ public:
 
   void Render(vtkRenderer* ren, vtkVolume* vol) override;
   void ReleaseGraphicsResources(vtkWindow* window) override;
+
+  enum ProjectionModes
+  {
+    PROJECTION_HARDWARE = 0, ///< triangle fans composited by OpenGL in a float framebuffer
+    PROJECTION_SOFTWARE = 1  ///< per-pixel scan conversion and integration on the CPU
+  };
+
+  ///@{
+  /**
+   * How cells are projected (default PROJECTION_HARDWARE; when the OpenGL context cannot do it,
+   * the mapper warns once and projects in software).
+   */
+  vtkSetClampMacro(ProjectionMode, int, PROJECTION_HARDWARE, PROJECTION_SOFTWARE);
+  vtkGetMacro(ProjectionMode, int);
+  void SetProjectionModeToHardware() { this->SetProjectionMode(PROJECTION_HARDWARE); }
+  void SetProjectionModeToSoftware() { this->SetProjectionMode(PROJECTION_SOFTWARE); }
+  ///@}
+
+  /**
+   * The projection the last render used (PROJECTION_HARDWARE or PROJECTION_SOFTWARE).
+   */
+  vtkGetMacro(LastProjectionMode, int);
 
   enum SortModes
   {
@@ -125,10 +154,13 @@ public:
 
   ///@{
   /**
-   * Facts of the last render: cells projected (of them traced per pixel because they cross the
-   * near plane), cells made transparent by NaN or infinite scalars, cells outside the view,
-   * ray segments integrated, and the seconds spent decomposing (0 when the decomposition was
-   * reused), sorting and projecting.
+   * Facts of the last render: cells projected; of them those crossing the near plane (software:
+   * traced per pixel, as are cells projecting far outside the image; hardware: cut by the plane);
+   * cells made transparent by NaN or infinite scalars; cells outside the view (or covering no
+   * pixel centre, in software); ray segments integrated (software: one per pixel and cell;
+   * hardware: one per fan vertex inside a silhouette); and the seconds spent decomposing (0 when
+   * the decomposition was reused), sorting and projecting (compositing and reading back
+   * included).
    */
   vtkGetMacro(NumberOfCellsDrawn, vtkIdType);
   vtkGetMacro(NumberOfCellsTraced, vtkIdType);
@@ -144,6 +176,8 @@ protected:
   vtkZooProjectedCellMapper();
   ~vtkZooProjectedCellMapper() override;
 
+  int ProjectionMode = PROJECTION_HARDWARE;
+  int LastProjectionMode = PROJECTION_HARDWARE;
   int SortMode = SORT_AUTO;
   int NumberOfThreads = 1;
   bool UseDepthBuffer = true;

@@ -18,62 +18,11 @@ namespace
 {
 constexpr int MaxCellPoints = 12;
 
-// A point after the projection: pixel coordinates, 1 / w, and z + w in clip space (> 0 beyond
-// the near plane, seen from the eye).
-struct ProjectedPoint
-{
-  double X, Y;       // pixels, (0, 0) the bottom-left corner of the image
-  double InvW;       // 1 / w
-  double NearSide;   // z + w: > 0 beyond the near plane
-  bool Finite;
-};
-
-// The face tables of all cell types, looked up once.
-struct FaceTables
-{
-  FaceTables()
-  {
-    for (int type = 0; type < VTK_NUMBER_OF_CELL_TYPES; ++type)
-    {
-      Known[type] = GetCellFaceTable(type, Tables[type]);
-    }
-  }
-  bool Known[VTK_NUMBER_OF_CELL_TYPES];
-  CellFaceTable Tables[VTK_NUMBER_OF_CELL_TYPES];
-};
-
-const FaceTables& GetFaceTables()
-{
-  static const FaceTables tables;
-  return tables;
-}
-
-// An affine function of the pixel position: value = C + X x + Y y.
-struct Plane2
-{
-  double C, X, Y;
-  double operator()(double x, double y) const { return C + X * x + Y * y; }
-};
-
 // Per-pixel entry or exit of the current cell: the distance along the ray and the scalar there.
 struct Sample
 {
   double T;
   double S;
-};
-
-// How the pixel measures distance along its ray: from the eye (perspective) or from the plane of
-// the eye (parallel); both give the segment length as a difference.
-struct RayMeasure
-{
-  bool Parallel;
-  double Eye[3];
-  double View[3];
-  double operator()(const double p[3]) const
-  {
-    const double d[3] = { p[0] - Eye[0], p[1] - Eye[1], p[2] - Eye[2] };
-    return Parallel ? Dot(d, View) : Norm(d);
-  }
 };
 
 class Projector
@@ -86,13 +35,8 @@ public:
     , View(view)
     , Settings(settings)
     , Image(rgba)
+    , Measure(view)
   {
-    this->Measure.Parallel = view.Parallel;
-    for (int k = 0; k < 3; ++k)
-    {
-      this->Measure.Eye[k] = view.Eye[k];
-      this->Measure.View[k] = view.ViewDirection[k];
-    }
     this->Invert(view.Composite, this->Inverse);
     // Cells with a corner projected further out than this are traced: their scan conversion
     // would interpolate over huge distances.
@@ -102,7 +46,7 @@ public:
   RasterStatistics Run(const vtkIdType* order, vtkIdType n)
   {
     const int threads = std::max(1, this->Settings.Threads);
-    this->ProjectPoints(threads);
+    ProjectPoints(this->Mesh, this->View, threads, this->Projected);
     std::vector<RasterStatistics> stats(threads);
     // Worker 0 runs on the calling thread, the one that may poll Abort and report Progress.
     std::vector<std::thread> pool;
@@ -187,51 +131,6 @@ private:
     }
   }
 
-  void ProjectPoints(int threads)
-  {
-    const vtkIdType np = this->Mesh.NumberOfPoints;
-    this->Projected.resize(np);
-    auto work = [this, np, threads](int t) {
-      const double* m = this->View.Composite;
-      const double w2 = 0.5 * this->View.Width;
-      const double h2 = 0.5 * this->View.Height;
-      for (vtkIdType i = t; i < np; i += threads)
-      {
-        const double* p = this->Mesh.Points + 3 * i;
-        double c[4];
-        for (int r = 0; r < 4; ++r)
-        {
-          c[r] = m[4 * r] * p[0] + m[4 * r + 1] * p[1] + m[4 * r + 2] * p[2] + m[4 * r + 3];
-        }
-        ProjectedPoint& q = this->Projected[i];
-        q.NearSide = c[2] + c[3];
-        q.Finite = std::isfinite(c[0]) && std::isfinite(c[1]) && std::isfinite(c[2]) &&
-          std::isfinite(c[3]);
-        if (c[3] > 0.0)
-        {
-          q.InvW = 1.0 / c[3];
-          q.X = (c[0] * q.InvW + 1.0) * w2;
-          q.Y = (c[1] * q.InvW + 1.0) * h2;
-        }
-        else
-        {
-          q.InvW = 0.0;
-          q.X = q.Y = std::numeric_limits<double>::infinity();
-        }
-      }
-    };
-    std::vector<std::thread> pool;
-    for (int t = 1; t < threads; ++t)
-    {
-      pool.emplace_back(work, t);
-    }
-    work(0);
-    for (auto& th : pool)
-    {
-      th.join();
-    }
-  }
-
   // --- per thread ---------------------------------------------------------------------------
   struct ThreadState
   {
@@ -290,7 +189,6 @@ private:
     ts.BackStamp.assign(pixels, 0);
     this->PrepareOpaque(ts);
 
-    const FaceTables& tables = GetFaceTables();
     const bool countCells = index == 0;
     for (vtkIdType k = 0; k < n; ++k)
     {
@@ -313,13 +211,13 @@ private:
         }
       }
       const vtkIdType cell = order[k];
-      const int type = this->Mesh.Types[cell];
-      if (type < 0 || type >= VTK_NUMBER_OF_CELL_TYPES || !tables.Known[type])
+      const CellFaceTable* found = CachedFaceTable(this->Mesh.Types[cell]);
+      if (!found)
       {
         stats.CellsUndrawable += countCells ? 1 : 0;
         continue;
       }
-      const CellFaceTable& table = tables.Tables[type];
+      const CellFaceTable& table = *found;
       const vtkIdType* ids = this->Mesh.Connectivity + this->Mesh.Offsets[cell];
       const vtkIdType npts = this->Mesh.Offsets[cell + 1] - this->Mesh.Offsets[cell];
       if (npts < table.NumberOfPoints || table.NumberOfPoints > MaxCellPoints)
@@ -472,25 +370,12 @@ private:
     return true;
   }
 
-  // The corners of face f split into a fan from the corner of lowest point id.
-  template <typename F>
-  static void ForEachTriangle(const vtkIdType* ids, const CellFaceTable& table, int f, F&& visit)
-  {
-    const int* face = table.Faces[f];
-    const int m = table.FaceSize[f];
-    const int first = LowestCorner(ids, face, m);
-    for (int k = 1; k + 1 < m; ++k)
-    {
-      visit(face[first], face[(first + k) % m], face[(first + k + 1) % m]);
-    }
-  }
-
   void ScanConvert(ThreadState& ts, const vtkIdType* ids, const CellFaceTable& table,
     const double* s, const int box[4])
   {
     for (int f = 0; f < table.NumberOfFaces; ++f)
     {
-      ForEachTriangle(ids, table, f, [&](int a, int b, int c) {
+      ForEachFaceTriangle(ids, table, f, [&](int a, int b, int c) {
         this->ScanTriangle(ts, ids, s, a, b, c, box);
       });
     }
@@ -796,7 +681,7 @@ private:
   {
     double best = -std::numeric_limits<double>::infinity();
     double value = s[table.Faces[f][0]];
-    ForEachTriangle(ids, table, f, [&](int a, int b, int c) {
+    ForEachFaceTriangle(ids, table, f, [&](int a, int b, int c) {
       const double* pa = this->Mesh.Points + 3 * ids[a];
       const double* pb = this->Mesh.Points + 3 * ids[b];
       const double* pc = this->Mesh.Points + 3 * ids[c];

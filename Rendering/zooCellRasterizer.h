@@ -17,7 +17,7 @@
 #ifndef zooCellRasterizer_h
 #define zooCellRasterizer_h
 
-#include "vtkType.h" // For vtkIdType
+#include "zooCellProjection.h"
 
 #include <functional>
 #include <vector>
@@ -25,34 +25,6 @@
 namespace zoo
 {
 struct LinearTransferFunction;
-
-// The cells: world-space points, VTK-style offsets (n + 1) and connectivity, cell types, scalars
-// per point or per cell (a cell touching a NaN or infinite scalar is transparent).
-struct RasterMesh
-{
-  const double* Points = nullptr;
-  vtkIdType NumberOfPoints = 0;
-  const vtkIdType* Offsets = nullptr;
-  const vtkIdType* Connectivity = nullptr;
-  const unsigned char* Types = nullptr;
-  vtkIdType NumberOfCells = 0;
-  const double* Scalars = nullptr;
-  bool CellScalars = false;
-};
-
-// The view: the world -> normalized device matrix (row-major, as vtkMatrix4x4 stores it), the image
-// size, and optionally the window depth (in [0, 1], row 0 at the bottom) of opaque geometry
-// already drawn, which hides what lies behind it.
-struct RasterView
-{
-  double Composite[16];
-  int Width = 0;
-  int Height = 0;
-  bool Parallel = false;
-  double Eye[3] = { 0, 0, 0 };           // perspective: the camera position
-  double ViewDirection[3] = { 0, 0, -1 }; // parallel: the unit direction of projection
-  const float* OpaqueDepth = nullptr;
-};
 
 struct RasterStatistics
 {

@@ -240,7 +240,9 @@ void RecordZooFrame(const ZooRenderView& view, ZooRenderFrames& frames)
     frames.MapperImage->DeepCopy(zoo->GetFloatImage());
   }
   Json::Value& m = frames.MapperStats;
-  m["projection"] = "software";
+  m["projection"] = zoo->GetLastProjectionMode() == vtkZooProjectedCellMapper::PROJECTION_HARDWARE
+    ? "hardware"
+    : "software";
   m["threads"] = zoo->GetNumberOfThreads();
   m["cells_drawn"] = static_cast<Json::Int64>(zoo->GetNumberOfCellsDrawn());
   m["cells_traced"] = static_cast<Json::Int64>(zoo->GetNumberOfCellsTraced());
@@ -441,6 +443,9 @@ void UseVisibilitySort(const ZooRenderOptions& options, const ZooRenderVolume& v
     {
       zoo->SetNumberOfThreads(options.Threads);
     }
+    zoo->SetProjectionMode(options.Projection == "software"
+        ? vtkZooProjectedCellMapper::PROJECTION_SOFTWARE
+        : vtkZooProjectedCellMapper::PROJECTION_HARDWARE);
     return;
   }
   if (options.Mapper != "vtk-pt" || options.Sort == "centroid")
@@ -476,6 +481,10 @@ int main(int argc, char* argv[])
   if (options.Threads > 0 && options.Mapper != "zoo")
   {
     Fail("--threads applies to zoo");
+  }
+  if (options.ProjectionGiven && options.Mapper != "zoo")
+  {
+    Fail("--projection applies to zoo");
   }
   if (options.Sort.empty())
   {

@@ -112,7 +112,8 @@ std::string ZooRenderUsage()
        "  --sort NAME         the visibility sort of zoo and vtk-pt: centroid (VTK's\n"
        "                      vtkCellCenterDepthSort, vtk-pt's default) or vtkZooVisibilitySort in\n"
        "                      mode auto (zoo's default), mpvo or sxmpvo\n"
-       "  --projection MODE   zoo's cell projection: software (the one built so far, default)\n"
+       "  --projection MODE   zoo's cell projection: hardware (triangle fans composited by OpenGL\n"
+       "                      in a float framebuffer, default) or software (per-pixel, exact)\n"
        "  --threads N         zoo's projection threads (default: the hardware's concurrency)\n"
        "  --help              this text\n"
        "The images are those of the first frame; with --frames N > 1 the stats give the median\n"
@@ -283,12 +284,13 @@ bool ZooParseRenderOptions(int argc, char* argv[], ZooRenderOptions& o, std::str
       }
       else if (arg == "--projection")
       {
-        if (v != "software")
+        if (v != "hardware" && v != "software")
         {
-          error = "bad --projection '" + v + "': expected software (the only projection built so far)";
+          error = "bad --projection '" + v + "': expected hardware or software";
           return false;
         }
         o.Projection = v;
+        o.ProjectionGiven = true;
       }
       else if (arg == "--threads")
       {

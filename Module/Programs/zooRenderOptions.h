@@ -26,7 +26,8 @@ struct ZooRenderOptions
   std::string Stats = "zoo-render.json"; // --stats FILE.json
   std::string Window = "osmesa";  // --window osmesa|x
   std::string Sort;               // --sort centroid|auto|mpvo|sxmpvo (empty: the mapper's default)
-  std::string Projection = "software"; // --projection (zoo only)
+  std::string Projection = "hardware"; // --projection hardware|software (zoo only)
+  bool ProjectionGiven = false;
   int Threads = 0;                // --threads N (zoo only; 0: the hardware's concurrency)
   bool Help = false;              // --help
 };

@@ -21,7 +21,7 @@ import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from peers import DATASETS, MAPPERS  # noqa: E402  (one list of datasets and peers)
+from peers import DATASETS, MAPPERS, mapper_args  # noqa: E402  (one list of datasets and peers)
 
 VIEWS = {
     "A": ["--start-azimuth", "30", "--elevation", "25"],
@@ -66,7 +66,7 @@ def main():
             for mapper in MAPPERS:
                 exr = "%s-%s.exr" % (stem, mapper)
                 peer = run([os.path.join(args.bin, "zoo-render")] + common +
-                           ["--mapper", mapper, "--exr", exr, "--output", exr[:-4] + ".png",
+                           mapper_args(mapper) + ["--exr", exr, "--output", exr[:-4] + ".png",
                             "--stats", exr[:-4] + ".json"])
                 row = {"dataset": name, "view": view, "mapper": mapper,
                        "reference_s": ref_stats.get("render_s"),

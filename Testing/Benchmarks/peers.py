@@ -30,7 +30,16 @@ DATASETS = [
     ("PentaHexa.vtk", "scalar2"),
     ("Quadratic_CylinderQuadratic.vtk", "pressure"),
 ]
-MAPPERS = ["zoo", "vtk-pt", "vtk-bunyk", "vtk-bunyk-ppi", "vtk-zsweep"]
+MAPPERS = ["zoo", "zoo-software", "vtk-pt", "vtk-bunyk", "vtk-bunyk-ppi", "vtk-zsweep"]
+# zoo-render arguments of each column: ZooVolume's mapper in its two projections, and the peers.
+MAPPER_ARGS = {
+    "zoo": ["--mapper", "zoo", "--projection", "hardware"],
+    "zoo-software": ["--mapper", "zoo", "--projection", "software"],
+}
+
+
+def mapper_args(mapper):
+    return MAPPER_ARGS.get(mapper, ["--mapper", mapper])
 
 
 def main():
@@ -53,7 +62,7 @@ def main():
         for mapper in MAPPERS:
             stem = "%s-%s" % (os.path.splitext(name)[0], mapper)
             stats = os.path.join(args.out, stem + ".json")
-            command = [render, "--input", path, "--array", array, "--mapper", mapper,
+            command = [render, "--input", path, "--array", array] + mapper_args(mapper) + [
                        "--size", args.size, "--frames", str(args.frames),
                        "--output", os.path.join(args.out, stem + ".png"), "--stats", stats]
             started = time.time()

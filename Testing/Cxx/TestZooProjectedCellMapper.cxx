@@ -1,6 +1,8 @@
 // vtkZooProjectedCellMapper in a VTK scene: the mixed mesh su2_knowles_beam_mixed.vtu
 // (hexahedra, wedges, pyramids, drawn as they are) with an opaque sphere cutting into it, through
-// the headless window. Checks: the image matches the baseline and is not blank; the sphere hides
+// the headless window, in hardware projection (the default). Checks: the hardware projection is
+// used and agrees with the software projection to a stated bound; the image matches the baseline
+// and is not blank; the sphere hides
 // the volume behind it (the float image loses opacity where the sphere is in front); a second
 // render of an unchanged scene reuses the decomposition; a changed transfer function changes the
 // image; progress events arrive; threads do not change the image; and bad input is refused with a
@@ -35,6 +37,8 @@
 
 #include "zooTestSupport.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <iostream>
 #include <string>
@@ -136,9 +140,30 @@ int TestZooProjectedCellMapper(int argc, char* argv[])
   renderer->GetActiveCamera()->Elevation(20);
   renderer->ResetCameraClippingRange();
 
-  // The volume alone first.
+  // The volume alone first, in software and then hardware projection.
+  mapper->SetProjectionModeToSoftware();
   window->Render();
+  const std::vector<float> software = Pixels(mapper->GetFloatImage());
+  mapper->SetProjectionModeToHardware();
+  window->Render();
+  ZOO_CHECK(mapper->GetLastProjectionMode() == vtkZooProjectedCellMapper::PROJECTION_HARDWARE,
+    "the hardware projection is available through OSMesa");
   const std::vector<float> alone = Pixels(mapper->GetFloatImage());
+  {
+    // Measured (2026-12-15): RMSE 0.0013, max 0.035 between the two; the bounds are a little
+    // above. The hardware projection interpolates colour between the fan vertices.
+    double sum = 0.0, largest = 0.0;
+    for (std::size_t i = 0; i < alone.size() && i < software.size(); ++i)
+    {
+      const double d = std::fabs(static_cast<double>(alone[i]) - software[i]);
+      sum += d * d;
+      largest = std::max(largest, d);
+    }
+    const double rmse = std::sqrt(sum / std::max<std::size_t>(1, alone.size()));
+    std::cout << "hardware against software: RMSE " << rmse << ", max " << largest << "\n";
+    ZOO_CHECK(software.size() == alone.size() && rmse < 0.002 && largest < 0.05,
+      "hardware and software projections agree");
+  }
   ZOO_CHECK(alone.size() == 300u * 300u * 4u, "a float image of the viewport's size");
   const double aloneAlpha = TotalAlpha(alone);
   std::cout << "volume alone: total alpha " << aloneAlpha << ", cells drawn "

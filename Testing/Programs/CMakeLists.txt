@@ -88,6 +88,10 @@ endforeach ()
 # zoo takes every linear zoo cell as it is (its own decomposition splits only what it must):
 # hexahedra, the mixed beam, pentagonal and hexagonal prisms, quadratic tetrahedra (drawn by their
 # corners for now), NaN scalars, the camera inside the mesh, a parallel view, and the sorts.
+zoo_render_test(DiskHex-zoo-software EXPECT success
+  ARGS --input "${_zoo_data}/disk_out_ref_hex.vtu" --mapper zoo --projection software
+    --size 256x256 ${_stats}
+  CHECKS ${_files} -DMAPPER=zoo -DMIN_FRACTION=0.05 -DRENDERED_CELLS=7472)
 zoo_render_test(DiskHex-zoo EXPECT success
   ARGS --input "${_zoo_data}/disk_out_ref_hex.vtu" --mapper zoo --size 256x256 ${_stats}
   CHECKS ${_files} -DMAPPER=zoo -DMIN_FRACTION=0.05 -DRENDERED_CELLS=7472 -DTETRAHEDRALIZED=false
@@ -280,8 +284,10 @@ zoo_render_test(ThreadsNeedZoo EXPECT failure ARGS --mapper vtk-pt --threads 2
   CHECKS "-DEXPECT_STDERR=${_e}--threads applies to zoo")
 zoo_render_test(BadThreads EXPECT failure ARGS --mapper zoo --threads 0
   CHECKS "-DEXPECT_STDERR=${_e}bad --threads '0'")
-zoo_render_test(BadProjection EXPECT failure ARGS --mapper zoo --projection hardware
-  CHECKS "-DEXPECT_STDERR=${_e}bad --projection 'hardware'")
+zoo_render_test(BadProjection EXPECT failure ARGS --mapper zoo --projection gpu
+  CHECKS "-DEXPECT_STDERR=${_e}bad --projection 'gpu': expected hardware or software")
+zoo_render_test(ProjectionNeedsZoo EXPECT failure ARGS --mapper vtk-pt --projection software
+  CHECKS "-DEXPECT_STDERR=${_e}--projection applies to zoo")
 zoo_render_test(BadSort EXPECT failure ARGS --mapper vtk-pt --sort random
   CHECKS "-DEXPECT_STDERR=${_e}bad --sort 'random'")
 

@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""vtkZooProjectedCellMapper from Python on real data (disk_out_ref_hex.vtu, hexahedra).
+"""vtkZooProjectedCellMapper from Python on real data (disk_out_ref_hex.vtu, hexahedra), in
+software projection (the C++ test covers the hardware projection).
 
 The mapper's float image is compared with the float baseline
 Testing/Data/Baseline/test_projected_cell_mapper.exr (max abs 1e-6: the projection is
@@ -46,6 +47,7 @@ class ProjectedCellMapperTest(unittest.TestCase):
         self.assertIsInstance(mapper, vtk.vtkUnstructuredGridVolumeMapper)
         mapper.SetInputConnection(reader.GetOutputPort())
         mapper.SetSortModeToAuto()
+        mapper.SetProjectionModeToSoftware()
         volume = vtk.vtkVolume()
         volume.SetMapper(mapper)
         volume.SetProperty(prop)
@@ -85,6 +87,7 @@ class ProjectedCellMapperTest(unittest.TestCase):
 
     def test_matches_baselines(self):
         mapper, window = self.render()
+        self.assertEqual(mapper.GetLastProjectionMode(), mapper.PROJECTION_SOFTWARE)
         decomposition = mapper.GetDecomposition()
         self.assertEqual(decomposition.GetNumberOfInputCells(), 7472)
         self.assertEqual(mapper.GetNumberOfCellsDrawn() + mapper.GetNumberOfCulledCells(),

@@ -10,16 +10,18 @@ set(_zoo_ref_runner "${CMAKE_CURRENT_SOURCE_DIR}/RunReference.cmake")
 set(_zoo_ref_out "${CMAKE_BINARY_DIR}/Testing/Temporary/zoo-reference")
 set(_zoo_ref_data "${PROJECT_SOURCE_DIR}/Testing/Data")
 
-# zoo_reference_test(<name> [ARGS ...] [CHECKS -DKEY=VALUE ...])
+# zoo_reference_test(<name> [ARGS ...] [PEER_ARGS ...] [CHECKS -DKEY=VALUE ...])
 function (zoo_reference_test name)
-  cmake_parse_arguments(PARSE_ARGV 1 _t "" "" "ARGS;CHECKS")
+  cmake_parse_arguments(PARSE_ARGV 1 _t "" "" "ARGS;PEER_ARGS;CHECKS")
   string(REPLACE ";" "::" _args "${_t_ARGS}")
+  string(REPLACE ";" "::" _peer_args "${_t_PEER_ARGS}")
   add_test(NAME "ZooVolume::Reference-${name}"
     COMMAND "${CMAKE_COMMAND}"
       "-DREFERENCE=$<TARGET_FILE:zoo-reference>"
       "-DRENDER=$<TARGET_FILE:zoo-render>"
       "-DCOMPARE=$<TARGET_FILE:zoo-compare>"
       "-DARGS=${_args}"
+      "-DPEER_ARGS=${_peer_args}"
       "-DWORKDIR=${_zoo_ref_out}/${name}"
       ${_t_CHECKS}
       -P "${_zoo_ref_runner}")
@@ -83,6 +85,7 @@ foreach (_case IN ITEMS
   list(SUBLIST _parts 2 -1 _extra)
   zoo_reference_test(ZooSoftware${_name}
     ARGS --input "${_zoo_ref_data}/${_mesh}" --size 64x64 ${_extra} --exr ref.exr --stats ref.json
+    PEER_ARGS --projection software
     CHECKS -DSTATS=ref.json -DEXR=ref.exr -DMIN_PIXELS_HIT=200 -DPEER=zoo
       -DMAX_RMSE=1e-6 -DMAX_ABS=1e-5)
 endforeach ()
@@ -93,5 +96,16 @@ endforeach ()
 zoo_reference_test(ZooSoftwareCameraInside
   ARGS --input "${_zoo_ref_data}/slab_hex.vtu" --size 64x64 --dolly 30 --exr ref.exr
     --stats ref.json
+  PEER_ARGS --projection software
   CHECKS -DSTATS=ref.json -DEXR=ref.exr -DMIN_PIXELS_HIT=4000 -DMIN_BEHIND_EYE=1 -DPEER=zoo
     -DMAX_RMSE=6e-4 -DMAX_ABS=1.3e-3)
+
+# Hardware projection (the default) on vtk_post_tet.vtu at 256x256, the default view: colour is
+# integrated at the fan vertices and interpolated, opacity per fragment. The target is a fifth of
+# vtk-pt's RMSE on the same scene (0.00733, see AgreesWithBunyk above), 0.00147. Measured
+# (2026-12-15): RMSE 0.00118, max 0.044.
+zoo_reference_test(ZooHardwareTetMesh
+  ARGS --input "${_zoo_ref_data}/vtk_post_tet.vtu" --size 256x256 --exr ref.exr --stats ref.json
+  PEER_ARGS --projection hardware
+  CHECKS -DSTATS=ref.json -DEXR=ref.exr -DMIN_PIXELS_HIT=20000 -DPEER=zoo
+    -DMAX_RMSE=0.00147 -DMAX_ABS=0.06)

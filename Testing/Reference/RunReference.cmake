@@ -8,7 +8,8 @@
 #     -DMIN_PIXELS_HIT=<n>  "pixels_hit" >= n;  -DMIN_BEHIND_EYE=<n>  "cells_behind_eye" >= n;
 #     and never the warning that "convergence_estimate" exceeds "tolerance"
 #   -DPEER=<mapper> -DMAX_RMSE=<x> -DMAX_ABS=<x>  zoo-render with the same arguments, compared
-#     by zoo-compare (TEST the peer, REFERENCE zoo-reference)
+#     by zoo-compare (TEST the peer, REFERENCE zoo-reference); -DPEER_ARGS=<a>::<b> more
+#     arguments for zoo-render alone (e.g. --projection::software)
 cmake_minimum_required(VERSION 3.19)
 set(_failures "")
 file(REMOVE_RECURSE "${WORKDIR}")
@@ -56,7 +57,9 @@ if (DEFINED STATS AND EXISTS "${WORKDIR}/${STATS}")
   endif ()
 endif ()
 if (DEFINED PEER)
-  execute_process(COMMAND "${RENDER}" ${_args} --mapper ${PEER} --exr peer.exr --stats peer.json
+  string(REPLACE "::" ";" _peer_args "${PEER_ARGS}")
+  execute_process(COMMAND "${RENDER}" ${_args} ${_peer_args} --mapper ${PEER} --exr peer.exr
+      --stats peer.json
       --output ""
     WORKING_DIRECTORY "${WORKDIR}" RESULT_VARIABLE _rc2 OUTPUT_VARIABLE _o2 ERROR_VARIABLE _e2)
   if (NOT _rc2 EQUAL 0)

@@ -1,0 +1,483 @@
+#include "zooCellFans.h"
+
+#include "zooSegmentIntegral.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <utility>
+
+namespace zoo
+{
+namespace
+{
+// Optical depths beyond this are opaque in float (exp(-80) ~ 1e-35).
+constexpr double MaxOpticalDepth = 80.0;
+
+struct LocalVertex
+{
+  double P[3]; // world
+  double S;    // scalar
+  double X, Y, InvW;
+  vtkIdType Id; // global point id (corners) or -1 (points made by the near-plane clip)
+};
+
+struct LocalTriangle
+{
+  int V[3];          // outward order
+  bool Front;        // turned towards the eye
+  double Box[4];     // screen box: x0, x1, y0, y1
+  bool Ready = false;
+  Plane2 InvW, S, P[3];
+};
+
+// A 2D polygon vertex during the front-over-back clipping.
+struct Point2
+{
+  double X, Y;
+};
+
+class FanMaker
+{
+public:
+  FanMaker(const RasterMesh& mesh, const std::vector<ProjectedPoint>& projected,
+    const LinearTransferFunction& tf, const RasterView& view, std::vector<FanVertex>& out,
+    FanStatistics& stats)
+    : Mesh(mesh)
+    , Projected(projected)
+    , TF(tf)
+    , View(view)
+    , Measure(view)
+    , Out(out)
+    , Stats(stats)
+  {
+  }
+
+  void Cell(vtkIdType cell)
+  {
+    const CellFaceTable* table = CachedFaceTable(this->Mesh.Types[cell]);
+    const vtkIdType* ids = this->Mesh.Connectivity + this->Mesh.Offsets[cell];
+    const vtkIdType npts = this->Mesh.Offsets[cell + 1] - this->Mesh.Offsets[cell];
+    if (!table || npts < table->NumberOfPoints)
+    {
+      ++this->Stats.CellsUndrawable;
+      return;
+    }
+    this->Vertices.clear();
+    this->Triangles.clear();
+    bool finite = true;
+    bool allBeyond = true;
+    bool anyBeyond = false;
+    for (int v = 0; v < table->NumberOfPoints; ++v)
+    {
+      const ProjectedPoint& q = this->Projected[ids[v]];
+      LocalVertex lv;
+      const double* p = this->Mesh.Points + 3 * ids[v];
+      lv.P[0] = p[0];
+      lv.P[1] = p[1];
+      lv.P[2] = p[2];
+      lv.S = this->Mesh.CellScalars ? this->Mesh.Scalars[cell] : this->Mesh.Scalars[ids[v]];
+      lv.X = q.X;
+      lv.Y = q.Y;
+      lv.InvW = q.InvW;
+      lv.Id = ids[v];
+      finite = finite && std::isfinite(lv.S) && q.Finite;
+      const bool beyond = q.NearSide > 0.0 && q.InvW > 0.0;
+      allBeyond = allBeyond && beyond;
+      anyBeyond = anyBeyond || beyond;
+      this->Vertices.push_back(lv);
+    }
+    if (!finite)
+    {
+      ++this->Stats.CellsTransparent;
+      return;
+    }
+    if (!anyBeyond)
+    {
+      ++this->Stats.CellsCulled;
+      return;
+    }
+    if (allBeyond)
+    {
+      for (int f = 0; f < table->NumberOfFaces; ++f)
+      {
+        ForEachFaceTriangle(ids, *table, f, [this](int a, int b, int c) { this->AddTriangle(a, b, c); });
+      }
+    }
+    else
+    {
+      this->ClipAtNearPlane(ids, *table);
+      ++this->Stats.CellsClipped;
+    }
+    const std::size_t before = this->Out.size();
+    this->Overlay();
+    if (this->Out.size() > before)
+    {
+      ++this->Stats.CellsDrawn;
+    }
+    else
+    {
+      ++this->Stats.CellsCulled;
+    }
+  }
+
+private:
+  void AddTriangle(int a, int b, int c)
+  {
+    LocalTriangle t;
+    t.V[0] = a;
+    t.V[1] = b;
+    t.V[2] = c;
+    this->Triangles.push_back(t);
+  }
+
+  // The near plane is z + w = 0 in clip space, an affine function of the world point.
+  double NearSide(const double p[3]) const
+  {
+    const double* m = this->View.Composite;
+    return (m[8] + m[12]) * p[0] + (m[9] + m[13]) * p[1] + (m[10] + m[14]) * p[2] + m[11] + m[15];
+  }
+
+  void Project(LocalVertex& v) const
+  {
+    const double* m = this->View.Composite;
+    double c[4];
+    for (int r = 0; r < 4; ++r)
+    {
+      c[r] = m[4 * r] * v.P[0] + m[4 * r + 1] * v.P[1] + m[4 * r + 2] * v.P[2] + m[4 * r + 3];
+    }
+    v.InvW = 1.0 / c[3];
+    v.X = (c[0] * v.InvW + 1.0) * 0.5 * this->View.Width;
+    v.Y = (c[1] * v.InvW + 1.0) * 0.5 * this->View.Height;
+  }
+
+  // Cuts the cell at a plane just beyond the near plane: every face polygon is clipped
+  // (Sutherland-Hodgman), the new points on the cell's edges shared between the faces, and the
+  // cap closing the cut is added, turned towards the eye.
+  void ClipAtNearPlane(const vtkIdType* ids, const CellFaceTable& table)
+  {
+    const int n = table.NumberOfPoints;
+    double side[12];
+    double largest = 0.0;
+    for (int v = 0; v < n; ++v)
+    {
+      side[v] = this->NearSide(this->Vertices[v].P);
+      largest = std::max(largest, std::fabs(side[v]));
+    }
+    // Just beyond the plane, so that OpenGL's own near clipping leaves the cap alone.
+    const double offset = 1e-7 * largest;
+    for (int v = 0; v < n; ++v)
+    {
+      side[v] -= offset;
+    }
+    std::map<std::pair<int, int>, int> cut; // cell edge -> new local vertex
+    auto cutPoint = [&](int u, int v) {
+      const std::pair<int, int> key(std::min(u, v), std::max(u, v));
+      auto found = cut.find(key);
+      if (found != cut.end())
+      {
+        return found->second;
+      }
+      const double f = side[u] / (side[u] - side[v]);
+      LocalVertex lv;
+      const LocalVertex& a = this->Vertices[u];
+      const LocalVertex& b = this->Vertices[v];
+      for (int k = 0; k < 3; ++k)
+      {
+        lv.P[k] = a.P[k] + f * (b.P[k] - a.P[k]);
+      }
+      lv.S = a.S + f * (b.S - a.S);
+      lv.Id = -1;
+      this->Project(lv);
+      this->Vertices.push_back(lv);
+      const int index = static_cast<int>(this->Vertices.size()) - 1;
+      cut[key] = index;
+      return index;
+    };
+    for (int f = 0; f < table.NumberOfFaces; ++f)
+    {
+      const int m = table.FaceSize[f];
+      const int* face = table.Faces[f];
+      std::vector<int> ring;
+      for (int k = 0; k < m; ++k)
+      {
+        const int u = face[k];
+        const int v = face[(k + 1) % m];
+        if (side[u] > 0.0)
+        {
+          ring.push_back(u);
+        }
+        if ((side[u] > 0.0) != (side[v] > 0.0))
+        {
+          ring.push_back(cutPoint(u, v));
+        }
+      }
+      for (std::size_t k = 1; k + 1 < ring.size(); ++k)
+      {
+        this->AddTriangle(ring[0], ring[k], ring[k + 1]);
+      }
+    }
+    (void)ids;
+    if (cut.size() < 3)
+    {
+      return;
+    }
+    // The cap: the new points ordered around their centre so that its normal points towards the
+    // eye (against the gradient of the near-plane function).
+    const double* m = this->View.Composite;
+    double normal[3] = { m[8] + m[12], m[9] + m[13], m[10] + m[14] };
+    const double length = Norm(normal);
+    for (double& c : normal)
+    {
+      c /= length;
+    }
+    const double axis[3] = { std::fabs(normal[0]) < 0.9 ? 1.0 : 0.0,
+      std::fabs(normal[0]) < 0.9 ? 0.0 : 1.0, 0.0 };
+    double e1[3], e2[3];
+    Cross(normal, axis, e1);
+    const double l1 = Norm(e1);
+    for (double& c : e1)
+    {
+      c /= l1;
+    }
+    Cross(normal, e1, e2);
+    double centre[3] = { 0, 0, 0 };
+    for (const auto& entry : cut)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        centre[k] += this->Vertices[entry.second].P[k] / cut.size();
+      }
+    }
+    std::vector<std::pair<double, int>> around;
+    for (const auto& entry : cut)
+    {
+      double d[3];
+      Sub(this->Vertices[entry.second].P, centre, d);
+      around.emplace_back(std::atan2(Dot(d, e2), Dot(d, e1)), entry.second);
+    }
+    // Increasing angle turns counter-clockwise about +normal; the cap faces -normal.
+    std::sort(around.begin(), around.end(),
+      [](const std::pair<double, int>& a, const std::pair<double, int>& b) { return a.first > b.first; });
+    for (std::size_t k = 1; k + 1 < around.size(); ++k)
+    {
+      this->AddTriangle(around[0].second, around[k].second, around[k + 1].second);
+    }
+  }
+
+  void SetUpPlanes(LocalTriangle& t)
+  {
+    const LocalVertex* q[3] = { &this->Vertices[t.V[0]], &this->Vertices[t.V[1]],
+      &this->Vertices[t.V[2]] };
+    const double ex0 = q[1]->X - q[0]->X, ey0 = q[1]->Y - q[0]->Y;
+    const double ex1 = q[2]->X - q[0]->X, ey1 = q[2]->Y - q[0]->Y;
+    const double det = ex0 * ey1 - ey0 * ex1;
+    auto plane = [&](double v0, double v1, double v2) {
+      const double d1 = v1 - v0, d2 = v2 - v0;
+      Plane2 p;
+      p.X = (d1 * ey1 - d2 * ey0) / det;
+      p.Y = (d2 * ex0 - d1 * ex1) / det;
+      p.C = v0 - p.X * q[0]->X - p.Y * q[0]->Y;
+      return p;
+    };
+    t.InvW = plane(q[0]->InvW, q[1]->InvW, q[2]->InvW);
+    t.S = plane(q[0]->S * q[0]->InvW, q[1]->S * q[1]->InvW, q[2]->S * q[2]->InvW);
+    for (int k = 0; k < 3; ++k)
+    {
+      t.P[k] = plane(q[0]->P[k] * q[0]->InvW, q[1]->P[k] * q[1]->InvW, q[2]->P[k] * q[2]->InvW);
+    }
+    t.Ready = true;
+  }
+
+  // The point of triangle t seen at pixel position (x, y): distance along the ray and scalar.
+  void SampleAt(LocalTriangle& t, double x, double y, double p[3], double& distance, double& s)
+  {
+    if (!t.Ready)
+    {
+      this->SetUpPlanes(t);
+    }
+    const double w = 1.0 / t.InvW(x, y);
+    for (int k = 0; k < 3; ++k)
+    {
+      p[k] = t.P[k](x, y) * w;
+    }
+    s = t.S(x, y) * w;
+    distance = this->Measure(p);
+  }
+
+  void Overlay()
+  {
+    std::vector<int> fronts, backs;
+    for (std::size_t i = 0; i < this->Triangles.size(); ++i)
+    {
+      LocalTriangle& t = this->Triangles[i];
+      const LocalVertex& a = this->Vertices[t.V[0]];
+      const LocalVertex& b = this->Vertices[t.V[1]];
+      const LocalVertex& c = this->Vertices[t.V[2]];
+      const double area = (b.X - a.X) * (c.Y - a.Y) - (b.Y - a.Y) * (c.X - a.X);
+      if (!(area != 0.0) || !std::isfinite(area))
+      {
+        continue;
+      }
+      t.Front = area > 0.0;
+      t.Box[0] = std::min({ a.X, b.X, c.X });
+      t.Box[1] = std::max({ a.X, b.X, c.X });
+      t.Box[2] = std::min({ a.Y, b.Y, c.Y });
+      t.Box[3] = std::max({ a.Y, b.Y, c.Y });
+      (t.Front ? fronts : backs).push_back(static_cast<int>(i));
+    }
+    this->Cache.clear();
+    std::vector<Point2> polygon, next;
+    for (int fi : fronts)
+    {
+      for (int bi : backs)
+      {
+        LocalTriangle& F = this->Triangles[fi];
+        LocalTriangle& B = this->Triangles[bi];
+        if (F.Box[1] <= B.Box[0] || B.Box[1] <= F.Box[0] || F.Box[3] <= B.Box[2] ||
+          B.Box[3] <= F.Box[2])
+        {
+          continue;
+        }
+        // F (counter-clockwise) clipped by each edge of B (made counter-clockwise).
+        polygon.clear();
+        for (int k = 0; k < 3; ++k)
+        {
+          polygon.push_back({ this->Vertices[F.V[k]].X, this->Vertices[F.V[k]].Y });
+        }
+        const int order[3] = { B.V[0], B.V[2], B.V[1] };
+        for (int e = 0; e < 3 && polygon.size() >= 3; ++e)
+        {
+          const LocalVertex& p = this->Vertices[order[e]];
+          const LocalVertex& q = this->Vertices[order[(e + 1) % 3]];
+          const double dx = q.X - p.X, dy = q.Y - p.Y;
+          auto inside = [&](const Point2& r) { return dx * (r.Y - p.Y) - dy * (r.X - p.X); };
+          next.clear();
+          for (std::size_t k = 0; k < polygon.size(); ++k)
+          {
+            const Point2& r0 = polygon[k];
+            const Point2& r1 = polygon[(k + 1) % polygon.size()];
+            const double s0 = inside(r0), s1 = inside(r1);
+            if (s0 >= 0.0)
+            {
+              next.push_back(r0);
+            }
+            if ((s0 >= 0.0) != (s1 >= 0.0))
+            {
+              const double f = s0 / (s0 - s1);
+              next.push_back({ r0.X + f * (r1.X - r0.X), r0.Y + f * (r1.Y - r0.Y) });
+            }
+          }
+          polygon.swap(next);
+        }
+        if (polygon.size() < 3)
+        {
+          continue;
+        }
+        double area = 0.0;
+        for (std::size_t k = 0; k < polygon.size(); ++k)
+        {
+          const Point2& r0 = polygon[k];
+          const Point2& r1 = polygon[(k + 1) % polygon.size()];
+          area += r0.X * r1.Y - r1.X * r0.Y;
+        }
+        if (!(area > 1e-12))
+        {
+          continue; // the two triangles only touch
+        }
+        ++this->Stats.Polygons;
+        const FanVertex first = this->VertexAt(F, B, polygon[0]);
+        FanVertex previous = this->VertexAt(F, B, polygon[1]);
+        for (std::size_t k = 2; k < polygon.size(); ++k)
+        {
+          const FanVertex current = this->VertexAt(F, B, polygon[k]);
+          this->Out.push_back(first);
+          this->Out.push_back(previous);
+          this->Out.push_back(current);
+          previous = current;
+        }
+      }
+    }
+  }
+
+  // What the GPU gets at polygon vertex r: the segment from F to B there, integrated.
+  FanVertex VertexAt(LocalTriangle& F, LocalTriangle& B, const Point2& r)
+  {
+    for (const auto& c : this->Cache)
+    {
+      if (c.first.X == r.X && c.first.Y == r.Y)
+      {
+        return c.second;
+      }
+    }
+    double pf[3], pb[3], tf, tb, sf, sb;
+    this->SampleAt(F, r.X, r.Y, pf, tf, sf);
+    this->SampleAt(B, r.X, r.Y, pb, tb, sb);
+    FanVertex out;
+    const double thickness = tb - tf;
+    double rgb[3], extinction;
+    if (!(thickness > 1e-14 * (std::fabs(tf) + std::fabs(tb))))
+    {
+      this->TF.Evaluate(sf, rgb, extinction);
+      out.Thickness = 0.0f;
+    }
+    else
+    {
+      double rgba[4];
+      IntegrateLinearSegment(this->TF, sf, sb, thickness, rgba);
+      ++this->Stats.Integrations;
+      const double alpha = rgba[3];
+      const double depth = alpha < 1.0 ? std::min(-std::log1p(-alpha), MaxOpticalDepth) : MaxOpticalDepth;
+      if (alpha > 0.0)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          rgb[k] = rgba[k] / alpha;
+        }
+      }
+      else
+      {
+        rgb[0] = rgb[1] = rgb[2] = 0.0;
+      }
+      extinction = depth / thickness;
+      out.Thickness = static_cast<float>(thickness);
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      out.Color[k] = static_cast<float>(rgb[k]);
+    }
+    out.Extinction = static_cast<float>(extinction);
+    const double* m = this->View.Composite;
+    for (int row = 0; row < 4; ++row)
+    {
+      out.Clip[row] =
+        static_cast<float>(m[4 * row] * pf[0] + m[4 * row + 1] * pf[1] + m[4 * row + 2] * pf[2] + m[4 * row + 3]);
+    }
+    this->Cache.emplace_back(r, out);
+    return out;
+  }
+
+  const RasterMesh& Mesh;
+  const std::vector<ProjectedPoint>& Projected;
+  const LinearTransferFunction& TF;
+  const RasterView& View;
+  RayMeasure Measure;
+  std::vector<FanVertex>& Out;
+  FanStatistics& Stats;
+  std::vector<LocalVertex> Vertices;
+  std::vector<LocalTriangle> Triangles;
+  std::vector<std::pair<Point2, FanVertex>> Cache;
+};
+}
+
+void BuildCellFans(const RasterMesh& mesh, const std::vector<ProjectedPoint>& projected,
+  const LinearTransferFunction& tf, const RasterView& view, const vtkIdType* order,
+  vtkIdType begin, vtkIdType end, std::vector<FanVertex>& out, FanStatistics& stats)
+{
+  FanMaker maker(mesh, projected, tf, view, out, stats);
+  for (vtkIdType k = begin; k < end; ++k)
+  {
+    maker.Cell(order[k]);
+  }
+}
+}

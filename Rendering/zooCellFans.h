@@ -1,0 +1,65 @@
+// The CPU half of vtkZooProjectedCellMapper's hardware projection (plain C++, testable alone):
+// each convex cell's image-plane silhouette is divided into the convex polygons where one front
+// triangle lies over one back triangle (the planar subdivision of the seed's method; for a
+// tetrahedron these are the Shirley-Tuchman fans), and at every polygon vertex the ray segment from
+// the front face to the back face is integrated exactly (zooSegmentIntegral.h). Each polygon becomes
+// a fan of triangles whose vertices carry what the GPU interpolates: clip coordinates of the front
+// point (so depth and perspective-correct interpolation are the front surface's), the segment's
+// mean colour K = C_seg / alpha, its mean extinction u (optical depth / thickness) and the
+// thickness v; the fragment takes alpha = 1 - exp(-u v) and colour K alpha. Opacity is then exact
+// wherever extinction is linear across the polygon; colour is exact at the vertices and linear in
+// between.
+//
+// Cells reaching in front of the near plane are clipped by it (their faces cut and a cap added
+// on the plane), not culled.
+#ifndef zooCellFans_h
+#define zooCellFans_h
+
+#include "zooCellProjection.h"
+
+#include <vector>
+
+namespace zoo
+{
+struct LinearTransferFunction;
+
+// One vertex of the triangles handed to OpenGL (9 floats).
+struct FanVertex
+{
+  float Clip[4];     // clip coordinates of the point on the front face
+  float Color[3];    // mean colour of the segment (not premultiplied)
+  float Extinction;  // mean extinction along the segment (optical depth / thickness)
+  float Thickness;   // length of the segment
+};
+
+struct FanStatistics
+{
+  vtkIdType CellsDrawn = 0;
+  vtkIdType CellsClipped = 0;      // cut by the near plane
+  vtkIdType CellsTransparent = 0;  // a NaN or infinite scalar
+  vtkIdType CellsCulled = 0;       // wholly before the near plane, or no area on the screen
+  vtkIdType CellsUndrawable = 0;   // a type without a face table
+  vtkIdType Polygons = 0;          // front-over-back polygons made
+  vtkIdType Integrations = 0;      // vertex segments integrated (thickness > 0)
+
+  void Add(const FanStatistics& o)
+  {
+    CellsDrawn += o.CellsDrawn;
+    CellsClipped += o.CellsClipped;
+    CellsTransparent += o.CellsTransparent;
+    CellsCulled += o.CellsCulled;
+    CellsUndrawable += o.CellsUndrawable;
+    Polygons += o.Polygons;
+    Integrations += o.Integrations;
+  }
+};
+
+// Appends to `out` the triangles (three vertices each) of the cells order[begin, end), in that
+// order; `projected` is ProjectPoints() of the same mesh and view. Safe to call from several
+// threads at once on different ranges and outputs.
+void BuildCellFans(const RasterMesh& mesh, const std::vector<ProjectedPoint>& projected,
+  const LinearTransferFunction& tf, const RasterView& view, const vtkIdType* order,
+  vtkIdType begin, vtkIdType end, std::vector<FanVertex>& out, FanStatistics& stats);
+}
+
+#endif
