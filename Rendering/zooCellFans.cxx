@@ -97,6 +97,11 @@ public:
       ++this->Stats.CellsCulled;
       return;
     }
+    if (allBeyond && table->NumberOfPoints == 4 && this->TetrahedronFans())
+    {
+      ++this->Stats.CellsDrawn;
+      return;
+    }
     if (allBeyond)
     {
       for (int f = 0; f < table->NumberOfFaces; ++f)
@@ -307,7 +312,10 @@ private:
 
   void Overlay()
   {
-    std::vector<int> fronts, backs;
+    std::vector<int>& fronts = this->Fronts;
+    std::vector<int>& backs = this->Backs;
+    fronts.clear();
+    backs.clear();
     for (std::size_t i = 0; i < this->Triangles.size(); ++i)
     {
       LocalTriangle& t = this->Triangles[i];
@@ -327,7 +335,8 @@ private:
       (t.Front ? fronts : backs).push_back(static_cast<int>(i));
     }
     this->Cache.clear();
-    std::vector<Point2> polygon, next;
+    std::vector<Point2>& polygon = this->Polygon;
+    std::vector<Point2>& next = this->Next;
     for (int fi : fronts)
     {
       for (int bi : backs)
@@ -400,19 +409,10 @@ private:
     }
   }
 
-  // What the GPU gets at polygon vertex r: the segment from F to B there, integrated.
-  FanVertex VertexAt(LocalTriangle& F, LocalTriangle& B, const Point2& r)
+  // The fan vertex of the segment from front point pf (distance tf, scalar sf) to the back
+  // (distance tb, scalar sb) on one ray.
+  FanVertex Segment(const double pf[3], double tf, double sf, double tb, double sb)
   {
-    for (const auto& c : this->Cache)
-    {
-      if (c.first.X == r.X && c.first.Y == r.Y)
-      {
-        return c.second;
-      }
-    }
-    double pf[3], pb[3], tf, tb, sf, sb;
-    this->SampleAt(F, r.X, r.Y, pf, tf, sf);
-    this->SampleAt(B, r.X, r.Y, pb, tb, sb);
     FanVertex out;
     const double thickness = tb - tf;
     double rgb[3], extinction;
@@ -450,9 +450,145 @@ private:
     const double* m = this->View.Composite;
     for (int row = 0; row < 4; ++row)
     {
-      out.Clip[row] =
-        static_cast<float>(m[4 * row] * pf[0] + m[4 * row + 1] * pf[1] + m[4 * row + 2] * pf[2] + m[4 * row + 3]);
+      out.Clip[row] = static_cast<float>(
+        m[4 * row] * pf[0] + m[4 * row + 1] * pf[1] + m[4 * row + 2] * pf[2] + m[4 * row + 3]);
     }
+    return out;
+  }
+
+  // Perspective-correct interpolation between local vertices v[0..n) with screen-space weights
+  // `weight`: the world point, its distance along the ray and its scalar.
+  void Interpolate(const int* v, const double* weight, int n, double p[3], double& distance,
+    double& scalar) const
+  {
+    double invW = 0.0, s = 0.0, q[3] = { 0, 0, 0 };
+    for (int i = 0; i < n; ++i)
+    {
+      const LocalVertex& lv = this->Vertices[v[i]];
+      const double f = weight[i] * lv.InvW;
+      invW += f;
+      s += f * lv.S;
+      for (int k = 0; k < 3; ++k)
+      {
+        q[k] += f * lv.P[k];
+      }
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      p[k] = q[k] / invW;
+    }
+    scalar = s / invW;
+    distance = this->Measure(p);
+  }
+
+  // Twice the signed screen area of local vertices (a, b, c).
+  double Turn(int a, int b, int c) const
+  {
+    const LocalVertex& p = this->Vertices[a];
+    const LocalVertex& q = this->Vertices[b];
+    const LocalVertex& r = this->Vertices[c];
+    return (q.X - p.X) * (r.Y - p.Y) - (q.Y - p.Y) * (r.X - p.X);
+  }
+
+  FanVertex Thin(int v)
+  {
+    const LocalVertex& lv = this->Vertices[v];
+    const double t = this->Measure(lv.P);
+    return this->Segment(lv.P, t, lv.S, t, lv.S);
+  }
+
+  FanVertex Thick(const double pa[3], double ta, double sa, const double pb[3], double tb, double sb)
+  {
+    return ta <= tb ? this->Segment(pa, ta, sa, tb, sb) : this->Segment(pb, tb, sb, ta, sa);
+  }
+
+  void Emit(const FanVertex& a, const FanVertex& b, const FanVertex& c)
+  {
+    this->Out.push_back(a);
+    this->Out.push_back(b);
+    this->Out.push_back(c);
+  }
+
+  // A tetrahedron wholly beyond the near plane: the Shirley-Tuchman classes directly (one
+  // corner inside the triangle of the other three: three triangles around it; two edges crossing:
+  // four triangles around the crossing), one integration per cell. False for a projection on the
+  // border between the classes, which the general overlay then takes.
+  bool TetrahedronFans()
+  {
+    static const int opposite[4][3] = { { 1, 2, 3 }, { 0, 3, 2 }, { 0, 1, 3 }, { 0, 2, 1 } };
+    for (int i = 0; i < 4; ++i)
+    {
+      const int* o = opposite[i];
+      const double area = this->Turn(o[0], o[1], o[2]);
+      if (area == 0.0)
+      {
+        continue;
+      }
+      const double w0 = this->Turn(i, o[1], o[2]) / area;
+      const double w1 = this->Turn(o[0], i, o[2]) / area;
+      const double w2 = this->Turn(o[0], o[1], i) / area;
+      if (w0 > 0.0 && w1 > 0.0 && w2 > 0.0)
+      {
+        double pb[3], tb, sb;
+        const double weight[3] = { w0, w1, w2 };
+        this->Interpolate(o, weight, 3, pb, tb, sb);
+        const LocalVertex& lv = this->Vertices[i];
+        const FanVertex centre = this->Thick(lv.P, this->Measure(lv.P), lv.S, pb, tb, sb);
+        const FanVertex rim[3] = { this->Thin(o[0]), this->Thin(o[1]), this->Thin(o[2]) };
+        for (int k = 0; k < 3; ++k)
+        {
+          this->Emit(centre, rim[k], rim[(k + 1) % 3]);
+        }
+        ++this->Stats.Polygons;
+        return true;
+      }
+    }
+    static const int pairs[3][4] = { { 0, 1, 2, 3 }, { 0, 2, 1, 3 }, { 0, 3, 1, 2 } };
+    for (const auto& e : pairs)
+    {
+      const int a = e[0], b = e[1], c = e[2], d = e[3];
+      const double abc = this->Turn(a, b, c), abd = this->Turn(a, b, d);
+      const double cda = this->Turn(c, d, a), cdb = this->Turn(c, d, b);
+      if (!((abc > 0.0 && abd < 0.0) || (abc < 0.0 && abd > 0.0)) ||
+        !((cda > 0.0 && cdb < 0.0) || (cda < 0.0 && cdb > 0.0)))
+      {
+        continue;
+      }
+      // The crossing at screen fraction u along a-b and v along c-d.
+      const double u = cda / (cda - cdb);
+      const double v = abc / (abc - abd);
+      const int ab[2] = { a, b }, cd[2] = { c, d };
+      const double wu[2] = { 1.0 - u, u }, wv[2] = { 1.0 - v, v };
+      double p1[3], t1, s1, p2[3], t2, s2;
+      this->Interpolate(ab, wu, 2, p1, t1, s1);
+      this->Interpolate(cd, wv, 2, p2, t2, s2);
+      const FanVertex centre = this->Thick(p1, t1, s1, p2, t2, s2);
+      // Around the silhouette: a, c, b, d.
+      const FanVertex rim[4] = { this->Thin(a), this->Thin(c), this->Thin(b), this->Thin(d) };
+      for (int k = 0; k < 4; ++k)
+      {
+        this->Emit(centre, rim[k], rim[(k + 1) % 4]);
+      }
+      ++this->Stats.Polygons;
+      return true;
+    }
+    return false;
+  }
+
+  // What the GPU gets at polygon vertex r: the segment from F to B there, integrated.
+  FanVertex VertexAt(LocalTriangle& F, LocalTriangle& B, const Point2& r)
+  {
+    for (const auto& c : this->Cache)
+    {
+      if (c.first.X == r.X && c.first.Y == r.Y)
+      {
+        return c.second;
+      }
+    }
+    double pf[3], pb[3], tf, tb, sf, sb;
+    this->SampleAt(F, r.X, r.Y, pf, tf, sf);
+    this->SampleAt(B, r.X, r.Y, pb, tb, sb);
+    const FanVertex out = this->Segment(pf, tf, sf, tb, sb);
     this->Cache.emplace_back(r, out);
     return out;
   }
@@ -467,6 +603,8 @@ private:
   std::vector<LocalVertex> Vertices;
   std::vector<LocalTriangle> Triangles;
   std::vector<std::pair<Point2, FanVertex>> Cache;
+  std::vector<int> Fronts, Backs;        // scratch of Overlay, kept between cells
+  std::vector<Point2> Polygon, Next;
 };
 }
 
