@@ -15,3 +15,10 @@ target_link_libraries(HeadlessVolume PRIVATE ZooVolume::Rendering ZooVolume::Fil
 zoovolume_link_osmesa_first(HeadlessVolume)
 vtk_module_autoinit(TARGETS HeadlessVolume MODULES VTK::RenderingOpenGL2
   VTK::RenderingVolumeOpenGL2)
+
+add_executable(ProjectedCells Cxx/ProjectedCells.cxx)
+target_link_libraries(ProjectedCells PRIVATE ZooVolume::Rendering ZooVolume::Filters
+  VTK::RenderingVolume VTK::RenderingVolumeOpenGL2 VTK::IOImage)
+zoovolume_link_osmesa_first(ProjectedCells)
+vtk_module_autoinit(TARGETS ProjectedCells MODULES VTK::RenderingOpenGL2
+  VTK::RenderingVolumeOpenGL2)

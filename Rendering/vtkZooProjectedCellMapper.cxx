@@ -86,19 +86,20 @@ struct vtkZooProjectedCellMapper::vtkInternals
   bool HaveImage = false;
 
   zoo::FanStatistics ProjectHardware(vtkZooProjectedCellMapper* self, vtkRenderer* ren,
-    const zoo::RasterMesh& mesh, const zoo::RasterView& view, int threads);
+    const zoo::RasterMesh& mesh, const zoo::RasterView& view, int threads,
+    const zoo::FanSettings& settings);
 };
 
 // Hardware projection: blocks of cells, in order; `threads` of them are built at once, then drawn
 // in order by the calling thread (the one holding the OpenGL context).
 zoo::FanStatistics vtkZooProjectedCellMapper::vtkInternals::ProjectHardware(
   vtkZooProjectedCellMapper* self, vtkRenderer* ren, const zoo::RasterMesh& mesh,
-  const zoo::RasterView& view, int threads)
+  const zoo::RasterView& view, int threads, const zoo::FanSettings& settings)
 {
   vtkInternals& in = *this;
   std::vector<zoo::ProjectedPoint> projected;
   zoo::ProjectPoints(mesh, view, threads, projected);
-  const vtkIdType blockCells = 16384;
+  const vtkIdType blockCells = 4096;
   const vtkIdType n = static_cast<vtkIdType>(in.Order.size());
   std::vector<std::vector<zoo::FanVertex>> blocks(threads);
   std::vector<zoo::FanStatistics> stats(threads);
@@ -109,8 +110,8 @@ zoo::FanStatistics vtkZooProjectedCellMapper::vtkInternals::ProjectHardware(
       const vtkIdType begin = std::min(n, start + t * blockCells);
       const vtkIdType end = std::min(n, begin + blockCells);
       blocks[t].clear();
-      zoo::BuildCellFans(mesh, projected, in.TransferFunction, view, in.Order.data(), begin, end,
-        blocks[t], stats[t]);
+      zoo::BuildCellFans(mesh, projected, in.TransferFunction, view, settings, in.Order.data(),
+        begin, end, blocks[t], stats[t]);
     };
     std::vector<std::thread> pool;
     for (int t = 1; t < threads; ++t)
@@ -527,8 +528,37 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   bool hardware = this->ProjectionMode == PROJECTION_HARDWARE;
   std::string problem;
   auto* glWindow = vtkOpenGLRenderWindow::SafeDownCast(window);
-  if (hardware &&
-    (!glWindow || !in.Compositor.Begin(glWindow, width, height, view.OpaqueDepth, problem)))
+  // Hardware projection: planes and scalar functions about the mesh's centre, and the matrix that
+  // takes a fragment back to those coordinates.
+  zoo::FanSettings fanSettings;
+  zoo::FanCompositor::Frame frame;
+  if (hardware)
+  {
+    double bounds[6];
+    cells->GetPoints()->GetBounds(bounds);
+    double centre[4] = { 0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]),
+      0.5 * (bounds[4] + bounds[5]), 1.0 };
+    double world[4];
+    matrix->MultiplyPoint(centre, world);
+    vtkNew<vtkMatrix4x4> inverse;
+    vtkMatrix4x4::Invert(composite, inverse);
+    for (int r = 0; r < 4; ++r)
+    {
+      for (int c = 0; c < 4; ++c)
+      {
+        // Translate by -origin after the inverse projection: rows 0-2 minus origin times row 3.
+        const double shift = r < 3 ? world[r] / world[3] * inverse->GetElement(3, c) : 0.0;
+        frame.NdcToWorld[4 * r + c] = inverse->GetElement(r, c) - shift;
+      }
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      fanSettings.Origin[k] = world[k] / world[3];
+    }
+    frame.OpaqueDepth = view.OpaqueDepth;
+    frame.TransferFunction = &in.TransferFunction;
+  }
+  if (hardware && (!glWindow || !in.Compositor.Begin(glWindow, width, height, frame, problem)))
   {
     if (!in.WarnedNoHardware)
     {
@@ -543,7 +573,7 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   if (hardware)
   {
     const zoo::FanStatistics total =
-      in.ProjectHardware(this, ren, mesh, view, this->NumberOfThreads);
+      in.ProjectHardware(this, ren, mesh, view, this->NumberOfThreads, fanSettings);
     this->NumberOfCellsDrawn = total.CellsDrawn;
     this->NumberOfCellsTraced = total.CellsClipped;
     this->NumberOfTransparentCells = total.CellsTransparent;

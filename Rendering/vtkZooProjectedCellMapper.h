@@ -17,9 +17,11 @@
  * 3. Hardware projection (the default, PROJECTION_HARDWARE): per cell, the image-plane silhouette
  *    is divided into the polygons where one front face lies over one back face; at every polygon
  *    vertex the segment from the front to the back face is integrated exactly; the polygons go
- *    to OpenGL as triangle fans carrying the segment's mean colour, mean extinction and
- *    thickness, and each fragment takes alpha = 1 - exp(-extinction * thickness), composited
- *    back to front, premultiplied, into a float framebuffer (zooCellFans.h, zooFanCompositor.h).
+ *    to OpenGL as triangle fans carrying the segment's mean colour and the polygon's front and
+ *    back planes with the scalar on each; each fragment intersects its own ray with both planes
+ *    and takes the exact optical depth between them (opacity exact per pixel, colour exact at the
+ *    vertices), composited back to front, premultiplied, into a float framebuffer
+ *    (zooCellFans.h, zooFanCompositor.h).
  *    Threads build blocks of fans; the calling thread draws them in order.
  *    Software projection (PROJECTION_SOFTWARE): per cell, the front faces
  *    are scan-converted into a front buffer and the back faces into a back buffer (scalar and

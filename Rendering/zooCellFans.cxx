@@ -11,9 +11,6 @@ namespace zoo
 {
 namespace
 {
-// Optical depths beyond this are opaque in float (exp(-80) ~ 1e-35).
-constexpr double MaxOpticalDepth = 80.0;
-
 struct LocalVertex
 {
   double P[3]; // world
@@ -24,11 +21,15 @@ struct LocalVertex
 
 struct LocalTriangle
 {
-  int V[3];          // outward order
-  bool Front;        // turned towards the eye
-  double Box[4];     // screen box: x0, x1, y0, y1
+  int V[3];            // outward order
+  bool Valid = false;  // of non-zero area on the screen
+  bool Front = false;  // turned towards the eye
+  double Box[4];       // screen box: x0, x1, y0, y1
   bool Ready = false;
   Plane2 InvW, S, P[3];
+  bool FlatReady = false;
+  float Plane[4];      // its plane and the scalar's linear function on it, about the origin
+  float Scalar[4];
 };
 
 // A 2D polygon vertex during the front-over-back clipping.
@@ -41,13 +42,14 @@ class FanMaker
 {
 public:
   FanMaker(const RasterMesh& mesh, const std::vector<ProjectedPoint>& projected,
-    const LinearTransferFunction& tf, const RasterView& view, std::vector<FanVertex>& out,
-    FanStatistics& stats)
+    const LinearTransferFunction& tf, const RasterView& view, const FanSettings& settings,
+    std::vector<FanVertex>& out, FanStatistics& stats)
     : Mesh(mesh)
     , Projected(projected)
     , TF(tf)
     , View(view)
     , Measure(view)
+    , Settings(settings)
     , Out(out)
     , Stats(stats)
   {
@@ -97,11 +99,6 @@ public:
       ++this->Stats.CellsCulled;
       return;
     }
-    if (allBeyond && table->NumberOfPoints == 4 && this->TetrahedronFans())
-    {
-      ++this->Stats.CellsDrawn;
-      return;
-    }
     if (allBeyond)
     {
       for (int f = 0; f < table->NumberOfFaces; ++f)
@@ -113,6 +110,12 @@ public:
     {
       this->ClipAtNearPlane(ids, *table);
       ++this->Stats.CellsClipped;
+    }
+    this->Classify();
+    if (allBeyond && table->NumberOfPoints == 4 && this->TetrahedronFans())
+    {
+      ++this->Stats.CellsDrawn;
+      return;
     }
     const std::size_t before = this->Out.size();
     this->Overlay();
@@ -310,12 +313,11 @@ private:
     distance = this->Measure(p);
   }
 
-  void Overlay()
+  // Which triangles turn towards the eye, and their screen boxes.
+  void Classify()
   {
-    std::vector<int>& fronts = this->Fronts;
-    std::vector<int>& backs = this->Backs;
-    fronts.clear();
-    backs.clear();
+    this->Fronts.clear();
+    this->Backs.clear();
     for (std::size_t i = 0; i < this->Triangles.size(); ++i)
     {
       LocalTriangle& t = this->Triangles[i];
@@ -323,7 +325,8 @@ private:
       const LocalVertex& b = this->Vertices[t.V[1]];
       const LocalVertex& c = this->Vertices[t.V[2]];
       const double area = (b.X - a.X) * (c.Y - a.Y) - (b.Y - a.Y) * (c.X - a.X);
-      if (!(area != 0.0) || !std::isfinite(area))
+      t.Valid = area != 0.0 && std::isfinite(area);
+      if (!t.Valid)
       {
         continue;
       }
@@ -332,8 +335,14 @@ private:
       t.Box[1] = std::max({ a.X, b.X, c.X });
       t.Box[2] = std::min({ a.Y, b.Y, c.Y });
       t.Box[3] = std::max({ a.Y, b.Y, c.Y });
-      (t.Front ? fronts : backs).push_back(static_cast<int>(i));
+      (t.Front ? this->Fronts : this->Backs).push_back(static_cast<int>(i));
     }
+  }
+
+  void Overlay()
+  {
+    const std::vector<int>& fronts = this->Fronts;
+    const std::vector<int>& backs = this->Backs;
     this->Cache.clear();
     std::vector<Point2>& polygon = this->Polygon;
     std::vector<Point2>& next = this->Next;
@@ -400,12 +409,72 @@ private:
         for (std::size_t k = 2; k < polygon.size(); ++k)
         {
           const FanVertex current = this->VertexAt(F, B, polygon[k]);
-          this->Out.push_back(first);
-          this->Out.push_back(previous);
-          this->Out.push_back(current);
+          this->Emit(F, B, first, previous, current);
           previous = current;
         }
       }
+    }
+  }
+
+  // The plane of triangle t and the scalar's linear function on it, about the origin.
+  void SetUpFlat(LocalTriangle& t)
+  {
+    double p[3][3];
+    for (int v = 0; v < 3; ++v)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        p[v][k] = this->Vertices[t.V[v]].P[k] - this->Settings.Origin[k];
+      }
+    }
+    double e1[3], e2[3], n[3];
+    Sub(p[1], p[0], e1);
+    Sub(p[2], p[0], e2);
+    Cross(e1, e2, n);
+    const double nn = Dot(n, n);
+    const double s0 = this->Vertices[t.V[0]].S;
+    const double d1 = this->Vertices[t.V[1]].S - s0;
+    const double d2 = this->Vertices[t.V[2]].S - s0;
+    // The in-plane gradient: g . e1 = d1, g . e2 = d2, g . n = 0.
+    double a[3], b[3], g[3];
+    Cross(e2, n, a);
+    Cross(n, e1, b);
+    for (int k = 0; k < 3; ++k)
+    {
+      g[k] = nn > 0.0 ? (d1 * a[k] + d2 * b[k]) / nn : 0.0;
+    }
+    const double length = std::sqrt(nn);
+    for (int k = 0; k < 3; ++k)
+    {
+      t.Plane[k] = static_cast<float>(length > 0.0 ? n[k] / length : 0.0);
+      t.Scalar[k] = static_cast<float>(g[k]);
+    }
+    t.Plane[3] = static_cast<float>(length > 0.0 ? Dot(n, p[0]) / length : 0.0);
+    t.Scalar[3] = static_cast<float>(s0 - Dot(g, p[0]));
+    t.FlatReady = true;
+  }
+
+  // Emits one triangle of the polygon where F lies over B.
+  void Emit(LocalTriangle& F, LocalTriangle& B, FanVertex a, FanVertex b, FanVertex c)
+  {
+    if (!F.FlatReady)
+    {
+      this->SetUpFlat(F);
+    }
+    if (!B.FlatReady)
+    {
+      this->SetUpFlat(B);
+    }
+    for (FanVertex* v : { &a, &b, &c })
+    {
+      for (int k = 0; k < 4; ++k)
+      {
+        v->FrontPlane[k] = F.Plane[k];
+        v->FrontScalar[k] = F.Scalar[k];
+        v->BackPlane[k] = B.Plane[k];
+        v->BackScalar[k] = B.Scalar[k];
+      }
+      this->Out.push_back(*v);
     }
   }
 
@@ -419,7 +488,6 @@ private:
     if (!(thickness > 1e-14 * (std::fabs(tf) + std::fabs(tb))))
     {
       this->TF.Evaluate(sf, rgb, extinction);
-      out.Thickness = 0.0f;
     }
     else
     {
@@ -427,7 +495,6 @@ private:
       IntegrateLinearSegment(this->TF, sf, sb, thickness, rgba);
       ++this->Stats.Integrations;
       const double alpha = rgba[3];
-      const double depth = alpha < 1.0 ? std::min(-std::log1p(-alpha), MaxOpticalDepth) : MaxOpticalDepth;
       if (alpha > 0.0)
       {
         for (int k = 0; k < 3; ++k)
@@ -437,16 +504,13 @@ private:
       }
       else
       {
-        rgb[0] = rgb[1] = rgb[2] = 0.0;
+        this->TF.Evaluate(0.5 * (sf + sb), rgb, extinction);
       }
-      extinction = depth / thickness;
-      out.Thickness = static_cast<float>(thickness);
     }
     for (int k = 0; k < 3; ++k)
     {
       out.Color[k] = static_cast<float>(rgb[k]);
     }
-    out.Extinction = static_cast<float>(extinction);
     const double* m = this->View.Composite;
     for (int row = 0; row < 4; ++row)
     {
@@ -502,19 +566,34 @@ private:
     return ta <= tb ? this->Segment(pa, ta, sa, tb, sb) : this->Segment(pb, tb, sb, ta, sa);
   }
 
-  void Emit(const FanVertex& a, const FanVertex& b, const FanVertex& c)
-  {
-    this->Out.push_back(a);
-    this->Out.push_back(b);
-    this->Out.push_back(c);
-  }
-
   // A tetrahedron wholly beyond the near plane: the Shirley-Tuchman classes directly (one
   // corner inside the triangle of the other three: three triangles around it; two edges crossing:
-  // four triangles around the crossing), one integration per cell. False for a projection on the
-  // border between the classes, which the general overlay then takes.
+  // four triangles around the crossing), one integration per cell. Triangles[f] is face f of the
+  // tetrahedron's table, which is the face opposite corner FaceOpposite^-1. False for a projection
+  // on the border between the classes (or an edge-on face), which the general overlay then takes.
   bool TetrahedronFans()
   {
+    // The face (index into Triangles) that does not hold corner m.
+    static const int faceWithout[4] = { 2, 3, 1, 0 };
+    for (const LocalTriangle& t : this->Triangles)
+    {
+      if (!t.Valid)
+      {
+        return false;
+      }
+    }
+    // The front and back face over a fan triangle: two faces, one of each turn.
+    auto pair = [this](int f, int g, LocalTriangle*& front, LocalTriangle*& back) {
+      LocalTriangle& a = this->Triangles[f];
+      LocalTriangle& b = this->Triangles[g];
+      if (a.Front == b.Front)
+      {
+        return false;
+      }
+      front = a.Front ? &a : &b;
+      back = a.Front ? &b : &a;
+      return true;
+    };
     static const int opposite[4][3] = { { 1, 2, 3 }, { 0, 3, 2 }, { 0, 1, 3 }, { 0, 2, 1 } };
     for (int i = 0; i < 4; ++i)
     {
@@ -527,21 +606,33 @@ private:
       const double w0 = this->Turn(i, o[1], o[2]) / area;
       const double w1 = this->Turn(o[0], i, o[2]) / area;
       const double w2 = this->Turn(o[0], o[1], i) / area;
-      if (w0 > 0.0 && w1 > 0.0 && w2 > 0.0)
+      if (!(w0 > 0.0 && w1 > 0.0 && w2 > 0.0))
       {
-        double pb[3], tb, sb;
-        const double weight[3] = { w0, w1, w2 };
-        this->Interpolate(o, weight, 3, pb, tb, sb);
-        const LocalVertex& lv = this->Vertices[i];
-        const FanVertex centre = this->Thick(lv.P, this->Measure(lv.P), lv.S, pb, tb, sb);
-        const FanVertex rim[3] = { this->Thin(o[0]), this->Thin(o[1]), this->Thin(o[2]) };
-        for (int k = 0; k < 3; ++k)
-        {
-          this->Emit(centre, rim[k], rim[(k + 1) % 3]);
-        }
-        ++this->Stats.Polygons;
-        return true;
+        continue;
       }
+      // Corner i inside: triangle (i, o[k], o[k+1]) lies between the face without the third
+      // rim corner and the face without i.
+      LocalTriangle* front[3];
+      LocalTriangle* back[3];
+      for (int k = 0; k < 3; ++k)
+      {
+        if (!pair(faceWithout[o[(k + 2) % 3]], faceWithout[i], front[k], back[k]))
+        {
+          return false;
+        }
+      }
+      double pb[3], tb, sb;
+      const double weight[3] = { w0, w1, w2 };
+      this->Interpolate(o, weight, 3, pb, tb, sb);
+      const LocalVertex& lv = this->Vertices[i];
+      const FanVertex centre = this->Thick(lv.P, this->Measure(lv.P), lv.S, pb, tb, sb);
+      const FanVertex rim[3] = { this->Thin(o[0]), this->Thin(o[1]), this->Thin(o[2]) };
+      for (int k = 0; k < 3; ++k)
+      {
+        this->Emit(*front[k], *back[k], centre, rim[k], rim[(k + 1) % 3]);
+      }
+      ++this->Stats.Polygons;
+      return true;
     }
     static const int pairs[3][4] = { { 0, 1, 2, 3 }, { 0, 2, 1, 3 }, { 0, 3, 1, 2 } };
     for (const auto& e : pairs)
@@ -554,6 +645,27 @@ private:
       {
         continue;
       }
+      // Around the silhouette a, c, b, d; the fan triangle (x, r, r') lies between the two faces
+      // that hold both rim corners.
+      const int rimCorners[4] = { a, c, b, d };
+      LocalTriangle* front[4];
+      LocalTriangle* back[4];
+      for (int k = 0; k < 4; ++k)
+      {
+        const int r0 = rimCorners[k], r1 = rimCorners[(k + 1) % 4];
+        int missing[2], m = 0;
+        for (int v = 0; v < 4; ++v)
+        {
+          if (v != r0 && v != r1)
+          {
+            missing[m++] = v;
+          }
+        }
+        if (!pair(faceWithout[missing[0]], faceWithout[missing[1]], front[k], back[k]))
+        {
+          return false;
+        }
+      }
       // The crossing at screen fraction u along a-b and v along c-d.
       const double u = cda / (cda - cdb);
       const double v = abc / (abc - abd);
@@ -563,11 +675,10 @@ private:
       this->Interpolate(ab, wu, 2, p1, t1, s1);
       this->Interpolate(cd, wv, 2, p2, t2, s2);
       const FanVertex centre = this->Thick(p1, t1, s1, p2, t2, s2);
-      // Around the silhouette: a, c, b, d.
       const FanVertex rim[4] = { this->Thin(a), this->Thin(c), this->Thin(b), this->Thin(d) };
       for (int k = 0; k < 4; ++k)
       {
-        this->Emit(centre, rim[k], rim[(k + 1) % 4]);
+        this->Emit(*front[k], *back[k], centre, rim[k], rim[(k + 1) % 4]);
       }
       ++this->Stats.Polygons;
       return true;
@@ -598,6 +709,7 @@ private:
   const LinearTransferFunction& TF;
   const RasterView& View;
   RayMeasure Measure;
+  const FanSettings& Settings;
   std::vector<FanVertex>& Out;
   FanStatistics& Stats;
   std::vector<LocalVertex> Vertices;
@@ -609,10 +721,11 @@ private:
 }
 
 void BuildCellFans(const RasterMesh& mesh, const std::vector<ProjectedPoint>& projected,
-  const LinearTransferFunction& tf, const RasterView& view, const vtkIdType* order,
-  vtkIdType begin, vtkIdType end, std::vector<FanVertex>& out, FanStatistics& stats)
+  const LinearTransferFunction& tf, const RasterView& view, const FanSettings& settings,
+  const vtkIdType* order, vtkIdType begin, vtkIdType end, std::vector<FanVertex>& out,
+  FanStatistics& stats)
 {
-  FanMaker maker(mesh, projected, tf, view, out, stats);
+  FanMaker maker(mesh, projected, tf, view, settings, out, stats);
   for (vtkIdType k = begin; k < end; ++k)
   {
     maker.Cell(order[k]);

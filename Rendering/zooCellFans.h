@@ -3,12 +3,14 @@
 // triangle lies over one back triangle (the planar subdivision of the seed's method; for a
 // tetrahedron these are the Shirley-Tuchman fans), and at every polygon vertex the ray segment from
 // the front face to the back face is integrated exactly (zooSegmentIntegral.h). Each polygon becomes
-// a fan of triangles whose vertices carry what the GPU interpolates: clip coordinates of the front
-// point (so depth and perspective-correct interpolation are the front surface's), the segment's
-// mean colour K = C_seg / alpha, its mean extinction u (optical depth / thickness) and the
-// thickness v; the fragment takes alpha = 1 - exp(-u v) and colour K alpha. Opacity is then exact
-// wherever extinction is linear across the polygon; colour is exact at the vertices and linear in
-// between.
+// a fan of triangles whose vertices carry: clip coordinates of the front point (so depth and
+// interpolation are the front surface's), the segment's mean colour K = C_seg / alpha (exact at
+// the vertex, interpolated between), and, the same at every vertex of the polygon, the planes of
+// its front and back triangles and the scalar's linear function on each. From those the fragment
+// shader (zooFanCompositor) intersects its own ray with both planes, gets the exact thickness and
+// the exact scalars at entry and exit, and the exact optical depth of the piecewise-linear
+// extinction between them: opacity is exact per pixel, in perspective too; colour is exact at the
+// vertices.
 //
 // Cells reaching in front of the near plane are clipped by it (their faces cut and a cap added
 // on the plane), not culled.
@@ -23,13 +25,17 @@ namespace zoo
 {
 struct LinearTransferFunction;
 
-// One vertex of the triangles handed to OpenGL (9 floats).
+// One vertex of the triangles handed to OpenGL (23 floats). Planes and scalar functions are in
+// world coordinates relative to FanSettings::Origin: a plane (n, d) holds the points x with
+// n . x = d, a scalar function (g, h) is s(x) = g . x + h.
 struct FanVertex
 {
-  float Clip[4];     // clip coordinates of the point on the front face
-  float Color[3];    // mean colour of the segment (not premultiplied)
-  float Extinction;  // mean extinction along the segment (optical depth / thickness)
-  float Thickness;   // length of the segment
+  float Clip[4];        // clip coordinates of the point on the front face
+  float Color[3];       // mean colour of the segment there (not premultiplied)
+  float FrontPlane[4];  // the polygon's front triangle
+  float BackPlane[4];   // and back triangle
+  float FrontScalar[4]; // the scalar on each
+  float BackScalar[4];
 };
 
 struct FanStatistics
@@ -54,12 +60,19 @@ struct FanStatistics
   }
 };
 
+struct FanSettings
+{
+  // The origin of the planes and scalar functions (the mesh's centre keeps them accurate in float).
+  double Origin[3] = { 0, 0, 0 };
+};
+
 // Appends to `out` the triangles (three vertices each) of the cells order[begin, end), in that
 // order; `projected` is ProjectPoints() of the same mesh and view. Safe to call from several
 // threads at once on different ranges and outputs.
 void BuildCellFans(const RasterMesh& mesh, const std::vector<ProjectedPoint>& projected,
-  const LinearTransferFunction& tf, const RasterView& view, const vtkIdType* order,
-  vtkIdType begin, vtkIdType end, std::vector<FanVertex>& out, FanStatistics& stats);
+  const LinearTransferFunction& tf, const RasterView& view, const FanSettings& settings,
+  const vtkIdType* order, vtkIdType begin, vtkIdType end, std::vector<FanVertex>& out,
+  FanStatistics& stats);
 }
 
 #endif

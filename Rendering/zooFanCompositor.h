@@ -1,9 +1,12 @@
 // The OpenGL half of vtkZooProjectedCellMapper's hardware projection: composites the triangle
 // fans of zooCellFans.h, back to front as they come, into a float (RGBA32F) framebuffer with
-// premultiplied blending (dst = src + (1 - src alpha) dst), each fragment taking
-// alpha = 1 - exp(-u v) from its interpolated extinction u and thickness v, colour K alpha. A
-// fragment whose front point lies behind the opaque geometry already in the window (its depth
-// given as a texture) is discarded. The result is read back for the mapper's float image.
+// premultiplied blending (dst = src + (1 - src alpha) dst). Each fragment intersects its own ray
+// with its polygon's front and back planes (exact thickness, perspective or parallel, clipped at
+// the near plane and at opaque geometry already in the window, whose depth comes as a texture),
+// evaluates the scalar's linear function on each, and takes the optical depth of the
+// piecewise-linear extinction between them from the transfer function's nodes (a texture of
+// value, antiderivative and extinction at each node): alpha = 1 - exp(-depth), colour K alpha with
+// K the interpolated mean colour. The result is read back for the mapper's float image.
 #ifndef zooFanCompositor_h
 #define zooFanCompositor_h
 
@@ -24,16 +27,25 @@ class vtkWindow;
 
 namespace zoo
 {
+struct LinearTransferFunction;
+
 class FanCompositor
 {
 public:
   FanCompositor();
   ~FanCompositor();
 
+  // What the fragments need besides the fans.
+  struct Frame
+  {
+    const float* OpaqueDepth = nullptr; // width x height window depths, or null
+    double NdcToWorld[16];              // row-major: NDC -> world minus FanSettings::Origin
+    const LinearTransferFunction* TransferFunction = nullptr;
+  };
+
   // Binds a cleared float framebuffer of width x height in `window`'s context (made current)
-  // and readies the program. `opaqueDepth` (width x height window depths, or null) hides what
-  // lies behind it. False, with the reason in `error`, when the context cannot do it.
-  bool Begin(vtkOpenGLRenderWindow* window, int width, int height, const float* opaqueDepth,
+  // and readies the program. False, with the reason in `error`, when the context cannot do it.
+  bool Begin(vtkOpenGLRenderWindow* window, int width, int height, const Frame& frame,
     std::string& error);
   // Draws `vertices` (three per triangle) over what is there.
   void Draw(const std::vector<FanVertex>& vertices);
@@ -53,6 +65,7 @@ private:
   vtkNew<vtkOpenGLBufferObject> Buffer;
   vtkNew<vtkOpenGLVertexArrayObject> Array;
   vtkNew<vtkTextureObject> Depth;
+  vtkNew<vtkTextureObject> Nodes;
   vtkShaderProgram* Program = nullptr;
   bool HaveDepth = false;
   bool Populated = false;

@@ -170,10 +170,12 @@ def draw_chart(report, png):
     view = vtk.vtkContextView()
     window = zoovolume.vtkZooOSMesaRenderWindow()
     view.SetRenderWindow(window)
-    window.SetSize(420 * columns, 340 * rows + 40)
+    window.SetSize(460 * columns, 380 * rows)
     view.GetRenderer().SetBackground(1, 1, 1)
     matrix = vtk.vtkChartMatrix()
     matrix.SetSize(vtk.vtkVector2i(columns, rows))
+    matrix.SetBorders(70, 55, 20, 30)   # left, bottom, right, top (pixels)
+    matrix.SetGutter(vtk.vtkVector2f(90.0, 85.0))
     view.GetScene().AddItem(matrix)
     tables = []  # keep the tables alive until the render
     for index, dataset in enumerate(datasets):
@@ -185,6 +187,9 @@ def draw_chart(report, png):
             chart.GetAxis(axis).SetTitle(title)
             chart.GetAxis(axis).SetLogScale(True)
         chart.SetShowLegend(index == 0)
+        if index == 0:
+            chart.GetLegend().SetHorizontalAlignment(vtk.vtkChartLegend.RIGHT)
+            chart.GetLegend().SetVerticalAlignment(vtk.vtkChartLegend.TOP)
         points = []
         for mapper in MAPPERS:
             rows_here = [r for r in ok + exact if r["dataset"] == dataset and r["mapper"] == mapper]

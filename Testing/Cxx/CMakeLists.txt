@@ -20,6 +20,7 @@ set(rendering_tests)
 vtk_add_test_cxx(ZooVolumeRenderingCxxTests rendering_tests
   TestZooCaptureVolume.cxx
   TestZooCellRasterizer.cxx,NO_VALID
+  TestZooHardwareProjection.cxx,NO_VALID
   TestZooOSMesaRenderWindow.cxx
   TestZooProjectedCellMapper.cxx
   TestZooSegmentIntegral.cxx,NO_VALID

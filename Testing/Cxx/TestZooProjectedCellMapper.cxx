@@ -150,7 +150,7 @@ int TestZooProjectedCellMapper(int argc, char* argv[])
     "the hardware projection is available through OSMesa");
   const std::vector<float> alone = Pixels(mapper->GetFloatImage());
   {
-    // Measured (2026-12-15): RMSE 0.0013, max 0.035 between the two; the bounds are a little
+    // Measured (2026-12-15): RMSE 0.0016, max 0.032 between the two; the bounds are a little
     // above. The hardware projection interpolates colour between the fan vertices.
     double sum = 0.0, largest = 0.0;
     for (std::size_t i = 0; i < alone.size() && i < software.size(); ++i)

@@ -101,9 +101,9 @@ zoo_reference_test(ZooSoftwareCameraInside
     -DMAX_RMSE=6e-4 -DMAX_ABS=1.3e-3)
 
 # Hardware projection (the default) on vtk_post_tet.vtu at 256x256, the default view: colour is
-# integrated at the fan vertices and interpolated, opacity per fragment. The target is a fifth of
-# vtk-pt's RMSE on the same scene (0.00733, see AgreesWithBunyk above), 0.00147. Measured
-# (2026-12-15): RMSE 0.00118, max 0.044.
+# integrated at the fan vertices and interpolated, opacity exact per fragment. The target is a
+# fifth of vtk-pt's RMSE on the same scene (0.00733, see AgreesWithBunyk above), 0.00147.
+# Measured (2026-12-15): RMSE 0.00086, max 0.044.
 zoo_reference_test(ZooHardwareTetMesh
   ARGS --input "${_zoo_ref_data}/vtk_post_tet.vtu" --size 256x256 --exr ref.exr --stats ref.json
   PEER_ARGS --projection hardware
