@@ -115,7 +115,6 @@ std::string ZooRenderUsage()
        "  --projection MODE   zoo's cell projection: hardware (triangle fans composited by OpenGL\n"
        "                      in a float framebuffer, default) or software (per-pixel, exact)\n"
        "  --threads N         zoo's projection threads (default: the hardware's concurrency)\n"
-
        "  --help              this text\n"
        "The images are those of the first frame; with --frames N > 1 the stats give the median\n"
        "of frames 2..N as median_frame_s. NaN or infinite scalars are reported and drawn\n"
