@@ -8,9 +8,9 @@
 // the vertex, interpolated between), and, the same at every vertex of the polygon, the planes of
 // its front and back triangles and the scalar's linear function on each. From those the fragment
 // shader (zooFanCompositor) intersects its own ray with both planes, gets the exact thickness and
-// the exact scalars at entry and exit, and the exact optical depth of the piecewise-linear
-// extinction between them: opacity is exact per pixel, in perspective too; colour is exact at the
-// vertices.
+// the exact scalars at entry and exit, and the optical depth of the extinction between them from
+// a fine table of its antiderivative: opacity is exact per pixel (up to float and the table), in
+// perspective too; colour is exact at the vertices.
 //
 // Cells reaching in front of the near plane are clipped by it (their faces cut and a cap added
 // on the plane), not culled.

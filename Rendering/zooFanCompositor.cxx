@@ -42,8 +42,9 @@ void main()
 }
 )";
 
-// The transfer function's nodes, one texel each: value, antiderivative of the extinction from
-// the first node, extinction. Beyond the ends the extinction is constant.
+// The extinction comes from a table over the transfer function's node range [lo, hi]: texel k
+// holds its antiderivative T and the extinction itself at lo + k (hi - lo) / (n - 1), linearly
+// filtered; beyond the range the extinction is constant.
 const char* const FragmentShader = R"(//VTK::System::Dec
 //VTK::Output::Dec
 in vec3 meanColor;
@@ -53,67 +54,47 @@ flat in vec4 frontScalar;
 flat in vec4 backScalar;
 uniform mat4 ndcToWorld;
 uniform vec2 viewportSize;
+// The points of the near and far planes seen at a window position are affine in it:
+// near(ndc) = nearAt0 + ndc.x nearPerX + ndc.y nearPerY, likewise far.
+uniform vec3 nearAt0;
+uniform vec3 nearPerX;
+uniform vec3 nearPerY;
+uniform vec3 farAt0;
+uniform vec3 farPerX;
+uniform vec3 farPerY;
 uniform sampler2D opaqueDepth;
 uniform int useOpaqueDepth;
-uniform sampler2D transferNodes;
-uniform int nodeCount;
+uniform sampler2D extinctionTable;
+uniform vec4 tableRange; // lo, hi, texels, T(hi)
+uniform vec2 tableEnds;  // extinction at lo and at hi
 
-vec4 node(int k) { return texelFetch(transferNodes, ivec2(k, 0), 0); }
-
-// The node interval holding s: -1 before the first node, nodeCount - 1 after the last.
-int interval(float s)
+vec2 lookUp(float s)
 {
-  if (s < node(0).x) return -1;
-  if (s >= node(nodeCount - 1).x) return nodeCount - 1;
-  int lo = 0;
-  int hi = nodeCount - 1;
-  while (hi - lo > 1)
-  {
-    int mid = (lo + hi) / 2;
-    if (node(mid).x <= s) lo = mid; else hi = mid;
-  }
-  return lo;
+  float u = (clamp(s, tableRange.x, tableRange.y) - tableRange.x) / (tableRange.y - tableRange.x);
+  return texture(extinctionTable, vec2((u * (tableRange.z - 1.0) + 0.5) / tableRange.z, 0.5)).rg;
 }
 
-float extinctionAt(float s, int i)
+// The antiderivative of the extinction, continued linearly beyond the range.
+float antiderivative(float s)
 {
-  if (i < 0) return node(0).z;
-  if (i >= nodeCount - 1) return node(nodeCount - 1).z;
-  vec4 a = node(i);
-  vec4 b = node(i + 1);
-  return a.z + (b.z - a.z) * (s - a.x) / (b.x - a.x);
-}
-
-float antiderivative(float s, int i)
-{
-  if (i < 0) { vec4 a = node(0); return a.z * (s - a.x); }
-  vec4 a = node(i);
-  if (i >= nodeCount - 1) return a.y + a.z * (s - a.x);
-  vec4 b = node(i + 1);
-  float u = s - a.x;
-  return a.y + u * (a.z + 0.5 * u * (b.z - a.z) / (b.x - a.x));
+  if (s < tableRange.x) return tableEnds.x * (s - tableRange.x);
+  if (s > tableRange.y) return tableRange.w + tableEnds.y * (s - tableRange.y);
+  return lookUp(s).x;
 }
 
 // The mean extinction between scalars sf and sb (linear along the segment).
 float meanExtinction(float sf, float sb)
 {
-  int i = interval(sf);
-  int j = interval(sb);
-  if (i == j) return extinctionAt(0.5 * (sf + sb), i);
-  return (antiderivative(sb, j) - antiderivative(sf, i)) / (sb - sf);
-}
-
-vec3 unproject(vec2 ndc, float z)
-{
-  vec4 p = ndcToWorld * vec4(ndc, z, 1.0);
-  return p.xyz / p.w;
+  float width = (tableRange.y - tableRange.x) / (tableRange.z - 1.0);
+  if (abs(sb - sf) < width) return 0.5 * (lookUp(sf).y + lookUp(sb).y);
+  return (antiderivative(sb) - antiderivative(sf)) / (sb - sf);
 }
 
 void main()
 {
   vec2 ndc = 2.0 * gl_FragCoord.xy / viewportSize - 1.0;
-  vec3 origin = unproject(ndc, -1.0);
-  vec3 dir = unproject(ndc, 1.0) - origin;
+  vec3 origin = nearAt0 + ndc.x * nearPerX + ndc.y * nearPerY;
+  vec3 dir = farAt0 + ndc.x * farPerX + ndc.y * farPerY - origin;
   // Ray parameters of the two planes; 0 is the near plane, 1 the far plane.
   float tf = max((frontPlane.w - dot(frontPlane.xyz, origin)) / dot(frontPlane.xyz, dir), 0.0);
   float tb = (backPlane.w - dot(backPlane.xyz, origin)) / dot(backPlane.xyz, dir);
@@ -124,7 +105,8 @@ void main()
     float z = texture(opaqueDepth, gl_FragCoord.xy / viewportSize).r;
     if (z < 1.0)
     {
-      float to = dot(unproject(ndc, 2.0 * z - 1.0) - origin, dir) / dot(dir, dir);
+      vec4 p = ndcToWorld * vec4(ndc, 2.0 * z - 1.0, 1.0);
+      float to = dot(p.xyz / p.w - origin, dir) / dot(dir, dir);
       if (to <= tf) discard;
       if (to < tb)
       {
@@ -138,6 +120,9 @@ void main()
   gl_FragData[0] = vec4(meanColor * alpha, alpha);
 }
 )";
+
+// Texels of the extinction table.
+constexpr int TableSize = 2048;
 }
 
 FanCompositor::FanCompositor() = default;
@@ -197,28 +182,55 @@ bool FanCompositor::Begin(vtkOpenGLRenderWindow* window, int width, int height,
     this->Program->SetUniformi("opaqueDepth", this->Depth->GetTextureUnit());
   }
   this->Program->SetUniformi("useOpaqueDepth", this->HaveDepth ? 1 : 0);
-  // The nodes: value, antiderivative of the extinction, extinction.
+  // The extinction table: antiderivative and extinction, sampled over the nodes' range.
   const LinearTransferFunction& tf = *frame.TransferFunction;
-  const std::size_t n = tf.Values.size();
-  std::vector<float> nodes(4 * n, 0.0f);
-  double integral = 0.0;
-  for (std::size_t i = 0; i < n; ++i)
+  const double lo = tf.Values.front();
+  const double hi = tf.Values.size() > 1 && tf.Values.back() > lo ? tf.Values.back() : lo + 1.0;
+  std::vector<float> table(2 * TableSize);
+  double integral = 0.0, previous = 0.0;
+  for (int k = 0; k < TableSize; ++k)
   {
-    if (i > 0)
+    const double value = lo + (hi - lo) * k / (TableSize - 1);
+    double rgb[3], extinction;
+    tf.Evaluate(value, rgb, extinction);
+    if (k > 0)
     {
-      integral += 0.5 * (tf.Extinction[i - 1] + tf.Extinction[i]) * (tf.Values[i] - tf.Values[i - 1]);
+      // Exact on each piece: the trapezoid rule, split at the nodes inside the step.
+      const double from = lo + (hi - lo) * (k - 1) / (TableSize - 1);
+      double a = from, ea = previous;
+      for (double node : tf.Values)
+      {
+        if (node > from && node < value)
+        {
+          double unused[3], en;
+          tf.Evaluate(node, unused, en);
+          integral += 0.5 * (ea + en) * (node - a);
+          a = node;
+          ea = en;
+        }
+      }
+      integral += 0.5 * (ea + extinction) * (value - a);
     }
-    nodes[4 * i] = static_cast<float>(tf.Values[i]);
-    nodes[4 * i + 1] = static_cast<float>(integral);
-    nodes[4 * i + 2] = static_cast<float>(tf.Extinction[i]);
+    previous = extinction;
+    table[2 * k] = static_cast<float>(integral);
+    table[2 * k + 1] = static_cast<float>(extinction);
   }
+  double unused[3], first, last;
+  tf.Evaluate(lo, unused, first);
+  tf.Evaluate(hi, unused, last);
   this->Nodes->SetContext(window);
-  this->Nodes->SetMinificationFilter(vtkTextureObject::Nearest);
-  this->Nodes->SetMagnificationFilter(vtkTextureObject::Nearest);
-  this->Nodes->Create2DFromRaw(static_cast<unsigned int>(n), 1, 4, VTK_FLOAT, nodes.data());
+  this->Nodes->SetMinificationFilter(vtkTextureObject::Linear);
+  this->Nodes->SetMagnificationFilter(vtkTextureObject::Linear);
+  this->Nodes->SetWrapS(vtkTextureObject::ClampToEdge);
+  this->Nodes->SetWrapT(vtkTextureObject::ClampToEdge);
+  this->Nodes->Create2DFromRaw(TableSize, 1, 2, VTK_FLOAT, table.data());
   this->Nodes->Activate();
-  this->Program->SetUniformi("transferNodes", this->Nodes->GetTextureUnit());
-  this->Program->SetUniformi("nodeCount", static_cast<int>(n));
+  this->Program->SetUniformi("extinctionTable", this->Nodes->GetTextureUnit());
+  const float range[4] = { static_cast<float>(lo), static_cast<float>(hi),
+    static_cast<float>(TableSize), static_cast<float>(integral) };
+  this->Program->SetUniform4f("tableRange", range);
+  const float ends[2] = { static_cast<float>(first), static_cast<float>(last) };
+  this->Program->SetUniform2f("tableEnds", ends);
   float matrix[16];
   for (int r = 0; r < 4; ++r)
   {
@@ -229,6 +241,36 @@ bool FanCompositor::Begin(vtkOpenGLRenderWindow* window, int width, int height,
   }
   // Column-major, as glUniformMatrix4fv (which SetUniformMatrix4x4 calls as it is) expects.
   this->Program->SetUniformMatrix4x4("ndcToWorld", matrix);
+  auto unproject = [&frame](double x, double y, double z, double out[3]) {
+    const double* m = frame.NdcToWorld;
+    double h[4];
+    for (int r = 0; r < 4; ++r)
+    {
+      h[r] = m[4 * r] * x + m[4 * r + 1] * y + m[4 * r + 2] * z + m[4 * r + 3];
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      out[k] = h[k] / h[3];
+    }
+  };
+  for (int plane = 0; plane < 2; ++plane)
+  {
+    const double z = plane == 0 ? -1.0 : 1.0;
+    double at0[3], atX[3], atY[3];
+    unproject(0.0, 0.0, z, at0);
+    unproject(1.0, 0.0, z, atX);
+    unproject(0.0, 1.0, z, atY);
+    float a[3], px[3], py[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      a[k] = static_cast<float>(at0[k]);
+      px[k] = static_cast<float>(atX[k] - at0[k]);
+      py[k] = static_cast<float>(atY[k] - at0[k]);
+    }
+    this->Program->SetUniform3f(plane == 0 ? "nearAt0" : "farAt0", a);
+    this->Program->SetUniform3f(plane == 0 ? "nearPerX" : "farPerX", px);
+    this->Program->SetUniform3f(plane == 0 ? "nearPerY" : "farPerY", py);
+  }
   const float viewport[2] = { static_cast<float>(width), static_cast<float>(height) };
   this->Program->SetUniform2f("viewportSize", viewport);
 
@@ -273,9 +315,16 @@ void FanCompositor::Draw(const std::vector<FanVertex>& vertices)
   this->Buffer->Upload(vertices, vtkOpenGLBufferObject::ArrayBuffer);
   this->Array->Bind();
   glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices.size()));
-  // A software OpenGL (llvmpipe) keeps every block's vertices until it rasterizes the frame;
-  // flushing after each block bounds that memory to a few blocks.
-  glFlush();
+  // A software OpenGL (llvmpipe) keeps every block's triangles until it rasterizes the frame:
+  // waiting for it every few blocks bounds that memory, flushing in between keeps it busy.
+  if (++this->Draws % 4 == 0)
+  {
+    glFinish();
+  }
+  else
+  {
+    glFlush();
+  }
 }
 
 void FanCompositor::End(std::vector<double>& rgba)

@@ -3,10 +3,10 @@
 // premultiplied blending (dst = src + (1 - src alpha) dst). Each fragment intersects its own ray
 // with its polygon's front and back planes (exact thickness, perspective or parallel, clipped at
 // the near plane and at opaque geometry already in the window, whose depth comes as a texture),
-// evaluates the scalar's linear function on each, and takes the optical depth of the
-// piecewise-linear extinction between them from the transfer function's nodes (a texture of
-// value, antiderivative and extinction at each node): alpha = 1 - exp(-depth), colour K alpha with
-// K the interpolated mean colour. The result is read back for the mapper's float image.
+// evaluates the scalar's linear function on each, and takes the optical depth of the extinction
+// between them from a 2,048-texel table of the extinction and its antiderivative over the
+// transfer function's node range: alpha = 1 - exp(-depth), colour K alpha with K the
+// interpolated mean colour. The result is read back for the mapper's float image.
 #ifndef zooFanCompositor_h
 #define zooFanCompositor_h
 
@@ -68,6 +68,7 @@ private:
   vtkNew<vtkTextureObject> Nodes;
   vtkShaderProgram* Program = nullptr;
   bool HaveDepth = false;
+  unsigned long Draws = 0;
   bool Populated = false;
 };
 }

@@ -19,6 +19,7 @@ set(_vtk_build_test ZooVolume::Rendering)
 set(rendering_tests)
 vtk_add_test_cxx(ZooVolumeRenderingCxxTests rendering_tests
   TestZooCaptureVolume.cxx
+  TestZooCellFans.cxx,NO_VALID
   TestZooCellRasterizer.cxx,NO_VALID
   TestZooHardwareProjection.cxx,NO_VALID
   TestZooOSMesaRenderWindow.cxx
