@@ -30,6 +30,7 @@
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
+#include "vtkTypeInt64Array.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkVolume.h"
@@ -68,7 +69,9 @@ struct vtkZooProjectedCellMapper::vtkInternals
   bool Presorted = false;
   vtkMTimeType TopologyTime = 0;
   vtkUnstructuredGrid* TopologyOf = nullptr;
-  std::vector<vtkIdType> Offsets, Connectivity;
+  std::vector<vtkIdType> Offsets, Connectivity; // copies, when the grid's ids are not vtkIdType
+  const vtkIdType* OffsetsAt = nullptr;          // what the projection reads
+  const vtkIdType* ConnectivityAt = nullptr;
   vtkMTimeType PointsTime = 0;
   std::vector<double> WorldPoints;
   vtkMTimeType ScalarsTime = 0;
@@ -179,17 +182,32 @@ void vtkZooProjectedCellMapper::ReleaseGraphicsResources(vtkWindow* window)
 
 namespace
 {
-// The cell offsets and connectivity of `grid` as vtkIdType arrays.
+// The cell offsets and connectivity of `grid` as vtkIdType arrays: the grid's own when its cell
+// array stores vtkIdType-sized ids (no copy; `offsets` and `connectivity` are left empty), else
+// copies in the vectors.
 void FlattenCells(vtkUnstructuredGrid* grid, std::vector<vtkIdType>& offsets,
-  std::vector<vtkIdType>& connectivity)
+  std::vector<vtkIdType>& connectivity, const vtkIdType*& offsetsAt, const vtkIdType*& connectivityAt)
 {
   vtkCellArray* cells = grid->GetCells();
   const vtkIdType n = grid->GetNumberOfCells();
+  if (cells && sizeof(vtkIdType) == sizeof(vtkTypeInt64) && cells->IsStorage64Bit())
+  {
+    offsets.clear();
+    connectivity.clear();
+    offsets.shrink_to_fit();
+    connectivity.shrink_to_fit();
+    offsetsAt = reinterpret_cast<const vtkIdType*>(cells->GetOffsetsArray64()->GetPointer(0));
+    connectivityAt =
+      reinterpret_cast<const vtkIdType*>(cells->GetConnectivityArray64()->GetPointer(0));
+    return;
+  }
   offsets.resize(n + 1);
   connectivity.resize(cells ? cells->GetNumberOfConnectivityIds() : 0);
   if (!cells)
   {
     std::fill(offsets.begin(), offsets.end(), 0);
+    offsetsAt = offsets.data();
+    connectivityAt = connectivity.data();
     return;
   }
   vtkDataArray* off = cells->GetOffsetsArray();
@@ -202,6 +220,8 @@ void FlattenCells(vtkUnstructuredGrid* grid, std::vector<vtkIdType>& offsets,
   {
     connectivity[i] = static_cast<vtkIdType>(conn->GetComponent(i, 0));
   }
+  offsetsAt = offsets.data();
+  connectivityAt = connectivity.data();
 }
 
 // The volume property's first colour and opacity functions as one piecewise-linear function of
@@ -359,7 +379,7 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   // 2. What is derived from the cells, each redone only when its source changed.
   if (in.TopologyOf != cells || in.TopologyTime < cells->GetMTime())
   {
-    FlattenCells(cells, in.Offsets, in.Connectivity);
+    FlattenCells(cells, in.Offsets, in.Connectivity, in.OffsetsAt, in.ConnectivityAt);
     in.TopologyOf = cells;
     in.TopologyTime = cells->GetMTime();
   }
@@ -508,8 +528,8 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   zoo::RasterMesh mesh;
   mesh.Points = in.WorldPoints.data();
   mesh.NumberOfPoints = points->GetNumberOfPoints();
-  mesh.Offsets = in.Offsets.data();
-  mesh.Connectivity = in.Connectivity.data();
+  mesh.Offsets = in.OffsetsAt;
+  mesh.Connectivity = in.ConnectivityAt;
   mesh.Types = cells->GetCellTypesArray()->GetPointer(0);
   mesh.NumberOfCells = cells->GetNumberOfCells();
   mesh.Scalars = in.Scalars.data();
