@@ -83,6 +83,36 @@ struct vtkZooProjectedCellMapper::vtkInternals
   zoo::LinearTransferFunction TransferFunction;
 
   std::vector<vtkIdType> Order;
+  // What the order was made for.
+  struct OrderKey
+  {
+    vtkUnstructuredGrid* Cells = nullptr;
+    vtkMTimeType CellsTime = 0;
+    double View[16] = {};
+    double Model[16] = {};
+    int Width = 0;
+    int Height = 0;
+    int SortMode = -1;
+    // Equal up to rounding: re-deriving the camera's matrices (after a clipping-range reset,
+    // say) changes their last bits, not the view.
+    bool operator==(const OrderKey& o) const
+    {
+      auto same = [](const double* a, const double* b) {
+        for (int k = 0; k < 16; ++k)
+        {
+          if (std::fabs(a[k] - b[k]) > 1e-12 * (std::fabs(a[k]) + std::fabs(b[k])))
+          {
+            return false;
+          }
+        }
+        return true;
+      };
+      return Cells == o.Cells && CellsTime == o.CellsTime && Width == o.Width &&
+        Height == o.Height && SortMode == o.SortMode && same(View, o.View) &&
+        same(Model, o.Model);
+    }
+  };
+  OrderKey LastOrderKey;
   std::vector<double> Image;
   std::vector<unsigned short> DisplayImage;
   vtkNew<vtkImageData> FloatImage;
@@ -472,11 +502,34 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     }
   }
 
-  // 4. The order.
+  // 4. The order: sorted again only when the cells, the view (the projection's x, y and w rows:
+  // the depth range does not change the order), the volume's matrix, the viewport or the sort
+  // mode changed (a new transfer function alone keeps it).
   const auto sortStart = std::chrono::steady_clock::now();
-  in.Order.clear();
-  in.Order.reserve(cells->GetNumberOfCells());
-  if (in.Presorted)
+  vtkInternals::OrderKey key;
+  key.Cells = cells;
+  key.CellsTime = cells->GetMTime();
+  for (int k = 0; k < 16; ++k)
+  {
+    key.View[k] = (k / 4 == 2) ? 0.0 : view.Composite[k];
+    key.Model[k] = matrix->GetElement(k / 4, k % 4);
+  }
+  key.Width = width;
+  key.Height = height;
+  key.SortMode = this->SortMode;
+  const bool reuseOrder = !in.Presorted && in.LastOrderKey == key &&
+    static_cast<vtkIdType>(in.Order.size()) == cells->GetNumberOfCells();
+  if (!reuseOrder)
+  {
+    in.Order.clear();
+    in.Order.reserve(cells->GetNumberOfCells());
+  }
+  in.LastOrderKey = key;
+  if (reuseOrder)
+  {
+    // The order of the last render still holds.
+  }
+  else if (in.Presorted)
   {
     const vtkIdType nc = cells->GetNumberOfCells();
     for (vtkIdType i = 0; i < nc; ++i)
@@ -521,7 +574,7 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       in.Order.insert(in.Order.end(), ids, ids + block->GetNumberOfTuples());
     }
   }
-  this->SortSeconds = SecondsSince(sortStart);
+  this->SortSeconds = reuseOrder ? 0.0 : SecondsSince(sortStart);
 
   // 5. The projection.
   const auto projectionStart = std::chrono::steady_clock::now();

@@ -161,8 +161,9 @@ public:
    * cells made transparent by NaN or infinite scalars; cells outside the view (or covering no
    * pixel centre, in software); ray segments integrated (software: one per pixel and cell;
    * hardware: one per fan vertex inside a silhouette); and the seconds spent decomposing (0 when
-   * the decomposition was reused), sorting and projecting (compositing and reading back
-   * included).
+   * the decomposition was reused), sorting (0 when the order was reused: the cells, the view, the
+   * volume's matrix, the viewport and the sort mode unchanged, e.g. only the transfer function
+   * edited) and projecting (compositing and reading back included).
    */
   vtkGetMacro(NumberOfCellsDrawn, vtkIdType);
   vtkGetMacro(NumberOfCellsTraced, vtkIdType);

@@ -182,6 +182,34 @@ int TestZooProjectedCellMapper(int argc, char* argv[])
   ZOO_CHECK(mapper->GetDecompositionSeconds() == 0.0, "the decomposition is reused");
   ZOO_CHECK(Pixels(mapper->GetFloatImage()) == alone, "the same scene gives the same image");
 
+  // Only the colour changes: the order is reused; the camera turns: it is sorted again.
+  {
+    vtkColorTransferFunction* colors = property->GetRGBTransferFunction();
+    double rgb[3];
+    colors->GetColor(range[0], rgb);
+    colors->AddRGBPoint(range[0], 1.0 - rgb[0], rgb[1], rgb[2]);
+    window->Render();
+    const double reusedSort = mapper->GetSortSeconds();
+    ZOO_CHECK(Pixels(mapper->GetFloatImage()) != alone, "a new colour function is used");
+    colors->AddRGBPoint(range[0], rgb[0], rgb[1], rgb[2]);
+    renderer->GetActiveCamera()->Azimuth(40);
+    window->Render();
+    std::cout << "sort seconds: " << reusedSort << " with the order reused, "
+              << mapper->GetSortSeconds() << " after the camera turned\n";
+    ZOO_CHECK(reusedSort == 0.0 && mapper->GetSortSeconds() > 0.0,
+      "the order is reused until the camera moves");
+    renderer->GetActiveCamera()->Azimuth(-40);
+    window->Render();
+    const std::vector<float> again = Pixels(mapper->GetFloatImage());
+    double largest = again.size() == alone.size() ? 0.0 : 1.0;
+    for (std::size_t i = 0; i < again.size() && i < alone.size(); ++i)
+    {
+      largest = std::max(largest, std::fabs(static_cast<double>(again[i]) - alone[i]));
+    }
+    // The camera turned back comes back up to rounding, so the image up to rounding too.
+    ZOO_CHECK(largest < 1e-4, "the first view and colours again (max " + std::to_string(largest) + ")");
+  }
+
   // One thread or three: the same image.
   mapper->SetNumberOfThreads(3);
   window->Render();
