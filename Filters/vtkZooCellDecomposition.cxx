@@ -895,13 +895,25 @@ int vtkZooCellDecomposition::RequestData(
     }
     output->SetPoints(outPoints);
   }
-  output->SetCells(outTypes, outCells);
   // Cell data: passed through when every input cell came out once, as it was; else one bulk copy.
   const vtkIdType numOut = originalIds->GetNumberOfTuples();
   bool identity = numOut == numCells;
   for (vtkIdType i = 0; identity && i < numOut; ++i)
   {
     identity = originalIds->GetValue(i) == i;
+  }
+  // Every cell kept with its points in the same order (none split, repaired or renumbered by a
+  // merge): the output shares the input's cell arrays instead of a copy of them.
+  const bool unchangedCells = identity && centres.empty() &&
+    this->NumberOfInvertedCellsRepaired == 0 && !this->MergeDuplicatePoints &&
+    input->GetCellTypesArray() && input->GetCells();
+  if (unchangedCells)
+  {
+    output->SetCells(input->GetCellTypesArray(), input->GetCells());
+  }
+  else
+  {
+    output->SetCells(outTypes, outCells);
   }
   if (identity)
   {
