@@ -40,6 +40,7 @@
 #include <chrono>
 #include <cmath>
 #include <set>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -72,6 +73,7 @@ struct vtkZooProjectedCellMapper::vtkInternals
   std::vector<vtkIdType> Offsets, Connectivity; // copies, when the grid's ids are not vtkIdType
   const vtkIdType* OffsetsAt = nullptr;          // what the projection reads
   const vtkIdType* ConnectivityAt = nullptr;
+  std::string TopologyProblem;                   // what is wrong with a presorted input's cells
   vtkMTimeType PointsTime = 0;
   std::vector<double> WorldPoints;
   vtkMTimeType ScalarsTime = 0;
@@ -412,6 +414,29 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     FlattenCells(cells, in.Offsets, in.Connectivity, in.OffsetsAt, in.ConnectivityAt);
     in.TopologyOf = cells;
     in.TopologyTime = cells->GetMTime();
+    // A presorted input skips the decomposition, which checks all this for everything else.
+    in.TopologyProblem.clear();
+    const vtkIdType np = cells->GetPoints() ? cells->GetNumberOfPoints() : 0;
+    const vtkIdType nc = cells->GetNumberOfCells();
+    for (vtkIdType c = 0; in.Presorted && c < nc && in.TopologyProblem.empty(); ++c)
+    {
+      for (vtkIdType k = in.OffsetsAt[c]; k < in.OffsetsAt[c + 1]; ++k)
+      {
+        if (in.ConnectivityAt[k] < 0 || in.ConnectivityAt[k] >= np)
+        {
+          in.TopologyProblem = "cell " + std::to_string(c) + " refers to point " +
+            std::to_string(in.ConnectivityAt[k]) + " of " + std::to_string(np);
+          break;
+        }
+      }
+    }
+  }
+  if (!in.TopologyProblem.empty())
+  {
+    vtkErrorMacro(<< "The presorted input is malformed (" << in.TopologyProblem
+                  << "): nothing drawn");
+    this->InvokeEvent(vtkCommand::VolumeMapperRenderEndEvent, nullptr);
+    return;
   }
   vtkPoints* points = cells->GetPoints();
   vtkMatrix4x4* matrix = vol->GetMatrix();

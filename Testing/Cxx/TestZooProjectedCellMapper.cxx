@@ -33,6 +33,7 @@
 #include "vtkZooVisibilitySortFilter.h"
 
 #include "vtkFieldData.h"
+#include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
 
 #include "zooTestSupport.h"
@@ -293,6 +294,20 @@ int TestZooProjectedCellMapper(int argc, char* argv[])
     window->Render();
     ZOO_CHECK(messages->Errors == 1 && messages->Last.find("VisibilityOrder holds cell id") != std::string::npos,
       "an order with an id out of range is refused: " + messages->Last);
+
+    // A presorted input whose cell refers to a point it does not have.
+    messages->Reset();
+    vtkNew<vtkUnstructuredGrid> badCells;
+    badCells->DeepCopy(sortFilter->GetOutput());
+    const vtkIdType outside = badCells->GetNumberOfPoints() + 3;
+    vtkNew<vtkIdList> cellPoints;
+    badCells->GetCellPoints(2, cellPoints);
+    cellPoints->SetId(0, outside);
+    badCells->GetCells()->ReplaceCellAtId(2, cellPoints);
+    bad->SetInputData(badCells);
+    window->Render();
+    ZOO_CHECK(messages->Errors == 1 && messages->Last.find("refers to point") != std::string::npos,
+      "a presorted input with a point id out of range is refused: " + messages->Last);
 
     vtkNew<vtkUnstructuredGrid> empty;
     bad->SetInputData(empty);
