@@ -83,6 +83,7 @@ struct vtkZooProjectedCellMapper::vtkInternals
   vtkMTimeType PropertyTime = 0;
   vtkVolumeProperty* PropertyOf = nullptr;
   zoo::LinearTransferFunction TransferFunction;
+  unsigned long TransferFunctionVersion = 0; // counts the rebuilds of TransferFunction
 
   std::vector<vtkIdType> Order;
   // What the order was made for.
@@ -487,6 +488,7 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   if (in.PropertyOf != property || in.PropertyTime < property->GetMTime())
   {
     BuildTransferFunction(property, in.TransferFunction);
+    ++in.TransferFunctionVersion;
     in.PropertyOf = property;
     in.PropertyTime = property->GetMTime();
   }
@@ -655,6 +657,7 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     }
     frame.OpaqueDepth = view.OpaqueDepth;
     frame.TransferFunction = &in.TransferFunction;
+    frame.TransferFunctionVersion = in.TransferFunctionVersion;
   }
   if (hardware && (!glWindow || !in.Compositor.Begin(glWindow, width, height, frame, problem)))
   {

@@ -182,55 +182,18 @@ bool FanCompositor::Begin(vtkOpenGLRenderWindow* window, int width, int height,
     this->Program->SetUniformi("opaqueDepth", this->Depth->GetTextureUnit());
   }
   this->Program->SetUniformi("useOpaqueDepth", this->HaveDepth ? 1 : 0);
-  // The extinction table: antiderivative and extinction, sampled over the nodes' range.
-  const LinearTransferFunction& tf = *frame.TransferFunction;
-  const double lo = tf.Values.front();
-  const double hi = tf.Values.size() > 1 && tf.Values.back() > lo ? tf.Values.back() : lo + 1.0;
-  std::vector<float> table(2 * TableSize);
-  double integral = 0.0, previous = 0.0;
-  for (int k = 0; k < TableSize; ++k)
+  // The extinction table, rebuilt only when the transfer function or the context changed.
+  if (this->TableVersion != frame.TransferFunctionVersion || this->TableContext != window ||
+    this->ExtinctionTable->GetHandle() == 0)
   {
-    const double value = lo + (hi - lo) * k / (TableSize - 1);
-    double rgb[3], extinction;
-    tf.Evaluate(value, rgb, extinction);
-    if (k > 0)
-    {
-      // Exact on each piece: the trapezoid rule, split at the nodes inside the step.
-      const double from = lo + (hi - lo) * (k - 1) / (TableSize - 1);
-      double a = from, ea = previous;
-      for (double node : tf.Values)
-      {
-        if (node > from && node < value)
-        {
-          double unused[3], en;
-          tf.Evaluate(node, unused, en);
-          integral += 0.5 * (ea + en) * (node - a);
-          a = node;
-          ea = en;
-        }
-      }
-      integral += 0.5 * (ea + extinction) * (value - a);
-    }
-    previous = extinction;
-    table[2 * k] = static_cast<float>(integral);
-    table[2 * k + 1] = static_cast<float>(extinction);
+    this->BuildExtinctionTable(window, *frame.TransferFunction);
+    this->TableVersion = frame.TransferFunctionVersion;
+    this->TableContext = window;
   }
-  double unused[3], first, last;
-  tf.Evaluate(lo, unused, first);
-  tf.Evaluate(hi, unused, last);
-  this->Nodes->SetContext(window);
-  this->Nodes->SetMinificationFilter(vtkTextureObject::Linear);
-  this->Nodes->SetMagnificationFilter(vtkTextureObject::Linear);
-  this->Nodes->SetWrapS(vtkTextureObject::ClampToEdge);
-  this->Nodes->SetWrapT(vtkTextureObject::ClampToEdge);
-  this->Nodes->Create2DFromRaw(TableSize, 1, 2, VTK_FLOAT, table.data());
-  this->Nodes->Activate();
-  this->Program->SetUniformi("extinctionTable", this->Nodes->GetTextureUnit());
-  const float range[4] = { static_cast<float>(lo), static_cast<float>(hi),
-    static_cast<float>(TableSize), static_cast<float>(integral) };
-  this->Program->SetUniform4f("tableRange", range);
-  const float ends[2] = { static_cast<float>(first), static_cast<float>(last) };
-  this->Program->SetUniform2f("tableEnds", ends);
+  this->ExtinctionTable->Activate();
+  this->Program->SetUniformi("extinctionTable", this->ExtinctionTable->GetTextureUnit());
+  this->Program->SetUniform4f("tableRange", this->TableRange);
+  this->Program->SetUniform2f("tableEnds", this->TableEnds);
   float matrix[16];
   for (int r = 0; r < 4; ++r)
   {
@@ -297,6 +260,58 @@ bool FanCompositor::Begin(vtkOpenGLRenderWindow* window, int width, int height,
   return true;
 }
 
+void FanCompositor::BuildExtinctionTable(
+  vtkOpenGLRenderWindow* window, const LinearTransferFunction& tf)
+{
+  // Antiderivative and extinction sampled over the nodes' range; the antiderivative exact at the
+  // texels (the trapezoid rule split at every node between two texels).
+  const double lo = tf.Values.front();
+  const double hi = tf.Values.size() > 1 && tf.Values.back() > lo ? tf.Values.back() : lo + 1.0;
+  std::vector<float> table(2 * TableSize);
+  double integral = 0.0, previous = 0.0, rgb[3];
+  std::size_t next = 0; // the first node beyond the previous texel
+  for (int k = 0; k < TableSize; ++k)
+  {
+    const double value = lo + (hi - lo) * k / (TableSize - 1);
+    double extinction;
+    tf.Evaluate(value, rgb, extinction);
+    if (k > 0)
+    {
+      double a = lo + (hi - lo) * (k - 1) / (TableSize - 1), ea = previous;
+      for (; next < tf.Values.size() && tf.Values[next] < value; ++next)
+      {
+        if (tf.Values[next] > a)
+        {
+          double en;
+          tf.Evaluate(tf.Values[next], rgb, en);
+          integral += 0.5 * (ea + en) * (tf.Values[next] - a);
+          a = tf.Values[next];
+          ea = en;
+        }
+      }
+      integral += 0.5 * (ea + extinction) * (value - a);
+    }
+    previous = extinction;
+    table[2 * k] = static_cast<float>(integral);
+    table[2 * k + 1] = static_cast<float>(extinction);
+  }
+  double first, last;
+  tf.Evaluate(lo, rgb, first);
+  tf.Evaluate(hi, rgb, last);
+  this->TableRange[0] = static_cast<float>(lo);
+  this->TableRange[1] = static_cast<float>(hi);
+  this->TableRange[2] = static_cast<float>(TableSize);
+  this->TableRange[3] = static_cast<float>(integral);
+  this->TableEnds[0] = static_cast<float>(first);
+  this->TableEnds[1] = static_cast<float>(last);
+  this->ExtinctionTable->SetContext(window);
+  this->ExtinctionTable->SetMinificationFilter(vtkTextureObject::Linear);
+  this->ExtinctionTable->SetMagnificationFilter(vtkTextureObject::Linear);
+  this->ExtinctionTable->SetWrapS(vtkTextureObject::ClampToEdge);
+  this->ExtinctionTable->SetWrapT(vtkTextureObject::ClampToEdge);
+  this->ExtinctionTable->Create2DFromRaw(TableSize, 1, 2, VTK_FLOAT, table.data());
+}
+
 void FanCompositor::Draw(const std::vector<FanVertex>& vertices)
 {
   if (vertices.empty() || !this->Window)
@@ -340,7 +355,7 @@ void FanCompositor::End(std::vector<double>& rgba)
   glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, pixels.data());
   rgba.assign(pixels.begin(), pixels.end());
   this->Array->Release();
-  this->Nodes->Deactivate();
+  this->ExtinctionTable->Deactivate();
   if (this->HaveDepth)
   {
     this->Depth->Deactivate();
@@ -355,7 +370,8 @@ void FanCompositor::ReleaseGraphicsResources(vtkWindow* window)
   this->Buffer->ReleaseGraphicsResources();
   this->Array->ReleaseGraphicsResources();
   this->Depth->ReleaseGraphicsResources(window);
-  this->Nodes->ReleaseGraphicsResources(window);
+  this->ExtinctionTable->ReleaseGraphicsResources(window);
+  this->TableContext = nullptr;
   this->Program = nullptr;
   this->Populated = false;
 }

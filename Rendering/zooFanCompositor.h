@@ -41,6 +41,7 @@ public:
     const float* OpaqueDepth = nullptr; // width x height window depths, or null
     double NdcToWorld[16];              // row-major: NDC -> world minus FanSettings::Origin
     const LinearTransferFunction* TransferFunction = nullptr;
+    unsigned long TransferFunctionVersion = 0; // changes whenever the transfer function does
   };
 
   // Binds a cleared float framebuffer of width x height in `window`'s context (made current)
@@ -57,6 +58,7 @@ public:
 
 private:
   FanCompositor(const FanCompositor&) = delete;
+  void BuildExtinctionTable(vtkOpenGLRenderWindow* window, const LinearTransferFunction& tf);
   void operator=(const FanCompositor&) = delete;
 
   vtkOpenGLRenderWindow* Window = nullptr;
@@ -65,7 +67,11 @@ private:
   vtkNew<vtkOpenGLBufferObject> Buffer;
   vtkNew<vtkOpenGLVertexArrayObject> Array;
   vtkNew<vtkTextureObject> Depth;
-  vtkNew<vtkTextureObject> Nodes;
+  vtkNew<vtkTextureObject> ExtinctionTable;
+  unsigned long TableVersion = 0;
+  vtkOpenGLRenderWindow* TableContext = nullptr;
+  float TableRange[4] = { 0, 1, 1, 0 }; // lo, hi, texels, antiderivative at hi
+  float TableEnds[2] = { 0, 0 };         // extinction at lo and at hi
   vtkShaderProgram* Program = nullptr;
   bool HaveDepth = false;
   unsigned long Draws = 0;
