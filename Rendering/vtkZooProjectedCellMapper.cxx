@@ -149,16 +149,7 @@ zoo::FanStatistics vtkZooProjectedCellMapper::vtkInternals::ProjectHardware(
       zoo::BuildCellFans(mesh, projected, in.TransferFunction, view, settings, in.Order.data(),
         begin, end, blocks[t], stats[t]);
     };
-    std::vector<std::thread> pool;
-    for (int t = 1; t < threads; ++t)
-    {
-      pool.emplace_back(build, t);
-    }
-    build(0);
-    for (auto& th : pool)
-    {
-      th.join();
-    }
+    zoo::ParallelFor(threads, build);
     for (int t = 0; t < threads; ++t)
     {
       in.Compositor.Draw(blocks[t]);

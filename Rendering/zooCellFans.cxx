@@ -277,17 +277,8 @@ private:
   {
     const LocalVertex* q[3] = { &this->Vertices[t.V[0]], &this->Vertices[t.V[1]],
       &this->Vertices[t.V[2]] };
-    const double ex0 = q[1]->X - q[0]->X, ey0 = q[1]->Y - q[0]->Y;
-    const double ex1 = q[2]->X - q[0]->X, ey1 = q[2]->Y - q[0]->Y;
-    const double det = ex0 * ey1 - ey0 * ex1;
-    auto plane = [&](double v0, double v1, double v2) {
-      const double d1 = v1 - v0, d2 = v2 - v0;
-      Plane2 p;
-      p.X = (d1 * ey1 - d2 * ey0) / det;
-      p.Y = (d2 * ex0 - d1 * ex1) / det;
-      p.C = v0 - p.X * q[0]->X - p.Y * q[0]->Y;
-      return p;
-    };
+    const ScreenTriangle screen(q[0]->X, q[0]->Y, q[1]->X, q[1]->Y, q[2]->X, q[2]->Y);
+    auto plane = [&screen](double v0, double v1, double v2) { return screen.Through(v0, v1, v2); };
     t.InvW = plane(q[0]->InvW, q[1]->InvW, q[2]->InvW);
     t.S = plane(q[0]->S * q[0]->InvW, q[1]->S * q[1]->InvW, q[2]->S * q[2]->InvW);
     for (int k = 0; k < 3; ++k)

@@ -4,7 +4,6 @@
 
 #include <cmath>
 #include <limits>
-#include <thread>
 
 namespace zoo
 {
@@ -43,16 +42,7 @@ void ProjectPoints(const RasterMesh& mesh, const RasterView& view, int threads,
       }
     }
   };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t)
-  {
-    pool.emplace_back(work, t);
-  }
-  work(0);
-  for (auto& th : pool)
-  {
-    th.join();
-  }
+  ParallelFor(threads, work);
 }
 
 namespace

@@ -9,6 +9,8 @@
 
 #include "vtkType.h" // For vtkIdType
 
+#include <cmath>
+#include <thread>
 #include <vector>
 
 namespace zoo
@@ -64,6 +66,52 @@ struct Plane2
   double C, X, Y;
   double operator()(double x, double y) const { return C + X * x + Y * y; }
 };
+
+// The affine functions of the pixel position through three screen points (x_i, y_i): both
+// projections interpolate perspective-correctly with them, as 1/w and value/w are affine on the
+// screen.
+struct ScreenTriangle
+{
+  ScreenTriangle(double x0, double y0, double x1, double y1, double x2, double y2)
+    : X0(x0)
+    , Y0(y0)
+    , EX0(x1 - x0)
+    , EY0(y1 - y0)
+    , EX1(x2 - x0)
+    , EY1(y2 - y0)
+    , Det(EX0 * EY1 - EY0 * EX1)
+  {
+  }
+  bool Valid() const { return Det != 0.0 && std::isfinite(Det); }
+  // v(x, y) = v0 + l1 (v1 - v0) + l2 (v2 - v0), with l1, l2 the barycentrics of points 1 and 2.
+  Plane2 Through(double v0, double v1, double v2) const
+  {
+    const double d1 = v1 - v0, d2 = v2 - v0;
+    Plane2 p;
+    p.X = (d1 * EY1 - d2 * EY0) / Det;
+    p.Y = (d2 * EX0 - d1 * EX1) / Det;
+    p.C = v0 - p.X * X0 - p.Y * Y0;
+    return p;
+  }
+  double X0, Y0, EX0, EY0, EX1, EY1, Det;
+};
+
+// Runs body(t) for t = 0 .. threads - 1, each on its own thread; t = 0 on the calling thread
+// (the one that may poll aborts, send progress or hold an OpenGL context).
+template <typename F>
+void ParallelFor(int threads, F&& body)
+{
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t)
+  {
+    pool.emplace_back([&body, t] { body(t); });
+  }
+  body(0);
+  for (auto& th : pool)
+  {
+    th.join();
+  }
+}
 
 // How a pixel measures distance along its ray: from the eye (perspective) or from the plane of
 // the eye (parallel); both give the segment length as a difference.

@@ -4,13 +4,13 @@
 #include "zooSegmentIntegral.h"
 
 #include "vtkCellType.h"
+#include "vtkMatrix4x4.h"
 
 #include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <thread>
 
 namespace zoo
 {
@@ -37,7 +37,7 @@ public:
     , Image(rgba)
     , Measure(view)
   {
-    this->Invert(view.Composite, this->Inverse);
+    vtkMatrix4x4::Invert(view.Composite, this->Inverse);
     // Cells with a corner projected further out than this are traced: their scan conversion
     // would interpolate over huge distances.
     this->Guard = 64.0 * std::max(view.Width, view.Height) + 64.0;
@@ -49,16 +49,7 @@ public:
     ProjectPoints(this->Mesh, this->View, threads, this->Projected);
     std::vector<RasterStatistics> stats(threads);
     // Worker 0 runs on the calling thread, the one that may poll Abort and report Progress.
-    std::vector<std::thread> pool;
-    for (int t = 1; t < threads; ++t)
-    {
-      pool.emplace_back([&, t] { this->Worker(t, threads, order, n, stats[t]); });
-    }
-    this->Worker(0, threads, order, n, stats[0]);
-    for (auto& th : pool)
-    {
-      th.join();
-    }
+    ParallelFor(threads, [&](int t) { this->Worker(t, threads, order, n, stats[t]); });
     RasterStatistics total = stats[0]; // cell counts are made by thread 0 alone
     for (int t = 1; t < threads; ++t)
     {
@@ -68,55 +59,6 @@ public:
   }
 
 private:
-  static void Invert(const double m[16], double inv[16])
-  {
-    // Gauss-Jordan with partial pivoting on a copy.
-    double a[4][8];
-    for (int r = 0; r < 4; ++r)
-    {
-      for (int c = 0; c < 4; ++c)
-      {
-        a[r][c] = m[4 * r + c];
-        a[r][c + 4] = r == c ? 1.0 : 0.0;
-      }
-    }
-    for (int c = 0; c < 4; ++c)
-    {
-      int pivot = c;
-      for (int r = c + 1; r < 4; ++r)
-      {
-        if (std::fabs(a[r][c]) > std::fabs(a[pivot][c]))
-        {
-          pivot = r;
-        }
-      }
-      std::swap(a[c], a[pivot]);
-      const double d = a[c][c];
-      for (int k = 0; k < 8; ++k)
-      {
-        a[c][k] /= d;
-      }
-      for (int r = 0; r < 4; ++r)
-      {
-        if (r != c)
-        {
-          const double f = a[r][c];
-          for (int k = 0; k < 8; ++k)
-          {
-            a[r][k] -= f * a[c][k];
-          }
-        }
-      }
-    }
-    for (int r = 0; r < 4; ++r)
-    {
-      for (int c = 0; c < 4; ++c)
-      {
-        inv[4 * r + c] = a[r][c + 4];
-      }
-    }
-  }
-
   void Unproject(double ndcX, double ndcY, double ndcZ, double out[3]) const
   {
     const double* m = this->Inverse;
@@ -394,10 +336,8 @@ private:
     const int corner[3] = { a, b, c };
     const ProjectedPoint* q[3] = { &this->Projected[ids[a]], &this->Projected[ids[b]],
       &this->Projected[ids[c]] };
-    const double ex0 = q[1]->X - q[0]->X, ey0 = q[1]->Y - q[0]->Y;
-    const double ex1 = q[2]->X - q[0]->X, ey1 = q[2]->Y - q[0]->Y;
-    const double det = ex0 * ey1 - ey0 * ex1;
-    if (det == 0.0 || !std::isfinite(det))
+    const ScreenTriangle screen(q[0]->X, q[0]->Y, q[1]->X, q[1]->Y, q[2]->X, q[2]->Y);
+    if (!screen.Valid())
     {
       return;
     }
@@ -436,15 +376,7 @@ private:
     Plane2 pInvW, pS, pP[3];
     bool ready = false;
     auto setUp = [&]() {
-      auto plane = [&](double v0, double v1, double v2) {
-        // v(x, y) = v0 + l1 (v1 - v0) + l2 (v2 - v0), with l1, l2 the barycentrics of q1, q2.
-        const double d1 = v1 - v0, d2 = v2 - v0;
-        Plane2 p;
-        p.X = (d1 * ey1 - d2 * ey0) / det;
-        p.Y = (d2 * ex0 - d1 * ex1) / det;
-        p.C = v0 - p.X * q[0]->X - p.Y * q[0]->Y;
-        return p;
-      };
+      auto plane = [&screen](double v0, double v1, double v2) { return screen.Through(v0, v1, v2); };
       const double iw[3] = { q[0]->InvW, q[1]->InvW, q[2]->InvW };
       const double* pw[3] = { this->Mesh.Points + 3 * ids[a], this->Mesh.Points + 3 * ids[b],
         this->Mesh.Points + 3 * ids[c] };
