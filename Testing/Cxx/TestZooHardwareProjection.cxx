@@ -57,8 +57,8 @@ int TestZooHardwareProjection(int, char*[])
     bool Inside;
     double Tolerance; // on |alpha - (1 - exp(-tau L))| away from the silhouette
   };
-  // Measured (2026-12-15, llvmpipe), hexahedra / tetrahedra: parallel 5.7e-7 / 8.3e-5,
-  // perspective 5.7e-5 / 9.8e-5, inside 3.4e-7 / 4.5e-5. The few pixels above float rounding
+  // Measured (2026-12-15, llvmpipe), hexahedra / tetrahedra: parallel 6.1e-7 / 8.3e-5,
+  // perspective 5.6e-5 / 9.7e-5, inside 3.5e-7 / 4.4e-5. The few pixels above float rounding
   // (three of 3262 for the tetrahedra in parallel) gain a little opacity: a pixel centre on a
   // T-junction between neighbouring cells' fans (one splits an edge at a crossing point the other
   // does not have) is covered twice, by a sliver whose thickness there is nearly 0.
