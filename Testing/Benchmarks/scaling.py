@@ -39,10 +39,16 @@ def main():
     parser.add_argument("--meshes", default=os.path.join(ROOT, "build", "benchmarks", "meshes"))
     parser.add_argument("--out", default=os.path.join(ROOT, "build", "benchmarks", "scaling"))
     args = parser.parse_args()
+    try:
+        targets = [int(c) for c in args.cells.split(",")]
+    except ValueError:
+        sys.exit("scaling.py: error: --cells wants comma-separated integers, not '%s'" % args.cells)
+    if not targets or min(targets) < 1:
+        sys.exit("scaling.py: error: --cells wants positive cell counts")
     os.makedirs(args.meshes, exist_ok=True)
     os.makedirs(args.out, exist_ok=True)
     results = []
-    for target in [int(c) for c in args.cells.split(",")]:
+    for target in targets:
         mesh = os.path.join(args.meshes, "torus-%d.vtu" % target)
         if not os.path.exists(mesh):
             made = run([os.path.join(args.bin, "zoo-mesh"), "--shape", "torus", "--cells",
@@ -75,7 +81,7 @@ def main():
     print("| cells | " + " | ".join(mappers) + " |")
     print("|---|" + "---|" * len(mappers))
     by = {(r["target_cells"], r["mapper"]): r for r in results}
-    for target in [int(c) for c in args.cells.split(",")]:
+    for target in targets:
         cells = next((by[(target, m)]["cells"] for m in mappers
                       if "cells" in by.get((target, m), {})), target)
         row = []

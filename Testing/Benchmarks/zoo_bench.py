@@ -258,8 +258,12 @@ def main():
     parser.add_argument("--chart", help="PNG to draw (default: zoo-bench.png beside the JSON)")
     args = parser.parse_args()
     if args.chart_only:
-        with open(args.chart_only) as f:
-            report = json.load(f)
+        try:
+            with open(args.chart_only) as f:
+                report = json.load(f)
+            report["results"]
+        except (OSError, ValueError, KeyError, TypeError) as error:
+            sys.exit("zoo_bench.py: error: %s is not a zoo-bench JSON (%s)" % (args.chart_only, error))
         out_dir = os.path.dirname(os.path.abspath(args.chart_only))
     else:
         args.quick = not args.full
