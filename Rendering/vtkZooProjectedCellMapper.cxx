@@ -343,6 +343,7 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   this->NumberOfCellsDrawn = this->NumberOfCellsTraced = this->NumberOfTransparentCells = 0;
   this->NumberOfCulledCells = this->NumberOfSegments = 0;
   this->DecompositionSeconds = this->SortSeconds = this->ProjectionSeconds = 0.0;
+  this->TimeToDraw = 0.0;
   if (!ren || !vol)
   {
     return;
@@ -363,7 +364,7 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   if (input->GetNumberOfCells() == 0)
   {
-    vtkWarningMacro(<< "The input has no cells: nothing drawn");
+    vtkWarningMacro(<< GetNoCellsWarning());
     return;
   }
   this->InvokeEvent(vtkCommand::VolumeMapperRenderStartEvent, nullptr);
@@ -714,6 +715,8 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   in.FloatImage->GetPointData()->SetScalars(rgba);
   in.HaveImage = true;
   this->ProjectionSeconds = SecondsSince(projectionStart);
+  // vtkAbstractMapper's own measure, read by LOD props and ParaView.
+  this->TimeToDraw = this->DecompositionSeconds + this->SortSeconds + this->ProjectionSeconds;
 
   if (!in.Display)
   {

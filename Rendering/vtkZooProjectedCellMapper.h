@@ -154,6 +154,9 @@ public:
    */
   vtkImageData* GetFloatImage();
 
+  /// The warning an input without cells gets (nothing is drawn; TimeToDraw is 0).
+  static const char* GetNoCellsWarning() { return "The input has no cells: nothing drawn"; }
+
   ///@{
   /**
    * Facts of the last render: cells projected; of them those crossing the near plane (software:
@@ -163,7 +166,8 @@ public:
    * hardware: one per fan vertex inside a silhouette); and the seconds spent decomposing (0 when
    * the decomposition was reused), sorting (0 when the order was reused: the cells, the view, the
    * volume's matrix, the viewport and the sort mode unchanged, e.g. only the transfer function
-   * edited) and projecting (compositing and reading back included).
+   * edited) and projecting (compositing and reading back included). Their sum is also
+   * vtkAbstractMapper's TimeToDraw.
    */
   vtkGetMacro(NumberOfCellsDrawn, vtkIdType);
   vtkGetMacro(NumberOfCellsTraced, vtkIdType);

@@ -210,6 +210,7 @@ struct ZooRenderFrames
   // zoo: a copy of the mapper's float image of the first frame (the EXR), and its facts then.
   vtkSmartPointer<vtkImageData> MapperImage;
   Json::Value MapperStats;
+  Json::Value Camera; // of the first frame, for reproducing the view elsewhere (e.g. ParaView)
   double NonBackground = 0.0;
   std::string RendererName;
 };
@@ -263,6 +264,30 @@ void RecordZooFrame(const ZooRenderView& view, ZooRenderFrames& frames)
   }
 }
 
+// The camera as the stats give it: enough to set up the same view in another program.
+Json::Value CameraJson(vtkCamera* camera)
+{
+  auto triple = [](const double* v) {
+    Json::Value a(Json::arrayValue);
+    for (int i = 0; i < 3; ++i)
+    {
+      a.append(v[i]);
+    }
+    return a;
+  };
+  Json::Value c(Json::objectValue);
+  c["position"] = triple(camera->GetPosition());
+  c["focal_point"] = triple(camera->GetFocalPoint());
+  c["view_up"] = triple(camera->GetViewUp());
+  c["view_angle"] = camera->GetViewAngle();
+  c["parallel"] = camera->GetParallelProjection() != 0;
+  c["parallel_scale"] = camera->GetParallelScale();
+  c["clipping_range"] = Json::Value(Json::arrayValue);
+  c["clipping_range"].append(camera->GetClippingRange()[0]);
+  c["clipping_range"].append(camera->GetClippingRange()[1]);
+  return c;
+}
+
 // Renders --frames frames, turning the camera by --azimuth between them; captures the first.
 void RenderFrames(
   const ZooRenderOptions& options, const ZooRenderView& view, ZooRenderFrames& frames)
@@ -291,6 +316,7 @@ void RenderFrames(
     if (f == 0)
     {
       RecordZooFrame(view, frames);
+      frames.Camera = CameraJson(camera);
       frames.Image = frames.Capture->Capture(view.Window);
       CheckVTKErrors("reading the image back");
       if (!frames.Image)
@@ -390,6 +416,7 @@ void WriteStats(const ZooRenderOptions& options, const ZooRenderInput& input,
   stats["tetrahedralized"] = cells.Tetrahedralized;
   stats["non_finite_scalars"] = static_cast<Json::Int64>(scalars.NonFinite);
   stats["unit_distance"] = volume.UnitDistance;
+  stats["camera"] = frames.Camera;
   stats["size"] = Json::Value(Json::arrayValue);
   stats["size"].append(options.Width);
   stats["size"].append(options.Height);
