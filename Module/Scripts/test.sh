@@ -1,8 +1,14 @@
 #!/usr/bin/env bash
-# The test job: set up, build, run the whole suite (no X server is needed; one smoke test starts
-# its own Xvfb through xvfb-run).
+# The test job: set up, build, run the whole suite (no X server is needed; the tests that need
+# one -- the ParaView plugin's, and one smoke test -- start their own Xvfb through xvfb-run).
+# ZOO_WITH_PARAVIEW=0 skips the ParaView plugin (its packages, build and tests).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 bash Module/Scripts/setup.sh
-cd build
-env -u DISPLAY ctest --output-on-failure -j "$(nproc)" "$@"
+if [ "${ZOO_WITH_PARAVIEW:-1}" != 0 ]; then
+  bash Module/Scripts/setup-paraview.sh
+fi
+(cd build && env -u DISPLAY ctest --output-on-failure -j "$(nproc)" "$@")
+if [ "${ZOO_WITH_PARAVIEW:-1}" != 0 ]; then
+  (cd build-paraview && env -u DISPLAY ctest --output-on-failure "$@")
+fi
