@@ -92,11 +92,18 @@ zoo_add_paraview_test(pvserver-2
     --reference "${_zoo_out}/view-mixed/paraview.png"
   FIXTURES_REQUIRED zoo_view_mixed)
 
-# Unusual and bad input: a clear message or a correct image, never a crash.
+# Unusual and bad input: a clear message or a correct image, never a crash, and on two ranks
+# never a hang (the cell counts are summed over the ranks).
 foreach (_zoo_case IN ITEMS no-scalars cell-scalars multiblock ghost-cells)
   zoo_add_paraview_test(input-${_zoo_case}
     COMMAND "${ZOO_PVBATCH}" "${_zoo_script}" --plugin "${_zoo_plugin}" --case ${_zoo_case}
       --out "${_zoo_out}/input" --input "${_zoo_mixed}" --tf "${_zoo_tf}"
+      --camera "${_zoo_out}/view-mixed/zoo-render.json"
+    FIXTURES_REQUIRED zoo_view_mixed)
+  zoo_add_paraview_test(mpi-2-input-${_zoo_case}
+    COMMAND ${_zoo_mpirun} "${ZOO_PVBATCH}" --symmetric "${_zoo_script}"
+      --plugin "${_zoo_plugin}" --case ${_zoo_case} --out "${_zoo_out}/mpi-input"
+      --input "${_zoo_mixed}" --tf "${_zoo_tf}"
       --camera "${_zoo_out}/view-mixed/zoo-render.json"
     FIXTURES_REQUIRED zoo_view_mixed)
 endforeach ()

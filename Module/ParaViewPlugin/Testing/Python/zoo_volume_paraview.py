@@ -22,7 +22,6 @@ import subprocess
 import sys
 import time
 
-from paraview import servermanager
 from paraview.simple import (ColorBy, CreateView, GetColorTransferFunction,
                              GetOpacityTransferFunction, GroupDatasets, LoadPlugin,
                              OpenDataFile, ProgrammableFilter, Render, SaveScreenshot, Show,
@@ -32,8 +31,9 @@ from vtkmodules.vtkCommonDataModel import vtkUnstructuredGrid
 from vtkmodules.vtkFiltersCore import vtkExtractCells
 from vtkmodules.vtkIOImage import vtkPNGReader
 from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
-from vtkmodules.vtkParallelCore import vtkMultiProcessController
-from vtkmodules.vtkCommonCore import vtkIdList, vtkOutputWindow, vtkStringOutputWindow
+from vtkmodules.vtkParallelCore import vtkCommunicator, vtkMultiProcessController
+from vtkmodules.vtkCommonCore import (vtkIdList, vtkIdTypeArray, vtkOutputWindow,
+                                      vtkStringOutputWindow)
 
 import numpy
 
@@ -55,6 +55,18 @@ def rank_and_size():
     if controller is None:
         return 0, 1
     return controller.GetLocalProcessId(), controller.GetNumberOfProcesses()
+
+
+def sum_over_ranks(value):
+    controller = vtkMultiProcessController.GetGlobalController()
+    if controller is None or controller.GetNumberOfProcesses() == 1:
+        return value
+    total = vtkIdTypeArray()
+    total.SetNumberOfTuples(1)
+    mine = vtkIdTypeArray()
+    mine.InsertNextValue(value)
+    controller.AllReduce(mine, total, vtkCommunicator.SUM_OP)
+    return int(total.GetValue(0))
 
 
 def read_png(path):
@@ -336,14 +348,17 @@ def case_bad_input(args):
     vtkOutputWindow.SetInstance(console)
     png = os.path.join(args.out, "%s.png" % args.case)
     SaveScreenshot(png, view, ImageResolution=args.size, TransparentBackground=0)
-    covered = non_black_fraction(read_png(png))
     mapper = zoo_representation(display).GetActiveVolumeMapper()
     grid = mapper.GetInputDataObject(0, 0)
-    cells = grid.GetNumberOfCells() if grid else 0
-    all_cells = servermanager.Fetch(source)
-    total = all_cells.GetNumberOfCells() if hasattr(all_cells, "GetNumberOfCells") else -1
-    print("%s: mapper input %d cells (source %d), non-black fraction %.4f"
-          % (args.case, cells, total, covered))
+    local = grid.GetNumberOfCells() if grid else 0
+    cells = sum_over_ranks(local)  # after ParaView's redistribution, on every rank
+    file_cells = read_grid(args.input).GetNumberOfCells()
+    rank, size = rank_and_size()
+    if rank != 0:
+        return  # rank 0 holds the composited image
+    covered = non_black_fraction(read_png(png))
+    print("%s (%d ranks): mapper input %d cells on all ranks (file %d), non-black fraction %.4f"
+          % (args.case, size, cells, file_cells, covered))
     text = messages.GetOutput()
     if args.case in ("no-scalars", "multiblock-missing-array"):
         print("messages: %s" % text.strip().replace("\n", " | ")[:400])
@@ -354,17 +369,18 @@ def case_bad_input(args):
         if expected not in text:
             fail("%s: no clear message (expected one with '%s')" % (args.case, expected))
     elif args.case == "ghost-cells":
-        expected = (total + 1) // 2
+        expected = (file_cells + 1) // 2
         if cells != expected:
-            fail("the mapper received %d cells, %d of the %d are not ghosts" % (cells, expected,
-                                                                                total))
+            fail("the mapper received %d cells, %d of the %d are not ghosts"
+                 % (cells, expected, file_cells))
         if covered < 0.02:
             fail("the image of the non-ghost cells is blank")
     else:
         if covered < 0.02:
             fail("%s: the image is blank" % args.case)
-        if args.case == "multiblock" and cells != total:
-            fail("the blocks were not merged (the mapper got %d cells of %d)" % (cells, total))
+        if args.case == "multiblock" and cells != 2 * file_cells:
+            fail("the blocks were not merged (the mapper got %d cells of %d)"
+                 % (cells, 2 * file_cells))
 
 
 def main():
