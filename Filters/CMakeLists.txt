@@ -3,6 +3,7 @@ set(classes
   vtkZooEXRWriter
   vtkZooImageComparison
   vtkZooCellDecomposition
+  vtkZooPolyhedronTetrahedralizer
   vtkZooVisibilitySort
   vtkZooVisibilitySortFilter)
 
@@ -12,7 +13,8 @@ set(private_headers
   zooFaceAdjacency.h
   zooFaceConformity.h
   zooImageMetrics.h
-  zooImageRGBA.h)
+  zooImageRGBA.h
+  zooPolyhedron.h)
 
 vtk_module_add_module(ZooVolume::Filters
   CLASSES ${classes}

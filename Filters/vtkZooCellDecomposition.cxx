@@ -14,19 +14,24 @@
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
+#include "vtkPolyhedron.h"
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
+#include "vtkZooPolyhedronTetrahedralizer.h"
 
 #include "zooCellTopology.h"
 #include "zooFaceAdjacency.h"
+#include "zooPolyhedron.h"
 
+#include <array>
 #include <cmath>
 #include <map>
 #include <memory>
 #include <sstream>
 #include <unordered_map>
+#include <unordered_set>
 
 vtkStandardNewMacro(vtkZooCellDecomposition);
 
@@ -38,7 +43,9 @@ enum CellStatus : unsigned char
   StatusSplit,
   StatusQuadratic,
   StatusDegenerate,
-  StatusUnsupported
+  StatusUnsupported,
+  StatusPolyhedron,       // classified after the parallel pass (needs the face stream)
+  StatusInvalidPolyhedron // dropped: its faces do not close, or it cannot be split
 };
 
 // The key of face `face` (n local indices) of a cell with point ids `ids`: the one face identity
@@ -84,8 +91,10 @@ double CellSize(const MeshArrays& m, const vtkIdType* ids, int n)
   return zoo::Norm(d);
 }
 
-// Volume of the cell with its faces triangulated by the lowest-id rule.
-double CellVolume(const MeshArrays& m, const vtkIdType* ids, const zoo::CellFaceTable& t)
+// Volume of the cell with its faces triangulated by the lowest-id rule (a zoo::CellFaceTable or
+// a zoo::PolyhedronFaceTable).
+template <class FaceTable>
+double CellVolume(const MeshArrays& m, const vtkIdType* ids, const FaceTable& t)
 {
   const double* ref = m.P(ids[0]);
   double v = 0.0;
@@ -116,7 +125,7 @@ double FaceNonPlanarity(const MeshArrays& m, const vtkIdType* ids, const int* fa
     return zoo::QuadNonPlanarity(
       m.P(ids[face[0]]), m.P(ids[face[1]]), m.P(ids[face[2]]), m.P(ids[face[3]]));
   }
-  const double* p[6];
+  const double* p[zoo::MaxPolygonFaceSize];
   for (int i = 0; i < n; ++i)
   {
     p[i] = m.P(ids[face[i]]);
@@ -146,6 +155,207 @@ double FaceNonPlanarity(const MeshArrays& m, const vtkIdType* ids, const int* fa
     worst = std::max(worst, std::fabs(zoo::Dot(d, normal)) / nn);
   }
   return worst / extent;
+}
+
+// A polyhedron's shape, from its face stream: its face table (turned outward) goes into `t`.
+enum class PolyhedronShape
+{
+  Convex,    // planar faces, every point on the inner side of every face plane
+  NonConvex, // non-planar faces or a reflex part: split from a centre point, or by a tetrahedralizer
+  Degenerate,
+  Invalid // `why` says what is wrong with its faces
+};
+
+PolyhedronShape ClassifyPolyhedron(const MeshArrays& m, const vtkIdType* ids, int n,
+  vtkIdType nfaces, const vtkIdType* stream, const std::vector<vtkIdType>* canon,
+  double planarity, double degenerate, zoo::PolyhedronFaceTable& t, bool& inverted,
+  std::string& why)
+{
+  std::vector<vtkIdType> mapped;
+  if (canon && stream)
+  {
+    const vtkIdType* s = stream;
+    for (vtkIdType f = 0; f < nfaces; ++f)
+    {
+      const vtkIdType k = *s++;
+      mapped.push_back(k);
+      for (vtkIdType i = 0; i < k; ++i)
+      {
+        mapped.push_back((*canon)[*s++]);
+      }
+    }
+    stream = mapped.data();
+  }
+  why = zoo::ReadPolyhedron(ids, n, nfaces, stream, t);
+  if (!why.empty())
+  {
+    return PolyhedronShape::Invalid;
+  }
+  const double size = CellSize(m, ids, n);
+  const double volume = CellVolume(m, ids, t);
+  if (!(std::fabs(volume) > degenerate * size * size * size))
+  {
+    return PolyhedronShape::Degenerate;
+  }
+  inverted = volume < 0.0;
+  if (inverted)
+  {
+    t.Reverse();
+  }
+  // Each face is triangulated as a fan from its lowest-id corner (as its neighbour does it):
+  // every fan triangle must turn the way of the face.
+  for (int f = 0; f < t.NumberOfFaces; ++f)
+  {
+    const int fn = t.FaceSize[f];
+    if (fn == 3)
+    {
+      continue;
+    }
+    const int* face = t.Faces[f];
+    const double* p[zoo::MaxPolygonFaceSize];
+    for (int i = 0; i < fn; ++i)
+    {
+      p[i] = m.P(ids[face[i]]);
+    }
+    double normal[3], centre[3];
+    zoo::PolygonPlane(p, fn, normal, centre);
+    const int l = zoo::LowestCorner(ids, face, fn);
+    for (int i = 1; i + 1 < fn; ++i)
+    {
+      double u[3], v[3], w[3];
+      zoo::Sub(p[(l + i) % fn], p[l], u);
+      zoo::Sub(p[(l + i + 1) % fn], p[l], v);
+      zoo::Cross(u, v, w);
+      if (!(zoo::Dot(w, normal) > 0.0))
+      {
+        why = "face " + std::to_string(f) +
+          " is not triangulated by the fan from its lowest-id corner (a non-convex or "
+          "degenerate polygon)";
+        return PolyhedronShape::Invalid;
+      }
+    }
+  }
+  for (int f = 0; f < t.NumberOfFaces; ++f)
+  {
+    if (t.FaceSize[f] > 3 && FaceNonPlanarity(m, ids, t.Faces[f], t.FaceSize[f]) > planarity)
+    {
+      return PolyhedronShape::NonConvex;
+    }
+  }
+  for (int f = 0; f < t.NumberOfFaces; ++f)
+  {
+    const int fn = t.FaceSize[f];
+    const double* p[zoo::MaxPolygonFaceSize];
+    for (int i = 0; i < fn; ++i)
+    {
+      p[i] = m.P(ids[t.Faces[f][i]]);
+    }
+    double normal[3], centre[3];
+    zoo::PolygonPlane(p, fn, normal, centre);
+    const double nn = zoo::Norm(normal);
+    for (int k = 0; k < n && nn > 0.0; ++k)
+    {
+      double d[3];
+      zoo::Sub(m.P(ids[k]), centre, d);
+      if (zoo::Dot(d, normal) / nn > planarity * size)
+      {
+        return PolyhedronShape::NonConvex;
+      }
+    }
+  }
+  return PolyhedronShape::Convex;
+}
+
+// Whether the polyhedron, its faces fanned from their lowest-id corners, is star-shaped from x
+// (every tetrahedron from x to a face triangle of volume > minVolume).
+bool StarShapedFrom(const MeshArrays& m, const vtkIdType* ids, const zoo::PolyhedronFaceTable& t,
+  const double* x, double minVolume)
+{
+  for (int f = 0; f < t.NumberOfFaces; ++f)
+  {
+    const int fn = t.FaceSize[f];
+    const int* face = t.Faces[f];
+    const int l = zoo::LowestCorner(ids, face, fn);
+    for (int i = 1; i + 1 < fn; ++i)
+    {
+      if (!(zoo::TetVolume(m.P(ids[face[l]]), m.P(ids[face[(l + i + 1) % fn]]),
+              m.P(ids[face[(l + i) % fn]]), x) > minVolume))
+      {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+// A point from which a non-convex polyhedron is star-shaped, into x: its volume centroid, the
+// mean of its corners, or a point 1/2, 3/4, 9/10 or 97/100 of the way from the centroid to a
+// face's centre (a dent can put the first two outside, and leave only a thin kernel over the
+// opposite face). A search, not a proof: false when none of them is.
+bool FindStarCentre(const MeshArrays& m, const vtkIdType* ids, int n,
+  const zoo::PolyhedronFaceTable& t, double minVolume, double* x)
+{
+  // Volume centroid from the fan tetrahedra against corner 0.
+  const double* ref = m.P(ids[0]);
+  double centroid[3] = { 0.0, 0.0, 0.0 }, volume = 0.0;
+  for (int f = 0; f < t.NumberOfFaces; ++f)
+  {
+    const int fn = t.FaceSize[f];
+    const int* face = t.Faces[f];
+    const int l = zoo::LowestCorner(ids, face, fn);
+    for (int i = 1; i + 1 < fn; ++i)
+    {
+      const double* a = m.P(ids[face[l]]);
+      const double* b = m.P(ids[face[(l + i + 1) % fn]]);
+      const double* c = m.P(ids[face[(l + i) % fn]]);
+      const double v = zoo::TetVolume(a, b, c, ref);
+      volume += v;
+      for (int k = 0; k < 3; ++k)
+      {
+        centroid[k] += v * (a[k] + b[k] + c[k] + ref[k]) / 4.0;
+      }
+    }
+  }
+  std::vector<std::array<double, 3>> candidates;
+  if (volume > 0.0)
+  {
+    candidates.push_back({ centroid[0] / volume, centroid[1] / volume, centroid[2] / volume });
+  }
+  std::array<double, 3> mean = { 0.0, 0.0, 0.0 };
+  for (int i = 0; i < n; ++i)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      mean[k] += m.P(ids[i])[k] / n;
+    }
+  }
+  candidates.push_back(mean);
+  const std::array<double, 3> from = candidates.front();
+  for (int f = 0; f < t.NumberOfFaces; ++f)
+  {
+    std::array<double, 3> c = { 0.0, 0.0, 0.0 };
+    for (int i = 0; i < t.FaceSize[f]; ++i)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        c[k] += m.P(ids[t.Faces[f][i]])[k] / t.FaceSize[f];
+      }
+    }
+    for (double w : { 0.5, 0.75, 0.9, 0.97 })
+    {
+      candidates.push_back({ from[0] + w * (c[0] - from[0]), from[1] + w * (c[1] - from[1]),
+        from[2] + w * (c[2] - from[2]) });
+    }
+  }
+  for (const auto& candidate : candidates)
+  {
+    if (StarShapedFrom(m, ids, t, candidate.data(), minVolume))
+    {
+      std::copy(candidate.begin(), candidate.end(), x);
+      return true;
+    }
+  }
+  return false;
 }
 
 struct ClassifyCounts
@@ -205,6 +415,11 @@ struct Classifier
       {
         ids[i] = (*this->Canon)[ids[i]];
       }
+    }
+    if (type == VTK_POLYHEDRON)
+    {
+      m.Status[c] = StatusPolyhedron;
+      return;
     }
     if (type == VTK_VOXEL && n == 8)
     {
@@ -336,7 +551,8 @@ struct Child
 
 // Children of a split cell coned from apex (a corner's global id, or a new centre point id)
 // over every face not containing it. Returns false if the cone is not allowed from this corner.
-bool ConeChildren(const vtkIdType* ids, const zoo::CellFaceTable& t, const std::vector<char>& whole,
+template <class FaceTable>
+bool ConeChildren(const vtkIdType* ids, const FaceTable& t, const std::vector<char>& whole,
   int apexLocal, vtkIdType apex, std::vector<Child>& children)
 {
   children.clear();
@@ -483,6 +699,9 @@ void vtkZooCellDecomposition::ResetStatistics()
   this->NumberOfNonPlanarQuadFaces = 0;
   this->NumberOfPyramidsOnKeptFaces = 0;
   this->NumberOfInvalidChildren = 0;
+  this->NumberOfNonConvexPolyhedra = 0;
+  this->NumberOfPolyhedraDropped = 0;
+  this->NumberOfPolyhedraTetrahedralized = 0;
 }
 
 //------------------------------------------------------------------------------
@@ -614,6 +833,128 @@ int vtkZooCellDecomposition::RequestData(
     this->NumberOfProblemCells += c.Problem;
     this->NumberOfNonConvexCells += c.NonConvex;
   }
+  // Polyhedra: read from their face streams and classified here, serially (they need the input's
+  // face arrays), then split like any split cell (always: the sort and the projections take the
+  // fixed cell types only).
+  std::unordered_map<vtkIdType, zoo::PolyhedronFaceTable> polyhedra;
+  std::unordered_set<vtkIdType> toTetrahedralize;
+  std::unordered_map<vtkIdType, std::array<double, 3>> polyhedronCentres;
+  std::unordered_set<zoo::FaceKey, zoo::FaceKeyHash> forcedSplitQuads;
+  vtkIdType notStarShaped = 0;
+  std::string firstInvalid;
+  zoo::CellFaceTable t;
+  for (vtkIdType c = 0; c < numCells; ++c)
+  {
+    if (m.Status[c] != StatusPolyhedron)
+    {
+      continue;
+    }
+    vtkIdType nfaces = 0;
+    const vtkIdType* stream = nullptr;
+    input->GetFaceStream(c, nfaces, stream);
+    const int n = static_cast<int>(m.Offsets[c + 1] - m.Offsets[c]);
+    zoo::PolyhedronFaceTable table;
+    bool inverted = false;
+    std::string why;
+    const PolyhedronShape shape = ClassifyPolyhedron(m, m.Conn.data() + m.Offsets[c], n, nfaces,
+      stream, this->MergeDuplicatePoints ? &canon : nullptr, this->PlanarityTolerance,
+      this->DegenerateVolumeTolerance, table, inverted, why);
+    if (shape == PolyhedronShape::Invalid)
+    {
+      m.Status[c] = StatusInvalidPolyhedron;
+      ++this->NumberOfPolyhedraDropped;
+      if (firstInvalid.empty())
+      {
+        firstInvalid = "cell " + std::to_string(c) + ": " + why;
+      }
+      continue;
+    }
+    if (shape == PolyhedronShape::Degenerate)
+    {
+      m.Status[c] = StatusDegenerate;
+      continue;
+    }
+    m.Inverted[c] = inverted ? 1 : 0;
+    m.Status[c] = StatusSplit;
+    if (shape == PolyhedronShape::NonConvex)
+    {
+      ++this->NumberOfNonConvexPolyhedra;
+      ++this->NumberOfProblemCells;
+      ++this->NumberOfNonConvexCells;
+      const vtkIdType* ids = m.Conn.data() + m.Offsets[c];
+      const double size = CellSize(m, ids, n);
+      std::array<double, 3> centre;
+      if (FindStarCentre(m, ids, n, table, this->DegenerateVolumeTolerance * size * size * size,
+            centre.data()))
+      {
+        polyhedronCentres.emplace(c, centre);
+      }
+      else
+      {
+        if (!this->PolyhedronTetrahedralizer)
+        {
+          m.Status[c] = StatusInvalidPolyhedron;
+          ++this->NumberOfPolyhedraDropped;
+          ++notStarShaped;
+          continue;
+        }
+        // Tetrahedralized with its faces triangulated by the lowest-id rule: a kept neighbour
+        // sharing one of its quads must split too, so that both sides have the same triangles.
+        toTetrahedralize.insert(c);
+        for (int f = 0; f < table.NumberOfFaces; ++f)
+        {
+          if (table.FaceSize[f] == 4)
+          {
+            forcedSplitQuads.insert(FaceKeyOf(ids, table.Faces[f], 4));
+          }
+        }
+      }
+    }
+    polyhedra.emplace(c, std::move(table));
+  }
+  // Calls visit(cell, ids, local corners of the quad) for every quad face of every kept cell.
+  auto forEachKeptQuad = [&](auto visit) {
+    zoo::CellFaceTable table;
+    for (vtkIdType c = 0; c < numCells; ++c)
+    {
+      if (m.Status[c] != StatusKeep || m.Types[c] == VTK_TETRA)
+      {
+        continue;
+      }
+      const vtkIdType* ids = m.Conn.data() + m.Offsets[c];
+      zoo::GetCellFaceTable(m.Types[c], table);
+      for (int f = 0; f < table.NumberOfFaces; ++f)
+      {
+        if (table.FaceSize[f] == 4)
+        {
+          visit(c, ids, table.Faces[f]);
+        }
+      }
+    }
+  };
+  if (!forcedSplitQuads.empty())
+  {
+    forEachKeptQuad([&](vtkIdType c, const vtkIdType* ids, const int* quad) {
+      if (forcedSplitQuads.count(FaceKeyOf(ids, quad, 4)))
+      {
+        m.Status[c] = StatusSplit; // its other quads are still visited: harmless, it is split
+      }
+    });
+  }
+  if (notStarShaped > 0)
+  {
+    vtkWarningMacro("Dropped " << notStarShaped
+                               << " non-convex polyhedra that no centre point splits (not "
+                                  "star-shaped); set a polyhedron tetrahedralizer "
+                                  "(vtkZooTetGenPolyhedronTetrahedralizer) to keep them.");
+  }
+  if (!firstInvalid.empty())
+  {
+    vtkWarningMacro("Dropped " << this->NumberOfPolyhedraDropped
+                               << " polyhedra whose faces are not usable (first: " << firstInvalid
+                               << ").");
+  }
+
   std::map<int, vtkIdType> unsupported;
   for (vtkIdType c = 0; c < numCells; ++c)
   {
@@ -648,12 +989,23 @@ int vtkZooCellDecomposition::RequestData(
   }
 
   // Prisms sharing a (split) polygon face with a split cell are split too.
-  zoo::CellFaceTable t;
   bool changed = true;
   while (changed)
   {
     changed = false;
     std::unordered_map<zoo::FaceKey, char, zoo::FaceKeyHash> splitPolygons;
+    for (const auto& entry : polyhedra)
+    {
+      const zoo::PolyhedronFaceTable& pt = entry.second;
+      for (int f = 0; f < pt.NumberOfFaces; ++f)
+      {
+        if (pt.FaceSize[f] == 5 || pt.FaceSize[f] == 6)
+        {
+          splitPolygons[FaceKeyOf(
+            m.Conn.data() + m.Offsets[entry.first], pt.Faces[f], pt.FaceSize[f])] = 1;
+        }
+      }
+    }
     for (vtkIdType c = 0; c < numCells; ++c)
     {
       const int type = m.Types[c];
@@ -701,14 +1053,24 @@ int vtkZooCellDecomposition::RequestData(
     }
     ++this->NumberOfCellsSplit;
     const vtkIdType* ids = m.Conn.data() + m.Offsets[c];
-    zoo::GetCellFaceTable(m.Types[c], t);
-    for (int f = 0; f < t.NumberOfFaces; ++f)
-    {
-      if (t.FaceSize[f] == 4 &&
-        FaceNonPlanarity(m, ids, t.Faces[f], 4) <= this->PlanarityTolerance)
+    auto addPlanarQuads = [&](const auto& table) {
+      for (int f = 0; f < table.NumberOfFaces; ++f)
       {
-        planarQuads.emplace(FaceKeyOf(ids, t.Faces[f], 4), 0);
+        if (table.FaceSize[f] == 4 &&
+          FaceNonPlanarity(m, ids, table.Faces[f], 4) <= this->PlanarityTolerance)
+        {
+          planarQuads.emplace(FaceKeyOf(ids, table.Faces[f], 4), 0);
+        }
       }
+    };
+    if (m.Types[c] == VTK_POLYHEDRON)
+    {
+      addPlanarQuads(polyhedra.at(c));
+    }
+    else
+    {
+      zoo::GetCellFaceTable(m.Types[c], t);
+      addPlanarQuads(t);
     }
   }
   if (!planarQuads.empty())
@@ -726,28 +1088,17 @@ int vtkZooCellDecomposition::RequestData(
         }
       }
     }
-    for (vtkIdType c = 0; c < numCells; ++c)
-    {
-      if (m.Status[c] != StatusKeep || m.Types[c] == VTK_TETRA)
+    forEachKeptQuad([&](vtkIdType, const vtkIdType* ids, const int* quad) {
+      if (onSplitCell[ids[quad[0]]] && onSplitCell[ids[quad[1]]] && onSplitCell[ids[quad[2]]] &&
+        onSplitCell[ids[quad[3]]])
       {
-        continue;
-      }
-      const vtkIdType* ids = m.Conn.data() + m.Offsets[c];
-      zoo::GetCellFaceTable(m.Types[c], t);
-      for (int f = 0; f < t.NumberOfFaces; ++f)
-      {
-        const int* face = t.Faces[f];
-        if (t.FaceSize[f] == 4 && onSplitCell[ids[face[0]]] && onSplitCell[ids[face[1]]] &&
-          onSplitCell[ids[face[2]]] && onSplitCell[ids[face[3]]])
+        auto it = planarQuads.find(FaceKeyOf(ids, quad, 4));
+        if (it != planarQuads.end())
         {
-          auto it = planarQuads.find(FaceKeyOf(ids, t.Faces[f], 4));
-          if (it != planarQuads.end())
-          {
-            it->second = 1;
-          }
+          it->second = 1;
         }
       }
-    }
+    });
   }
   this->UpdateProgress(0.5);
 
@@ -786,6 +1137,7 @@ int vtkZooCellDecomposition::RequestData(
   std::vector<std::pair<vtkIdType, int>> corners;
   std::vector<double> weights(16);
   vtkNew<vtkIdList> weightIds;
+  vtkIdType tetrahedralizerFailures = 0;
   for (vtkIdType c = 0; c < numCells && !abort; ++c)
   {
     if (c % step == 0)
@@ -807,55 +1159,162 @@ int vtkZooCellDecomposition::RequestData(
     {
       continue;
     }
-    zoo::GetCellFaceTable(type, t);
-    whole.assign(t.NumberOfFaces, 0);
-    for (int f = 0; f < t.NumberOfFaces; ++f)
-    {
-      if (t.FaceSize[f] == 4)
+    // Coned from the lowest-id corner that gives valid children, else from a Steiner point at
+    // the centre (point data from the cell's own interpolation functions); a polyhedron that is
+    // not star-shaped from its centre either goes to the tetrahedralizer, or is dropped.
+    // A polyhedron no centre point splits: through the tetrahedralizer, its faces fanned from
+    // their lowest-id corners (as every neighbour triangulates them); added points get the
+    // polyhedron's mean value interpolation of the point data.
+    auto tetrahedralize = [&](const auto& table) -> bool {
+      vtkNew<vtkPoints> local;
+      local->SetDataTypeToDouble();
+      for (int i = 0; i < n; ++i)
       {
-        auto it = planarQuads.find(FaceKeyOf(ids, t.Faces[f], 4));
-        whole[f] = it != planarQuads.end() && it->second == 1;
+        local->InsertNextPoint(m.P(ids[i]));
       }
-    }
-    const double size = CellSize(m, ids, n);
-    const double minVolume = this->DegenerateVolumeTolerance * size * size * size;
-    corners.clear();
-    for (int i = 0; i < n; ++i)
-    {
-      corners.emplace_back(ids[i], i);
-    }
-    std::sort(corners.begin(), corners.end());
-    bool done = false;
-    for (const auto& corner : corners)
-    {
-      if (ConeChildren(ids, t, whole, corner.second, corner.first, children) &&
-        ChildrenValid(children, m.X.data(), minVolume))
+      vtkNew<vtkCellArray> triangles;
+      for (int f = 0; f < table.NumberOfFaces; ++f)
       {
-        done = true;
-        break;
+        const int fn = table.FaceSize[f];
+        const int* face = table.Faces[f];
+        const int l = zoo::LowestCorner(ids, face, fn);
+        for (int i = 1; i + 1 < fn; ++i)
+        {
+          const vtkIdType tri[3] = { face[l], face[(l + i) % fn], face[(l + i + 1) % fn] };
+          triangles->InsertNextCell(3, tri);
+        }
       }
-    }
-    if (!done)
-    {
-      // A Steiner point at the parametric centre, point data from the cell's own functions.
+      vtkNew<vtkPoints> added;
+      added->SetDataTypeToDouble();
+      vtkNew<vtkCellArray> tets;
+      if (!this->PolyhedronTetrahedralizer->Tetrahedralize(local, triangles, added, tets) ||
+        tets->GetNumberOfCells() == 0)
+      {
+        ++tetrahedralizerFailures;
+        return false;
+      }
       input->GetCell(c, cell);
-      double pc[3], x[3];
-      cell->GetParametricCenter(pc);
-      int subId = 0;
+      auto* poly = static_cast<vtkPolyhedron*>(cell->GetRepresentativeCell());
+      const vtkIdType firstAdded = numPts + static_cast<vtkIdType>(centres.size());
+      for (vtkIdType k = 0; k < added->GetNumberOfPoints(); ++k)
+      {
+        double x[3];
+        added->GetPoint(k, x);
+        weights.assign(std::max<vtkIdType>(16, n), 0.0);
+        poly->InterpolateFunctions(x, weights.data());
+        centres.emplace_back(new CentrePoint);
+        std::copy(x, x + 3, centres.back()->X);
+        centres.back()->Ids->DeepCopy(cell->GetPointIds());
+        centres.back()->Weights.assign(weights.begin(), weights.begin() + n);
+        m.X.insert(m.X.end(), x, x + 3);
+        ++this->NumberOfPointsAdded;
+      }
+      children.clear();
+      const vtkIdType* tet = nullptr;
+      vtkIdType tn = 0;
+      for (tets->InitTraversal(); tets->GetNextCell(tn, tet);)
+      {
+        Child child{ VTK_TETRA, 4, { 0, 0, 0, 0, -1 } };
+        for (int k = 0; k < 4; ++k)
+        {
+          child.Ids[k] = tet[k] < n ? ids[tet[k]] : firstAdded + (tet[k] - n);
+        }
+        const double* x = m.X.data();
+        if (zoo::TetVolume(x + 3 * child.Ids[0], x + 3 * child.Ids[1], x + 3 * child.Ids[2],
+              x + 3 * child.Ids[3]) < 0.0)
+        {
+          std::swap(child.Ids[1], child.Ids[2]);
+        }
+        children.push_back(child);
+      }
+      ++this->NumberOfPolyhedraTetrahedralized;
+      return true;
+    };
+    auto split = [&](const auto& table, bool polyhedron) -> bool {
+      if (polyhedron && toTetrahedralize.count(c))
+      {
+        return tetrahedralize(table);
+      }
+      whole.assign(table.NumberOfFaces, 0);
+      for (int f = 0; f < table.NumberOfFaces; ++f)
+      {
+        if (table.FaceSize[f] == 4)
+        {
+          auto it = planarQuads.find(FaceKeyOf(ids, table.Faces[f], 4));
+          whole[f] = it != planarQuads.end() && it->second == 1;
+        }
+      }
+      const double size = CellSize(m, ids, n);
+      const double minVolume = this->DegenerateVolumeTolerance * size * size * size;
+      corners.clear();
+      for (int i = 0; i < n; ++i)
+      {
+        corners.emplace_back(ids[i], i);
+      }
+      std::sort(corners.begin(), corners.end());
+      for (const auto& corner : corners)
+      {
+        if (ConeChildren(ids, table, whole, corner.second, corner.first, children) &&
+          ChildrenValid(children, m.X.data(), minVolume))
+        {
+          return true;
+        }
+      }
+      input->GetCell(c, cell);
+      double x[3] = { 0.0, 0.0, 0.0 };
       weights.assign(std::max<vtkIdType>(16, cell->GetNumberOfPoints()), 0.0);
-      cell->EvaluateLocation(subId, pc, x, weights.data());
+      if (polyhedron)
+      {
+        // The point found when it was classified (the mean of the corners for a convex one),
+        // weighted by the polyhedron's mean value coordinates.
+        const auto found = polyhedronCentres.find(c);
+        for (int i = 0; found == polyhedronCentres.end() && i < n; ++i)
+        {
+          for (int k = 0; k < 3; ++k)
+          {
+            x[k] += m.P(ids[i])[k] / n;
+          }
+        }
+        if (found != polyhedronCentres.end())
+        {
+          std::copy(found->second.begin(), found->second.end(), x);
+        }
+        static_cast<vtkPolyhedron*>(cell->GetRepresentativeCell())
+          ->InterpolateFunctions(x, weights.data());
+      }
+      else
+      {
+        double pc[3];
+        cell->GetParametricCenter(pc);
+        int subId = 0;
+        cell->EvaluateLocation(subId, pc, x, weights.data());
+      }
       const vtkIdType centre = numPts + static_cast<vtkIdType>(centres.size());
+      m.X.insert(m.X.end(), x, x + 3);
+      ConeChildren(ids, table, whole, -1, centre, children);
+      const bool valid = ChildrenValid(children, m.X.data(), 0.0);
       centres.emplace_back(new CentrePoint);
       std::copy(x, x + 3, centres.back()->X);
       centres.back()->Ids->DeepCopy(cell->GetPointIds());
       centres.back()->Weights.assign(weights.begin(), weights.begin() + cell->GetNumberOfPoints());
-      m.X.insert(m.X.end(), x, x + 3);
       ++this->NumberOfPointsAdded;
-      ConeChildren(ids, t, whole, -1, centre, children);
-      if (!ChildrenValid(children, m.X.data(), 0.0))
-      {
-        ++this->NumberOfInvalidChildren;
-      }
+      this->NumberOfInvalidChildren += valid ? 0 : 1;
+      return true;
+    };
+    bool made = false;
+    if (type == VTK_POLYHEDRON)
+    {
+      made = split(polyhedra.at(c), true);
+    }
+    else
+    {
+      zoo::GetCellFaceTable(type, t);
+      made = split(t, false);
+    }
+    if (!made)
+    {
+      ++this->NumberOfPolyhedraDropped;
+      continue;
     }
     for (const Child& child : children)
     {
@@ -867,6 +1326,12 @@ int vtkZooCellDecomposition::RequestData(
   {
     output->Initialize();
     return 1;
+  }
+  if (tetrahedralizerFailures > 0)
+  {
+    vtkWarningMacro("Dropped " << tetrahedralizerFailures
+                               << " non-convex polyhedra the polyhedron tetrahedralizer could not "
+                                  "tetrahedralize (see its messages).");
   }
   if (this->NumberOfInvalidChildren > 0)
   {
@@ -952,6 +1417,9 @@ int vtkZooCellDecomposition::RequestData(
   AddStatistic(fd, "NumberOfNonPlanarQuadFaces", this->NumberOfNonPlanarQuadFaces);
   AddStatistic(fd, "NumberOfPyramidsOnKeptFaces", this->NumberOfPyramidsOnKeptFaces);
   AddStatistic(fd, "NumberOfInvalidChildren", this->NumberOfInvalidChildren);
+  AddStatistic(fd, "NumberOfNonConvexPolyhedra", this->NumberOfNonConvexPolyhedra);
+  AddStatistic(fd, "NumberOfPolyhedraDropped", this->NumberOfPolyhedraDropped);
+  AddStatistic(fd, "NumberOfPolyhedraTetrahedralized", this->NumberOfPolyhedraTetrahedralized);
   for (int which = 0; which < 2; ++which)
   {
     vtkNew<vtkIdTypeArray> a;
@@ -966,6 +1434,22 @@ int vtkZooCellDecomposition::RequestData(
   }
   this->UpdateProgress(1.0);
   return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkZooCellDecomposition::SetPolyhedronTetrahedralizer(
+  vtkZooPolyhedronTetrahedralizer* tetrahedralizer)
+{
+  if (this->PolyhedronTetrahedralizer != tetrahedralizer)
+  {
+    this->PolyhedronTetrahedralizer = tetrahedralizer;
+    this->Modified();
+  }
+}
+
+vtkZooPolyhedronTetrahedralizer* vtkZooCellDecomposition::GetPolyhedronTetrahedralizer()
+{
+  return this->PolyhedronTetrahedralizer;
 }
 
 //------------------------------------------------------------------------------
@@ -994,4 +1478,11 @@ void vtkZooCellDecomposition::PrintSelf(ostream& os, vtkIndent indent)
      << "\n";
   os << indent << "NumberOfDuplicatePoints: " << this->NumberOfDuplicatePoints << "\n";
   os << indent << "NumberOfQuadraticCellsPassed: " << this->NumberOfQuadraticCellsPassed << "\n";
+  os << indent << "NumberOfNonConvexPolyhedra: " << this->NumberOfNonConvexPolyhedra << "\n";
+  os << indent << "NumberOfPolyhedraDropped: " << this->NumberOfPolyhedraDropped << "\n";
+  os << indent << "NumberOfPolyhedraTetrahedralized: " << this->NumberOfPolyhedraTetrahedralized
+     << "\n";
+  os << indent << "PolyhedronTetrahedralizer: "
+     << (this->PolyhedronTetrahedralizer ? this->PolyhedronTetrahedralizer->GetClassName() : "none")
+     << "\n";
 }

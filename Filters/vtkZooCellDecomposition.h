@@ -13,9 +13,20 @@
  * - Split into tetrahedra (and pyramids, see below): problem cells, i.e. cells with a non-planar
  *   face or that are not convex, and, when asked, every cell (SplitAllCells) or the cells whose
  *   active point scalar range holds one of SplitCellsContainingValues strictly inside.
+ * - General polyhedra (VTK_POLYHEDRON) are always split (the sort and the projections take the
+ *   fixed types only): read from the face stream (faces of 3 to 32 points that must close a
+ *   consistently oriented surface over the cell's points, else the cell is dropped and counted
+ *   in GetNumberOfPolyhedraDropped() with one warning naming the first bad cell); inverted ones
+ *   (inward faces) are turned outward; convex ones are coned from a corner like any split cell,
+ *   non-convex ones from a corner or from a point at the mean of their corners (point data by
+ *   the polyhedron's mean value coordinates) when they are star-shaped from it, and otherwise
+ *   handed to the PolyhedronTetrahedralizer (e.g. vtkZooTetGenPolyhedronTetrahedralizer from
+ *   the optional TetGen module) with their faces triangulated by the lowest-id rule, or, when
+ *   none is set, dropped and counted with a warning. Kept neighbours sharing a quad with a
+ *   polyhedron going to the tetrahedralizer are split so that both sides have the same triangles.
  * - Dropped: degenerate cells (a repeated point id, or |volume| below
  *   DegenerateVolumeTolerance x (bounding-box diagonal)^3), and every other cell type (vertices,
- *   lines, 2D cells, polyhedra, higher-order cells other than the quadratic tetrahedron). A run
+ *   lines, 2D cells, higher-order cells other than the quadratic tetrahedron). A run
  *   that drops unsupported cells issues one warning naming the types and counts: this filter feeds
  *   a volume renderer, for which such cells have no volume (2D, 1D) or no exact linear model.
  *
@@ -72,7 +83,11 @@
 #include "vtkUnstructuredGridAlgorithm.h"
 #include "vtkZooVolumeFiltersModule.h" // For export macro
 
+#include "vtkSmartPointer.h" // For vtkSmartPointer
+
 #include <vector> // For std::vector
+
+class vtkZooPolyhedronTetrahedralizer;
 
 class VTKZOOVOLUMEFILTERS_EXPORT vtkZooCellDecomposition : public vtkUnstructuredGridAlgorithm
 {
@@ -132,6 +147,15 @@ public:
 
   ///@{
   /**
+   * What tetrahedralizes the non-convex polyhedra that no centre point splits (none by default:
+   * they are dropped and counted).
+   */
+  void SetPolyhedronTetrahedralizer(vtkZooPolyhedronTetrahedralizer* tetrahedralizer);
+  vtkZooPolyhedronTetrahedralizer* GetPolyhedronTetrahedralizer();
+  ///@}
+
+  ///@{
+  /**
    * Statistics of the last update (also in the output's field data).
    */
   vtkIdType GetNumberOfInputCellsOfType(int type) const;
@@ -151,6 +175,9 @@ public:
   vtkGetMacro(NumberOfNonPlanarQuadFaces, vtkIdType);
   vtkGetMacro(NumberOfPyramidsOnKeptFaces, vtkIdType);
   vtkGetMacro(NumberOfInvalidChildren, vtkIdType);
+  vtkGetMacro(NumberOfNonConvexPolyhedra, vtkIdType);
+  vtkGetMacro(NumberOfPolyhedraDropped, vtkIdType);
+  vtkGetMacro(NumberOfPolyhedraTetrahedralized, vtkIdType);
   ///@}
 
 protected:
@@ -185,6 +212,10 @@ protected:
   vtkIdType NumberOfNonPlanarQuadFaces = 0;
   vtkIdType NumberOfPyramidsOnKeptFaces = 0;
   vtkIdType NumberOfInvalidChildren = 0;
+  vtkIdType NumberOfNonConvexPolyhedra = 0;
+  vtkIdType NumberOfPolyhedraDropped = 0;
+  vtkIdType NumberOfPolyhedraTetrahedralized = 0;
+  vtkSmartPointer<vtkZooPolyhedronTetrahedralizer> PolyhedronTetrahedralizer;
 
 private:
   vtkZooCellDecomposition(const vtkZooCellDecomposition&) = delete;

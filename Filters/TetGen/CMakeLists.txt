@@ -4,10 +4,12 @@
 # which finds ZOO_TETGEN_INCLUDE_DIR and ZOO_TETGEN_LIBRARY.
 set(classes
   vtkZooNonConvexShapeSource
-  vtkZooTetGenMesher)
+  vtkZooTetGenMesher
+  vtkZooTetGenPolyhedronTetrahedralizer)
 
 vtk_module_add_module(ZooVolume::FiltersTetGen
-  CLASSES ${classes})
+  CLASSES ${classes}
+  PRIVATE_HEADERS zooTetGenErrors.h)
 vtk_module_include(ZooVolume::FiltersTetGen PRIVATE "${ZOO_TETGEN_INCLUDE_DIR}")
 # Debian's libtet is built as a library (TETLIBRARY): its errors throw an int.
 vtk_module_definitions(ZooVolume::FiltersTetGen PRIVATE TETLIBRARY)

@@ -16,6 +16,8 @@
 
 #include <tetgen.h>
 
+#include "zooTetGenErrors.h"
+
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -163,27 +165,6 @@ private:
   double StartKiB = 0.0;
   double StartMaxKiB = 0.0;
 };
-
-std::string TetGenErrorText(int code)
-{
-  switch (code)
-  {
-    case 1:
-      return "TetGen ran out of memory (the target is too large for this machine)";
-    case 2:
-      return "TetGen reported an internal error";
-    case 3:
-      return "the surface intersects itself (TetGen found intersecting faces)";
-    case 4:
-      return "the surface has a feature too small for TetGen's tolerance";
-    case 5:
-      return "the surface has two faces too close to each other (or intersecting)";
-    case 10:
-      return "TetGen rejected the input surface";
-    default:
-      return "TetGen failed with code " + std::to_string(code);
-  }
-}
 
 // Collects, checks and measures the input surface; returns an error text or "".
 std::string PrepareSurface(vtkPolyData* input, ClosedSurface& surface)
@@ -503,23 +484,8 @@ int vtkZooTetGenMesher::RequestData(
   {
     char detect[] = "pdQz";
     tetgenio intersections;
-    std::string failure;
-    try
-    {
-      tetrahedralize(detect, &in, &intersections);
-    }
-    catch (int code)
-    {
-      failure = TetGenErrorText(code);
-    }
-    catch (const std::bad_alloc&)
-    {
-      failure = "out of memory while checking the surface";
-    }
-    catch (...)
-    {
-      failure = "TetGen failed with an unknown exception";
-    }
+    std::string failure =
+      zoo::RunTetGen(detect, &in, &intersections, "out of memory while checking the surface");
     if (failure.empty() && intersections.numberoftrifaces > 0)
     {
       failure = "the surface intersects itself: " +
@@ -551,22 +517,8 @@ int vtkZooTetGenMesher::RequestData(
     auto out = std::unique_ptr<tetgenio>(new tetgenio);
     const PeakMemoryProbe probe;
     const auto start = std::chrono::steady_clock::now();
-    try
-    {
-      tetrahedralize(switches, &in, out.get());
-    }
-    catch (int code)
-    {
-      failure = TetGenErrorText(code);
-    }
-    catch (const std::bad_alloc&)
-    {
-      failure = "out of memory (the target is too large for this machine)";
-    }
-    catch (...)
-    {
-      failure = "TetGen failed with an unknown exception";
-    }
+    failure = zoo::RunTetGen(
+      switches, &in, out.get(), "out of memory (the target is too large for this machine)");
     this->TetGenSeconds +=
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     this->TetGenPeakMemoryMB = std::max(this->TetGenPeakMemoryMB, probe.PeakMB());

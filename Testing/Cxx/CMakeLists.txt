@@ -11,6 +11,7 @@ vtk_add_test_cxx(ZooVolumeFiltersCxxTests filters_tests
   TestZooImageComparison.cxx
   TestZooCellDecomposition.cxx
   TestZooCellDecompositionMeshes.cxx
+  TestZooCellDecompositionPolyhedra.cxx
   TestZooVisibilitySort.cxx)
 vtk_test_cxx_executable(ZooVolumeFiltersCxxTests filters_tests)
 

@@ -89,6 +89,15 @@ foreach (_case IN ITEMS
     CHECKS -DSTATS=ref.json -DEXR=ref.exr -DMIN_PIXELS_HIT=200 -DPEER=zoo
       -DMAX_RMSE=1e-6 -DMAX_ABS=1e-5)
 endforeach ()
+# General polyhedra: 4x4x4 unit cubes, every other one a VTK_POLYHEDRON (the rest hexahedra),
+# rendered by zoo in software against zoo-reference on the same cubes all written as hexahedra
+# (zoo-reference does not integrate polyhedra). Measured (2026-12-15): bit-identical (RMSE 0).
+zoo_reference_test(ZooSoftwarePolyhedra
+  ARGS --input "${_zoo_ref_data}/polyhedra_cubes_hex.vtu" --size 64x64 --exr ref.exr
+    --stats ref.json
+  PEER_ARGS --projection software --input "${_zoo_ref_data}/polyhedra_cubes.vtu"
+  CHECKS -DSTATS=ref.json -DEXR=ref.exr -DMIN_PIXELS_HIT=1000 -DPEER=zoo
+    -DMAX_RMSE=1e-6 -DMAX_ABS=1e-5)
 # The eye inside the slab (dolly 30): the cells around the eye cross the near plane and are
 # clipped at it (traced per pixel), while zoo-reference integrates from the eye itself. Measured
 # (2026-12-15): RMSE 4.6e-4, max 1.0e-3, the same order over all pixels (the stretch between the

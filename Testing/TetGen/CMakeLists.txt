@@ -8,7 +8,8 @@ vtk_add_test_cxx(ZooVolumeFiltersTetGenCxxTests tetgen_tests
   NO_VALID
   TestZooNonConvexShapeSource.cxx
   TestZooTetGenMesher.cxx
-  TestZooTetGenMesherErrors.cxx)
+  TestZooTetGenMesherErrors.cxx
+  TestZooTetGenPolyhedra.cxx)
 vtk_test_cxx_executable(ZooVolumeFiltersTetGenCxxTests tetgen_tests)
 target_include_directories(ZooVolumeFiltersTetGenCxxTests PRIVATE ${PROJECT_SOURCE_DIR}/Testing/Cxx)
 foreach (test IN LISTS tetgen_tests)

@@ -1,0 +1,58 @@
+// One TetGen run with its failures in words for our messages (Debian's libtet, built as a
+// library, throws its error codes as an int); shared by the mesher and the polyhedron
+// tetrahedralizer.
+#ifndef zooTetGenErrors_h
+#define zooTetGenErrors_h
+
+#include <tetgen.h>
+
+#include <new>
+#include <string>
+
+namespace zoo
+{
+inline std::string TetGenErrorText(int code)
+{
+  switch (code)
+  {
+    case 1:
+      return "TetGen ran out of memory (the target is too large for this machine)";
+    case 2:
+      return "TetGen reported an internal error";
+    case 3:
+      return "the surface intersects itself (TetGen found intersecting faces)";
+    case 4:
+      return "the surface has a feature too small for TetGen's tolerance";
+    case 5:
+      return "the surface has two faces too close to each other (or intersecting)";
+    case 10:
+      return "TetGen rejected the input surface";
+    default:
+      return "TetGen failed with code " + std::to_string(code);
+  }
+}
+
+/// tetrahedralize(switches, in, out); returns "" or what went wrong (`outOfMemory` for that).
+inline std::string RunTetGen(char* switches, tetgenio* in, tetgenio* out, const char* outOfMemory)
+{
+  try
+  {
+    tetrahedralize(switches, in, out);
+  }
+  catch (int code)
+  {
+    return TetGenErrorText(code);
+  }
+  catch (const std::bad_alloc&)
+  {
+    return outOfMemory;
+  }
+  catch (...)
+  {
+    return "TetGen failed with an unknown exception";
+  }
+  return std::string();
+}
+}
+
+#endif

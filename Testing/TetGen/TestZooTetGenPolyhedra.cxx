@@ -1,0 +1,91 @@
+// vtkZooTetGenPolyhedronTetrahedralizer in vtkZooCellDecomposition: a U-shaped prism (star-shaped
+// from no point, so no cone of the decomposition can split it) is tetrahedralized by TetGen with
+// its boundary kept: the volume to 1e-9, every tetrahedron positive, the linear point field exact
+// on the points TetGen adds (the polyhedron's mean value coordinates reproduce linear fields),
+// conforming; and glued to a kept hexahedron by a quad, that hexahedron is split to match.
+
+#include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkZooCellDecomposition.h"
+#include "vtkZooTetGenPolyhedronTetrahedralizer.h"
+
+#include "zooFaceConformity.h"
+#include "zooTestPolyhedra.h"
+#include "zooTestSupport.h"
+
+#include <cmath>
+#include <iostream>
+#include <string>
+
+namespace
+{
+void Check(vtkUnstructuredGrid* input, double volume, const std::string& what,
+  vtkIdType keptHexahedra)
+{
+  vtkNew<vtkZooCellDecomposition> filter;
+  vtkNew<vtkZooTetGenPolyhedronTetrahedralizer> tetgen;
+  filter->SetPolyhedronTetrahedralizer(tetgen);
+  vtkNew<zootest::MessageCounter> messages;
+  messages->Observe(filter);
+  messages->Observe(tetgen);
+  filter->SetInputData(input);
+  filter->Update();
+  vtkUnstructuredGrid* out = filter->GetOutput();
+  ZOO_CHECK(filter->GetNumberOfPolyhedraTetrahedralized() == 1, what + ": tetrahedralized");
+  ZOO_CHECK(filter->GetNumberOfPolyhedraDropped() == 0, what + ": nothing dropped");
+  ZOO_CHECK(messages->Errors == 0 && messages->Warnings == 0,
+    what + ": no messages: " + messages->WarningText + messages->ErrorText);
+  const zoo::FaceConformityReport report = zoo::CheckFaceConformity(out);
+  ZOO_CHECK(report.Mismatches() == 0, what + ": conforming (mismatches " +
+      std::to_string(report.Mismatches()) + ")");
+  double smallest = 0.0;
+  const double v = zoo::GridVolume(out, &smallest);
+  ZOO_CHECK(std::fabs(v - volume) <= 1e-9 * volume,
+    what + ": volume " + std::to_string(v) + " of " + std::to_string(volume));
+  ZOO_CHECK(smallest > 0.0, what + ": every tetrahedron positive");
+  ZOO_CHECK(filter->GetNumberOfOutputCellsOfType(VTK_HEXAHEDRON) == keptHexahedra,
+    what + ": hexahedra kept " + std::to_string(filter->GetNumberOfOutputCellsOfType(VTK_HEXAHEDRON)));
+  vtkDataArray* field = out->GetPointData()->GetArray("linear");
+  double worst = 0.0;
+  for (vtkIdType p = 0; field && p < out->GetNumberOfPoints(); ++p)
+  {
+    double x[3];
+    out->GetPoint(p, x);
+    worst = std::max(worst, std::fabs(field->GetTuple1(p) - zootest::LinearField(x)));
+  }
+  ZOO_CHECK(field && worst < 1e-9, what + ": the linear field exact on every point (error " +
+      std::to_string(worst) + ")");
+  std::cout << what << ": " << out->GetNumberOfCells() << " cells, "
+            << filter->GetNumberOfPointsAdded() << " points added by TetGen\n";
+}
+}
+
+int TestZooTetGenPolyhedra(int, char*[])
+{
+  Check(zootest::UPrism(), 7.0, "U prism", 0);
+
+  // The U with quad sides, and a hexahedron on its outer side x = 3 (points 1, 2, 10, 9):
+  // the shared quad is triangulated by the lowest-id rule on both sides.
+  auto glued = zootest::UPrism(true);
+  const vtkIdType base = glued->GetNumberOfPoints();
+  const double extra[4][3] = { { 4, 0, 0 }, { 4, 3, 0 }, { 4, 3, 1 }, { 4, 0, 1 } };
+  vtkDataArray* field = glued->GetPointData()->GetScalars();
+  for (const auto& x : extra)
+  {
+    glued->GetPoints()->InsertNextPoint(x);
+    field->InsertNextTuple1(zootest::LinearField(x));
+  }
+  const vtkIdType hex[8] = { 1, base + 0, base + 1, 2, 9, base + 3, base + 2, 10 };
+  glued->InsertNextCell(VTK_HEXAHEDRON, 8, hex);
+  Check(glued, 10.0, "U prism glued to a hexahedron", 0);
+
+  if (zootest::Failures())
+  {
+    std::cerr << zootest::Failures() << " check(s) failed\n";
+    return EXIT_FAILURE;
+  }
+  return EXIT_SUCCESS;
+}
