@@ -22,6 +22,10 @@
 #include <queue>
 #include <unordered_map>
 #include <utility>
+#include <atomic>
+#include <condition_variable>
+#include <mutex>
+#include <thread>
 #include <vector>
 
 vtkStandardNewMacro(vtkZooVisibilitySort);
@@ -97,6 +101,42 @@ struct vtkZooVisibilitySort::vtkInternals
   vtkNew<vtkIdTypeArray> Order;
   vtkNew<vtkIdTypeArray> Block;
   vtkIdType Position = 0;
+  // The background sort (SortInBackground): the thread, and how much of Order is final. The
+  // thread only writes Order[i] for i >= Produced and publishes Produced (release); readers take
+  // Order[i] for i < Produced (acquire).
+  std::thread Worker;
+  std::atomic<vtkIdType> Produced{ 0 };
+  std::mutex ProgressMutex;
+  std::condition_variable ProgressChanged;
+  void Publish(vtkIdType count)
+  {
+    {
+      std::lock_guard<std::mutex> lock(this->ProgressMutex);
+      this->Produced.store(count, std::memory_order_release);
+    }
+    this->ProgressChanged.notify_all();
+  }
+  // Blocks until at least `count` cells are final (or the sort is over).
+  vtkIdType WaitFor(vtkIdType count)
+  {
+    vtkIdType produced = this->Produced.load(std::memory_order_acquire);
+    if (produced >= count || !this->Worker.joinable())
+    {
+      return produced;
+    }
+    std::unique_lock<std::mutex> lock(this->ProgressMutex);
+    this->ProgressChanged.wait(lock, [&] {
+      return this->Produced.load(std::memory_order_acquire) >= count;
+    });
+    return this->Produced.load(std::memory_order_acquire);
+  }
+  void Join()
+  {
+    if (this->Worker.joinable())
+    {
+      this->Worker.join();
+    }
+  }
   vtkTimeStamp SortTime;
   vtkMTimeType SortedCameraTime = 0;
   vtkMTimeType SortedModelTime = 0;
@@ -110,6 +150,7 @@ struct vtkZooVisibilitySort::vtkInternals
   void CheckConvexity(vtkDataSet* data);
   void AddSxmpvoEdges(vtkDataSet* data, const double composite[16], const double eyeModel[3],
     const double viewModel[3], bool parallel, int width, int height);
+  // The order into Order (already sized to numCells), published as it grows.
   void Sort(vtkIdType numCells, vtkIdType& cellsInCycles, vtkIdType& cyclesBroken);
   vtkIdType CountCellsInCycles(const std::vector<Index>& remaining,
     const std::vector<char>& emitted) const;
@@ -145,12 +186,22 @@ vtkZooVisibilitySort::vtkZooVisibilitySort()
 {
 }
 
-vtkZooVisibilitySort::~vtkZooVisibilitySort() = default;
+vtkZooVisibilitySort::~vtkZooVisibilitySort()
+{
+  this->Internals->Join();
+}
+
+//------------------------------------------------------------------------------
+void vtkZooVisibilitySort::FinishTraversal()
+{
+  this->Internals->Join();
+}
 
 //------------------------------------------------------------------------------
 bool vtkZooVisibilitySort::BuildAdjacency()
 {
   vtkInternals& in = *this->Internals;
+  in.Join(); // a background sort reads the adjacency
   if (!this->Input)
   {
     return false;
@@ -628,9 +679,9 @@ void vtkZooVisibilitySort::vtkInternals::Sort(
   {
     ++count[t];
   }
-  this->Order->SetNumberOfComponents(1);
-  this->Order->SetNumberOfTuples(numCells);
   vtkIdType* order = this->Order->GetPointer(0);
+  constexpr vtkIdType publishEvery = 4096;
+  vtkIdType nextPublish = publishEvery;
   vtkIdType emittedCount = 0;
   std::vector<char> emitted(static_cast<std::size_t>(numCells), 0);
   std::vector<Index> queue;
@@ -651,6 +702,11 @@ void vtkZooVisibilitySort::vtkInternals::Sort(
   auto emit = [&](Index c) {
     emitted[c] = 1;
     order[emittedCount++] = c;
+    if (emittedCount >= nextPublish)
+    {
+      this->Publish(emittedCount);
+      nextPublish = emittedCount + publishEvery;
+    }
     this->ForEachSuccessor(c, [&](Index t) {
       if (emitted[t])
       {
@@ -715,11 +771,13 @@ void vtkZooVisibilitySort::vtkInternals::Sort(
 void vtkZooVisibilitySort::InitTraversal()
 {
   vtkInternals& in = *this->Internals;
+  in.Join(); // a background sort still running belongs to the previous traversal
   in.Position = 0;
   if (!this->Input)
   {
     vtkErrorMacro("no input to sort");
     in.Order->SetNumberOfTuples(0);
+    in.Produced.store(0, std::memory_order_release);
     in.SortedInput = nullptr;
     return;
   }
@@ -731,6 +789,7 @@ void vtkZooVisibilitySort::InitTraversal()
     in.SortTime > this->Input->GetMTime() && in.SortedCameraTime == cameraTime &&
     in.SortedModelTime == modelTime && in.Order->GetNumberOfTuples() == numCells)
   {
+    in.Produced.store(numCells, std::memory_order_release);
     return; // nothing changed since the last sort
   }
   const auto start = std::chrono::steady_clock::now();
@@ -758,6 +817,7 @@ void vtkZooVisibilitySort::InitTraversal()
     {
       in.Order->SetValue(c, c);
     }
+    in.Produced.store(numCells, std::memory_order_release);
     this->SortSeconds = Seconds(start);
     return;
   }
@@ -858,13 +918,30 @@ void vtkZooVisibilitySort::InitTraversal()
   }
   this->LastSortMode = mode;
 
-  in.Sort(numCells, this->NumberOfCellsInCycles, this->NumberOfCyclesBroken);
-  if (this->Direction == FRONT_TO_BACK)
+  in.Order->SetNumberOfComponents(1);
+  in.Order->SetNumberOfTuples(numCells);
+  in.Produced.store(0, std::memory_order_release);
+  // Front to back is the reverse of the whole order: nothing can be handed out before the end.
+  const bool reverse = this->Direction == FRONT_TO_BACK;
+  auto run = [this, numCells, reverse, start] {
+    vtkInternals& internals = *this->Internals;
+    internals.Sort(numCells, this->NumberOfCellsInCycles, this->NumberOfCyclesBroken);
+    if (reverse)
+    {
+      vtkIdType* order = internals.Order->GetPointer(0);
+      std::reverse(order, order + numCells);
+    }
+    this->SortSeconds = Seconds(start);
+    internals.Publish(numCells);
+  };
+  if (this->SortInBackground && !reverse)
   {
-    vtkIdType* order = in.Order->GetPointer(0);
-    std::reverse(order, order + numCells);
+    in.Worker = std::thread(run);
   }
-  this->SortSeconds = Seconds(start);
+  else
+  {
+    run();
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -874,9 +951,12 @@ vtkIdTypeArray* vtkZooVisibilitySort::GetNextCells()
   const vtkIdType total = in.Order->GetNumberOfTuples();
   if (in.Position >= total)
   {
+    in.Join(); // the statistics are final now
     return nullptr;
   }
-  const vtkIdType n = std::min<vtkIdType>(this->MaxCellsReturned, total - in.Position);
+  // In the background: as soon as a full block (or the rest) is final.
+  const vtkIdType ready = in.WaitFor(std::min(total, in.Position + this->MaxCellsReturned));
+  const vtkIdType n = std::min<vtkIdType>(this->MaxCellsReturned, ready - in.Position);
   in.Block->SetNumberOfComponents(1);
   in.Block->SetNumberOfTuples(n);
   std::copy(in.Order->GetPointer(in.Position), in.Order->GetPointer(in.Position) + n,
@@ -921,6 +1001,7 @@ void vtkZooVisibilitySort::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   const char* names[] = { "Mpvo", "Sxmpvo", "Auto" };
   os << indent << "SortMode: " << names[this->SortMode] << "\n";
+  os << indent << "SortInBackground: " << (this->SortInBackground ? "On" : "Off") << "\n";
   os << indent << "ViewportSize: " << this->ViewportSize[0] << " x " << this->ViewportSize[1]
      << "\n";
   os << indent << "LastSortMode: " << names[this->LastSortMode] << "\n";

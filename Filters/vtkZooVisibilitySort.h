@@ -41,7 +41,12 @@
  * body).
  *
  * GetNextCells hands the order out in blocks of at most MaxCellsReturned; FRONT_TO_BACK hands out
- * the reverse of the back-to-front order. Bad input (faces of more than two cells, faces of zero
+ * the reverse of the back-to-front order. With SortInBackground on, InitTraversal prepares the
+ * view (face sides, SXMPVO's per-pixel pass) and returns while a thread of its own runs the
+ * queue; GetNextCells hands out each block as soon as it is final, so a consumer (the
+ * projected-cell mapper's projection) works on the back cells while the sort is still ordering
+ * the front ones. The statistics of the traversal are final once GetNextCells has returned
+ * nullptr (or after FinishTraversal()). Front to back always waits for the whole order. Bad input (faces of more than two cells, faces of zero
  * area, inverted neighbours, no camera) gives one warning per mesh and still a complete order of
  * every cell; no cells gives an empty traversal.
  *
@@ -99,6 +104,19 @@ public:
 
   ///@{
   /**
+   * Run the queue of the sort on a thread of its own, handing out blocks as they become final
+   * (default off).
+   */
+  vtkSetMacro(SortInBackground, bool);
+  vtkGetMacro(SortInBackground, bool);
+  vtkBooleanMacro(SortInBackground, bool);
+  ///@}
+
+  /// Waits for a background sort to finish (GetNextCells' nullptr does the same).
+  void FinishTraversal();
+
+  ///@{
+  /**
    * Facts of the last InitTraversal: the mode used (Mpvo or Sxmpvo), the cells on visibility
    * cycles, the cycles broken, the SXMPVO edges added, the seconds of the sort alone.
    */
@@ -129,6 +147,7 @@ protected:
   ~vtkZooVisibilitySort() override;
 
   int SortMode = Auto;
+  bool SortInBackground = false;
   int ViewportSize[2] = { 0, 0 };
   int LastSortMode = Mpvo;
   vtkIdType NumberOfCellsInCycles = 0;

@@ -39,6 +39,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <set>
 #include <string>
 #include <thread>
@@ -86,6 +87,33 @@ struct vtkZooProjectedCellMapper::vtkInternals
   unsigned long TransferFunctionVersion = 0; // counts the rebuilds of TransferFunction
 
   std::vector<vtkIdType> Order;
+  // A sort still running in the background (OverlapSortAndProjection): the projection takes its
+  // blocks through EnsureOrder as it reaches them; WaitedSeconds counts the time it waited.
+  vtkZooVisibilitySort* PendingSort = nullptr;
+  double WaitedSeconds = 0.0;
+  // Makes Order hold at least `count` cells (all that remain when count exceeds them).
+  void EnsureOrder(vtkIdType count)
+  {
+    if (!this->PendingSort || static_cast<vtkIdType>(this->Order.size()) >= count)
+    {
+      return;
+    }
+    const auto start = std::chrono::steady_clock::now();
+    while (static_cast<vtkIdType>(this->Order.size()) < count)
+    {
+      vtkIdTypeArray* block = this->PendingSort->GetNextCells();
+      if (!block)
+      {
+        this->PendingSort = nullptr;
+        break;
+      }
+      const vtkIdType* ids = block->GetPointer(0);
+      this->Order.insert(this->Order.end(), ids, ids + block->GetNumberOfTuples());
+    }
+    this->WaitedSeconds +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+  void FinishOrder() { this->EnsureOrder(std::numeric_limits<vtkIdType>::max()); }
   // What the order was made for.
   struct OrderKey
   {
@@ -136,15 +164,18 @@ zoo::FanStatistics vtkZooProjectedCellMapper::vtkInternals::ProjectHardware(
   std::vector<zoo::ProjectedPoint> projected;
   zoo::ProjectPoints(mesh, view, threads, projected);
   const vtkIdType blockCells = 4096;
-  const vtkIdType n = static_cast<vtkIdType>(in.Order.size());
+  // The whole order, or (a sort in the background) the cells it will hand out.
+  const vtkIdType n = in.PendingSort ? mesh.NumberOfCells : static_cast<vtkIdType>(in.Order.size());
   std::vector<std::vector<zoo::FanVertex>> blocks(threads);
   std::vector<zoo::FanStatistics> stats(threads);
   vtkRenderWindow* window = ren->GetRenderWindow();
   for (vtkIdType start = 0; start < n; start += blockCells * threads)
   {
+    in.EnsureOrder(std::min(n, start + blockCells * threads));
+    const vtkIdType available = static_cast<vtkIdType>(in.Order.size());
     auto build = [&](int t) {
-      const vtkIdType begin = std::min(n, start + t * blockCells);
-      const vtkIdType end = std::min(n, begin + blockCells);
+      const vtkIdType begin = std::min(available, start + t * blockCells);
+      const vtkIdType end = std::min(available, begin + blockCells);
       blocks[t].clear();
       zoo::BuildCellFans(mesh, projected, in.TransferFunction, view, settings, in.Order.data(),
         begin, end, blocks[t], stats[t]);
@@ -585,12 +616,21 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     sort->SetCamera(camera);
     sort->SetModelTransform(matrix);
     sort->SetDirectionToBackToFront();
-    sort->SetMaxCellsReturned(1 << 16);
+    // In the background the blocks are smaller: the projection starts on the first one.
+    const bool overlap = this->OverlapSortAndProjection && sort == in.Sort.GetPointer() &&
+      this->ProjectionMode == PROJECTION_HARDWARE;
+    in.Sort->SetSortInBackground(overlap);
+    sort->SetMaxCellsReturned(overlap ? 4096 : 1 << 16);
     sort->InitTraversal();
-    while (vtkIdTypeArray* block = sort->GetNextCells())
+    in.PendingSort = overlap ? in.Sort.GetPointer() : nullptr;
+    in.WaitedSeconds = 0.0;
+    if (!overlap)
     {
-      const vtkIdType* ids = block->GetPointer(0);
-      in.Order.insert(in.Order.end(), ids, ids + block->GetNumberOfTuples());
+      while (vtkIdTypeArray* block = sort->GetNextCells())
+      {
+        const vtkIdType* ids = block->GetPointer(0);
+        in.Order.insert(in.Order.end(), ids, ids + block->GetNumberOfTuples());
+      }
     }
   }
   this->SortSeconds = reuseOrder ? 0.0 : SecondsSince(sortStart);
@@ -612,6 +652,7 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     vtkErrorMacro(<< "The scalar array has " << in.Scalars.size() << " tuples for "
                   << (in.CellScalars ? mesh.NumberOfCells : mesh.NumberOfPoints)
                   << (in.CellScalars ? " cells" : " points") << ": nothing drawn");
+    in.FinishOrder();
     this->InvokeEvent(vtkCommand::VolumeMapperRenderEndEvent, nullptr);
     return;
   }
@@ -685,6 +726,7 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     settings.Progress = [this](double fraction) {
       this->InvokeEvent(vtkCommand::VolumeMapperRenderProgressEvent, &fraction);
     };
+    in.FinishOrder(); // a hardware projection that fell back: the whole order first
     const zoo::RasterStatistics stats = zoo::RasterizeCells(mesh, in.Order.data(),
       static_cast<vtkIdType>(in.Order.size()), in.TransferFunction, view, settings, in.Image);
     this->NumberOfCellsDrawn = stats.CellsDrawn;
@@ -714,7 +756,10 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   in.FloatImage->GetPointData()->SetScalars(rgba);
   in.HaveImage = true;
-  this->ProjectionSeconds = SecondsSince(projectionStart);
+  in.FinishOrder(); // after an abort too: the order is kept for the next render
+  // The time the projection waited for the background sort is the sort's share of the frame.
+  this->SortSeconds += in.WaitedSeconds;
+  this->ProjectionSeconds = SecondsSince(projectionStart) - in.WaitedSeconds;
   // vtkAbstractMapper's own measure, read by LOD props and ParaView.
   this->TimeToDraw = this->DecompositionSeconds + this->SortSeconds + this->ProjectionSeconds;
 
@@ -738,6 +783,8 @@ void vtkZooProjectedCellMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SortMode: " << sortNames[this->SortMode] << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "UseDepthBuffer: " << (this->UseDepthBuffer ? "On" : "Off") << "\n";
+  os << indent << "OverlapSortAndProjection: " << (this->OverlapSortAndProjection ? "On" : "Off")
+     << "\n";
   os << indent << "NumberOfCellsDrawn: " << this->NumberOfCellsDrawn << "\n";
   os << indent << "NumberOfCellsTraced: " << this->NumberOfCellsTraced << "\n";
   os << indent << "NumberOfTransparentCells: " << this->NumberOfTransparentCells << "\n";

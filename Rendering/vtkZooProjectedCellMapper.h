@@ -129,6 +129,18 @@ public:
 
   ///@{
   /**
+   * Hardware projection with the exact sort: run the sort's queue on a thread of its own and
+   * project each block of cells as soon as the sort has made it final (default on). The sort's
+   * share of the frame (GetSortSeconds) is then the time before the first block plus the time the
+   * projection waited for later ones; the image is the same.
+   */
+  vtkSetMacro(OverlapSortAndProjection, bool);
+  vtkGetMacro(OverlapSortAndProjection, bool);
+  vtkBooleanMacro(OverlapSortAndProjection, bool);
+  ///@}
+
+  ///@{
+  /**
    * Whether opaque geometry already drawn hides the volume behind it (default on): the
    * window's depth buffer is read before the cells are projected.
    */
@@ -188,6 +200,7 @@ protected:
   int SortMode = SORT_AUTO;
   int NumberOfThreads = 1;
   bool UseDepthBuffer = true;
+  bool OverlapSortAndProjection = true;
   vtkIdType NumberOfCellsDrawn = 0;
   vtkIdType NumberOfCellsTraced = 0;
   vtkIdType NumberOfTransparentCells = 0;

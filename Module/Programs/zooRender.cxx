@@ -245,6 +245,7 @@ void RecordZooFrame(const ZooRenderView& view, ZooRenderFrames& frames)
     ? "hardware"
     : "software";
   m["threads"] = zoo->GetNumberOfThreads();
+  m["overlap"] = zoo->GetOverlapSortAndProjection();
   m["cells_drawn"] = static_cast<Json::Int64>(zoo->GetNumberOfCellsDrawn());
   m["cells_traced"] = static_cast<Json::Int64>(zoo->GetNumberOfCellsTraced());
   m["cells_transparent"] = static_cast<Json::Int64>(zoo->GetNumberOfTransparentCells());
@@ -473,6 +474,7 @@ void UseVisibilitySort(const ZooRenderOptions& options, const ZooRenderVolume& v
     zoo->SetProjectionMode(options.Projection == "software"
         ? vtkZooProjectedCellMapper::PROJECTION_SOFTWARE
         : vtkZooProjectedCellMapper::PROJECTION_HARDWARE);
+    zoo->SetOverlapSortAndProjection(options.Overlap);
     return;
   }
   if (options.Mapper != "vtk-pt" || options.Sort == "centroid")
@@ -512,6 +514,10 @@ int main(int argc, char* argv[])
   if (options.ProjectionGiven && options.Mapper != "zoo")
   {
     Fail("--projection applies to zoo");
+  }
+  if (options.OverlapGiven && options.Mapper != "zoo")
+  {
+    Fail("--overlap applies to zoo");
   }
   if (options.Sort.empty())
   {

@@ -115,6 +115,8 @@ std::string ZooRenderUsage()
        "  --projection MODE   zoo's cell projection: hardware (triangle fans composited by OpenGL\n"
        "                      in a float framebuffer, default) or software (per-pixel, exact)\n"
        "  --threads N         zoo's projection threads (default: the hardware's concurrency)\n"
+       "  --overlap on|off    zoo in hardware: the exact sort on its own thread, each block\n"
+       "                      projected as soon as it is sorted (default on)\n"
        "  --help              this text\n"
        "The images are those of the first frame; with --frames N > 1 the stats give the median\n"
        "of frames 2..N as median_frame_s. NaN or infinite scalars are reported and drawn\n"
@@ -150,7 +152,8 @@ bool ZooParseRenderOptions(int argc, char* argv[], ZooRenderOptions& o, std::str
       arg == "--frames" || arg == "--azimuth" || arg == "--start-azimuth" ||
       arg == "--elevation" || arg == "--zoom" || arg == "--dolly" || arg == "--background" ||
       arg == "--tf" || arg == "--output" || arg == "--exr" || arg == "--stats" ||
-      arg == "--window" || arg == "--sort" || arg == "--projection" || arg == "--threads")
+      arg == "--window" || arg == "--sort" || arg == "--projection" || arg == "--threads" ||
+      arg == "--overlap")
     {
       if (!value(v))
       {
@@ -291,6 +294,16 @@ bool ZooParseRenderOptions(int argc, char* argv[], ZooRenderOptions& o, std::str
         }
         o.Projection = v;
         o.ProjectionGiven = true;
+      }
+      else if (arg == "--overlap")
+      {
+        if (v != "on" && v != "off")
+        {
+          error = "bad --overlap '" + v + "': expected on or off";
+          return false;
+        }
+        o.Overlap = v == "on";
+        o.OverlapGiven = true;
       }
       else if (arg == "--threads")
       {

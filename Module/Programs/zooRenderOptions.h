@@ -28,6 +28,8 @@ struct ZooRenderOptions
   std::string Sort;               // --sort centroid|auto|mpvo|sxmpvo (empty: the mapper's default)
   std::string Projection = "hardware"; // --projection hardware|software (zoo only)
   bool ProjectionGiven = false;
+  bool Overlap = true; // --overlap on|off (zoo only): the sort on its own thread
+  bool OverlapGiven = false;
   int Threads = 0;                // --threads N (zoo only; 0: the hardware's concurrency)
   bool Help = false;              // --help
 };

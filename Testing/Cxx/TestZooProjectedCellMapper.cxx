@@ -217,6 +217,21 @@ int TestZooProjectedCellMapper(int argc, char* argv[])
   ZOO_CHECK(Pixels(mapper->GetFloatImage()) == alone, "threads do not change the image");
   mapper->SetNumberOfThreads(1);
 
+  // The sort on its own thread feeding the projection, or before it: the same image. (A new sort
+  // mode forces a new sort; the beam is convex, so auto and MPVO give the same order.)
+  ZOO_CHECK(mapper->GetOverlapSortAndProjection(), "the sort overlaps the projection by default");
+  mapper->SetSortMode(vtkZooProjectedCellMapper::SORT_MPVO);
+  window->Render();
+  const double overlappedSort = mapper->GetSortSeconds();
+  const std::vector<float> overlapped = Pixels(mapper->GetFloatImage());
+  mapper->SetOverlapSortAndProjection(false);
+  mapper->SetSortModeToAuto();
+  window->Render();
+  ZOO_CHECK(overlappedSort > 0.0 && mapper->GetSortSeconds() > 0.0, "both sorted anew");
+  ZOO_CHECK(overlapped == alone && Pixels(mapper->GetFloatImage()) == alone,
+    "the background sort does not change the image");
+  mapper->SetOverlapSortAndProjection(true);
+
   // The visibility-sorting filter's output (the decomposed mesh with its order attached) drawn
   // as it is: the same order, so the same image.
   vtkNew<vtkZooVisibilitySortFilter> sortFilter;

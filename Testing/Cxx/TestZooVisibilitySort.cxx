@@ -586,9 +586,72 @@ void TestFilter()
 }
 }
 
+// The sort on its own thread (SortInBackground) hands out the same order, in blocks no larger
+// than asked, on a large enough block that blocks are handed out while it still runs; its
+// statistics are final after the last block; front to back still works (it waits).
+void TestBackgroundSort()
+{
+  vtkSmartPointer<vtkUnstructuredGrid> grid = Block(12);
+  const vtkIdType n = grid->GetNumberOfCells();
+  const double eye[3] = { 20, 9, 7 }, focal[3] = { 6, 6, 6 };
+  for (int mode : { vtkZooVisibilitySort::Mpvo, vtkZooVisibilitySort::Sxmpvo })
+  {
+    for (int direction = 0; direction < 2; ++direction)
+    {
+      vtkNew<vtkZooVisibilitySort> foreground, background;
+      std::vector<vtkIdType> orders[2];
+      int largest = 0;
+      vtkZooVisibilitySort* sorts[2] = { foreground, background };
+      for (int b = 0; b < 2; ++b)
+      {
+        vtkZooVisibilitySort* sort = sorts[b];
+        sort->SetInput(grid);
+        sort->SetSortMode(mode);
+        sort->SetViewportSize(64, 64);
+        sort->SetDirection(direction);
+        sort->SetCamera(Camera(eye, focal, false));
+        sort->SetSortInBackground(b == 1);
+        sort->SetMaxCellsReturned(97);
+        sort->InitTraversal();
+        while (vtkIdTypeArray* block = sort->GetNextCells())
+        {
+          largest = std::max(largest, static_cast<int>(block->GetNumberOfTuples()));
+          for (vtkIdType i = 0; i < block->GetNumberOfTuples(); ++i)
+          {
+            orders[b].push_back(block->GetValue(i));
+          }
+        }
+      }
+      const std::string what = std::string(mode == vtkZooVisibilitySort::Mpvo ? "MPVO" : "SXMPVO") +
+        (direction ? " front to back" : " back to front") + " in the background";
+      ZOO_CHECK(IsPermutation(orders[1], n), what + ": every cell once");
+      ZOO_CHECK(orders[0] == orders[1], what + ": the same order as in the foreground");
+      ZOO_CHECK(largest <= 97, what + ": blocks no larger than MaxCellsReturned");
+      ZOO_CHECK(background->GetLastSortMode() == foreground->GetLastSortMode() &&
+          background->GetNumberOfCellsInCycles() == foreground->GetNumberOfCellsInCycles() &&
+          background->GetSortSeconds() > 0.0,
+        what + ": the statistics after the last block");
+    }
+  }
+  // A traversal abandoned half way, then a new one: no wait on the old thread, no mix-up.
+  vtkNew<vtkZooVisibilitySort> sort;
+  sort->SetInput(grid);
+  sort->SetSortInBackground(true);
+  sort->SetMaxCellsReturned(50);
+  sort->SetCamera(Camera(eye, focal, false));
+  sort->InitTraversal();
+  sort->GetNextCells();
+  const double other[3] = { -8, 2, 3 };
+  sort->SetCamera(Camera(other, focal, false));
+  const std::vector<vtkIdType> order = Traverse(sort, 50);
+  ZOO_CHECK(IsPermutation(order, n), "a second traversal after an abandoned one: every cell once");
+  sort->InitTraversal(); // and destroyed while running: the destructor waits for the thread
+}
+
 int TestZooVisibilitySort(int, char*[])
 {
   TestConvexBlock();
+  TestBackgroundSort();
   TestCycle();
   TestBadInput();
   TestFilter();

@@ -288,6 +288,10 @@ zoo_render_test(BadProjection EXPECT failure ARGS --mapper zoo --projection gpu
   CHECKS "-DEXPECT_STDERR=${_e}bad --projection 'gpu': expected hardware or software")
 zoo_render_test(ProjectionNeedsZoo EXPECT failure ARGS --mapper vtk-pt --projection software
   CHECKS "-DEXPECT_STDERR=${_e}--projection applies to zoo")
+zoo_render_test(BadOverlap EXPECT failure ARGS --mapper zoo --overlap maybe
+  CHECKS "-DEXPECT_STDERR=${_e}bad --overlap 'maybe': expected on or off")
+zoo_render_test(OverlapNeedsZoo EXPECT failure ARGS --mapper vtk-pt --overlap off
+  CHECKS "-DEXPECT_STDERR=${_e}--overlap applies to zoo")
 zoo_render_test(BadSort EXPECT failure ARGS --mapper vtk-pt --sort random
   CHECKS "-DEXPECT_STDERR=${_e}bad --sort 'random'")
 
