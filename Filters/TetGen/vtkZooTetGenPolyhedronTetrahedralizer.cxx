@@ -55,9 +55,26 @@ bool vtkZooTetGenPolyhedronTetrahedralizer::Tetrahedralize(
     }
   }
 
+  // Intersecting faces first, with TetGen's detection switch d (a failing meshing run of TetGen
+  // 1.5 frees its memory twice while its exception unwinds, so a self-intersecting polyhedron
+  // must not reach it).
+  std::string failure;
+  {
+    char detect[] = "pdQz";
+    tetgenio intersections;
+    failure = zoo::RunTetGen(detect, &in, &intersections, "out of memory");
+    if (failure.empty() && intersections.numberoftrifaces > 0)
+    {
+      failure = "its faces intersect each other (" +
+        std::to_string(intersections.numberoftrifaces) + " faces)";
+    }
+  }
   tetgenio out;
   char switches[] = "pYQz";
-  std::string failure = zoo::RunTetGen(switches, &in, &out, "out of memory");
+  if (failure.empty())
+  {
+    failure = zoo::RunTetGen(switches, &in, &out, "out of memory");
+  }
   if (failure.empty() && (out.numberoftetrahedra <= 0 || out.numberofpoints < n))
   {
     failure = "TetGen returned no tetrahedra";

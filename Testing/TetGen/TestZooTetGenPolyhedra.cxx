@@ -82,6 +82,28 @@ int TestZooTetGenPolyhedra(int, char*[])
   glued->InsertNextCell(VTK_HEXAHEDRON, 8, hex);
   Check(glued, 10.0, "U prism glued to a hexahedron", 0);
 
+  // Self-intersecting: the U's left arm bent over the slot into the right arm. TetGen's check
+  // finds it; a warning, the polyhedron dropped and counted, no crash.
+  {
+    auto bent = zootest::UPrism();
+    bent->GetPoints()->SetPoint(14, 2.5, 3.0, 1.0); // above (1, 3, 0)
+    vtkNew<vtkZooCellDecomposition> filter;
+    vtkNew<vtkZooTetGenPolyhedronTetrahedralizer> tetgen;
+    filter->SetPolyhedronTetrahedralizer(tetgen);
+    vtkNew<zootest::MessageCounter> messages;
+    messages->Observe(filter);
+    messages->Observe(tetgen);
+    filter->SetInputData(bent);
+    filter->Update();
+    ZOO_CHECK(filter->GetNumberOfPolyhedraDropped() == 1 &&
+        filter->GetNumberOfPolyhedraTetrahedralized() == 0 &&
+        filter->GetOutput()->GetNumberOfCells() == 0,
+      "self-intersecting polyhedron dropped (dropped " +
+        std::to_string(filter->GetNumberOfPolyhedraDropped()) + ")");
+    ZOO_CHECK(messages->WarningText.find("intersect") != std::string::npos,
+      "a warning that says the faces intersect: " + messages->WarningText + messages->ErrorText);
+  }
+
   if (zootest::Failures())
   {
     std::cerr << zootest::Failures() << " check(s) failed\n";
