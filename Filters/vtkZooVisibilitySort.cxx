@@ -144,6 +144,12 @@ struct vtkZooVisibilitySort::vtkInternals
 
   // Per view.
   std::vector<std::uint8_t> AToB;          // interior face i: edge A -> B (else B -> A)
+  // Per view, by cell (made in parallel from AToB): the cell across each of its interior faces
+  // that comes after it, or -1 (same indexing as the adjacency's CellFaces), and the number of
+  // cells that come before it. The queue then reads each cell's successors in one run instead of
+  // three scattered reads per face.
+  std::vector<Index> Successor;
+  std::vector<Index> Predecessors;
   std::vector<Index> ExtraOffsets;         // SXMPVO edges, CSR by source cell
   std::vector<Index> ExtraTargets;
 
@@ -161,13 +167,10 @@ struct vtkZooVisibilitySort::vtkInternals
     const zoo::FaceAdjacency& adj = this->Adjacency;
     for (Index k = adj.CellOffsets[c]; k < adj.CellOffsets[c + 1]; ++k)
     {
-      const Index face = adj.CellFaces[k];
-      const Index a = adj.InteriorCells[2 * face];
-      const Index b = adj.InteriorCells[2 * face + 1];
-      const Index source = this->AToB[face] ? a : b;
-      if (source == c && a != b)
+      const Index t = this->Successor[k];
+      if (t >= 0)
       {
-        f(this->AToB[face] ? b : a);
+        f(t);
       }
     }
     if (!this->ExtraOffsets.empty())
@@ -663,18 +666,7 @@ vtkIdType vtkZooVisibilitySort::vtkInternals::CountCellsInCycles(
 void vtkZooVisibilitySort::vtkInternals::Sort(
   vtkIdType numCells, vtkIdType& cellsInCycles, vtkIdType& cyclesBroken)
 {
-  const zoo::FaceAdjacency& adj = this->Adjacency;
-  std::vector<Index> count(static_cast<std::size_t>(numCells), 0);
-  const Index numInterior = static_cast<Index>(adj.InteriorCells.size() / 2);
-  for (Index f = 0; f < numInterior; ++f)
-  {
-    const Index a = adj.InteriorCells[2 * f];
-    const Index b = adj.InteriorCells[2 * f + 1];
-    if (a != b)
-    {
-      ++count[this->AToB[f] ? b : a];
-    }
-  }
+  std::vector<Index>& count = this->Predecessors;
   for (Index t : this->ExtraTargets)
   {
     ++count[t];
@@ -885,6 +877,35 @@ void vtkZooVisibilitySort::InitTraversal()
       else
       {
         in.AToB[f] = a < b ? 1 : 0; // tie: the lower id first
+      }
+    }
+  });
+
+  // Per cell: its successors across its faces, and how many cells come before it.
+  in.Successor.resize(adj.CellFaces.size());
+  in.Predecessors.assign(static_cast<std::size_t>(numCells), 0);
+  vtkSMPTools::For(0, numCells, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType c = begin; c < end; ++c)
+    {
+      for (Index k = adj.CellOffsets[c]; k < adj.CellOffsets[c + 1]; ++k)
+      {
+        const Index face = adj.CellFaces[k];
+        const Index a = adj.InteriorCells[2 * face];
+        const Index b = adj.InteriorCells[2 * face + 1];
+        const Index source = in.AToB[face] ? a : b;
+        in.Successor[k] = -1;
+        if (a == b)
+        {
+          continue;
+        }
+        if (source == c)
+        {
+          in.Successor[k] = in.AToB[face] ? b : a;
+        }
+        else
+        {
+          ++in.Predecessors[c];
+        }
       }
     }
   });
