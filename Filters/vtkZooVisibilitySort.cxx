@@ -849,8 +849,24 @@ void vtkZooVisibilitySort::InitTraversal()
       points.Get(adj.InteriorPlane[3 * f], p0);
       points.Get(adj.InteriorPlane[3 * f + 1], p1);
       points.Get(adj.InteriorPlane[3 * f + 2], p2);
-      zoo::Sub(p1, p0, u);
-      zoo::Sub(p2, p0, v);
+      const Index fourth = adj.InteriorPlaneFourth.empty() ? -1 : adj.InteriorPlaneFourth[f];
+      if (fourth >= 0)
+      {
+        // A quad: the cross product of the diagonals, through the corners' mean.
+        double p3[3];
+        points.Get(fourth, p3);
+        zoo::Sub(p2, p0, u);
+        zoo::Sub(p3, p1, v);
+        for (int k = 0; k < 3; ++k)
+        {
+          p0[k] = 0.25 * (p0[k] + p1[k] + p2[k] + p3[k]);
+        }
+      }
+      else
+      {
+        zoo::Sub(p1, p0, u);
+        zoo::Sub(p2, p0, v);
+      }
       zoo::Cross(u, v, n); // out of A, into B
       double side, scale;
       if (parallel)

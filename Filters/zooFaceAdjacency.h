@@ -134,10 +134,17 @@ struct FaceAdjacency
   using Index = std::int32_t;
 
   vtkIdType NumberOfCells = 0;
-  // Interior face i: cells InteriorCells[2i] (A) and InteriorCells[2i+1] (B); the corners
-  // InteriorPlane[3i..3i+2] span its plane, (p1 - p0) x (p2 - p0) pointing out of A into B.
+  // Interior face i: cells InteriorCells[2i] (A) and InteriorCells[2i+1] (B). Its plane: the
+  // corners InteriorPlane[3i..3i+2], normal (p1 - p0) x (p2 - p0) out of A into B: for a
+  // triangle its corners, for a larger polygon the three spanning its largest triangle. A quad
+  // has its first three corners there (A's outward winding) and the fourth in
+  // InteriorPlaneFourth[i]: its plane is the mean plane, normal the cross product of the
+  // diagonals (p2 - p0) x (p3 - p1) through the four corners' mean, not the plane of three of
+  // them (they differ on a slightly non-planar quad). InteriorPlaneFourth is empty when the mesh
+  // has no interior quad, else -1 for the faces that are not quads.
   std::vector<Index> InteriorCells;
   std::vector<Index> InteriorPlane;
+  std::vector<Index> InteriorPlaneFourth;
   // Cell c's interior faces: CellFaces[CellOffsets[c] .. CellOffsets[c + 1]).
   std::vector<Index> CellOffsets;
   std::vector<Index> CellFaces;
@@ -168,6 +175,7 @@ struct FaceAdjacency
   {
     return sizeof(Index) *
       (this->InteriorCells.capacity() + this->InteriorPlane.capacity() +
+        this->InteriorPlaneFourth.capacity() +
         this->CellOffsets.capacity() + this->CellFaces.capacity() + this->ExteriorCell.capacity() +
         this->ExteriorOffsets.capacity() + this->ExteriorPoints.capacity());
   }
@@ -321,9 +329,28 @@ inline void BuildFaceAdjacency(vtkDataSet* data, FaceAdjacency& adj)
     }
     adj.InteriorCells.push_back(a.Cell);
     adj.InteriorCells.push_back(b.Cell);
-    for (int i = 0; i < 3; ++i)
+    if (a.N == 4)
     {
-      adj.InteriorPlane.push_back(a.Ids[best[i]]);
+      if (adj.InteriorPlaneFourth.empty())
+      {
+        adj.InteriorPlaneFourth.assign(adj.InteriorCells.size() / 2 - 1, -1);
+      }
+      for (int i = 0; i < 3; ++i)
+      {
+        adj.InteriorPlane.push_back(a.Ids[i]);
+      }
+      adj.InteriorPlaneFourth.push_back(a.Ids[3]);
+    }
+    else
+    {
+      for (int i = 0; i < 3; ++i)
+      {
+        adj.InteriorPlane.push_back(a.Ids[best[i]]);
+      }
+      if (!adj.InteriorPlaneFourth.empty())
+      {
+        adj.InteriorPlaneFourth.push_back(-1);
+      }
     }
     ++degree[a.Cell];
     ++degree[b.Cell];
@@ -350,6 +377,7 @@ inline void BuildFaceAdjacency(vtkDataSet* data, FaceAdjacency& adj)
   }
   adj.InteriorCells.shrink_to_fit();
   adj.InteriorPlane.shrink_to_fit();
+  adj.InteriorPlaneFourth.shrink_to_fit();
   adj.ExteriorCell.shrink_to_fit();
   adj.ExteriorOffsets.shrink_to_fit();
   adj.ExteriorPoints.shrink_to_fit();
