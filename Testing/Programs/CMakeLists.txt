@@ -265,6 +265,33 @@ foreach (_mesh vtk_post_tet su2_knowles_beam_mixed disk_out_ref_hex)
     endforeach ()
   endforeach ()
 endforeach ()
+# The same for auto on the large shared meshes (ZOO_DATA_DIR), each from the five views; skipped,
+# saying so, when a mesh is absent. (Testing/Benchmarks/sortcheck_shared.py adds the centre sort's
+# violations beside them.)
+foreach (_mesh bluntfin_hex.vtu bluntfin_tet5.vtu comb_hex.vtu heating_coil_fluid_mixed.vtu
+    lox_post_tet6.vtu)
+  foreach (_view IN LISTS _zoo_sortcheck_views)
+    string(REPLACE "::" ";" _view_args "${_view}")
+    list(POP_FRONT _view_args _view_name)
+    get_filename_component(_stem "${_mesh}" NAME_WE)
+    set(_name "ZooVolume::Programs-zoo-sortcheck-shared-${_stem}-${_view_name}-auto")
+    if (EXISTS "${_zoo_shared}/${_mesh}")
+      add_test(NAME "${_name}"
+        COMMAND zoo-sortcheck --input "${_zoo_shared}/${_mesh}" --sort auto --size 128x96
+          --threads 2 ${_view_args} --max-violating-pixels 0
+          --json "${_zoo_sortcheck_out}/shared-${_stem}-${_view_name}.json")
+      set_tests_properties("${_name}" PROPERTIES
+        PASS_REGULAR_EXPRESSION "zoo-sortcheck: auto .*violating_pixels 0 of [1-9]"
+        FAIL_REGULAR_EXPRESSION "error:|more than the"
+        TIMEOUT 300)
+    else ()
+      add_test(NAME "${_name}"
+        COMMAND "${CMAKE_COMMAND}" -E echo "ZOO_SKIP: ${_zoo_shared}/${_mesh} is absent")
+      set_tests_properties("${_name}" PROPERTIES SKIP_REGULAR_EXPRESSION "ZOO_SKIP:")
+    endif ()
+  endforeach ()
+endforeach ()
+
 add_test(NAME ZooVolume::Programs-zoo-sortcheck-Help COMMAND zoo-sortcheck --help)
 set_tests_properties(ZooVolume::Programs-zoo-sortcheck-Help PROPERTIES
   PASS_REGULAR_EXPRESSION "--sort NAME.*centroid")
