@@ -10,5 +10,8 @@ if [ "${ZOO_WITH_PARAVIEW:-1}" != 0 ]; then
 fi
 (cd build && env -u DISPLAY ctest --output-on-failure -j "$(nproc)" "$@")
 if [ "${ZOO_WITH_PARAVIEW:-1}" != 0 ]; then
-  (cd build-paraview && env -u DISPLAY ctest --output-on-failure "$@")
+  # One private Xvfb for the whole plugin suite (Debian's ParaView is X-only); a server per test
+  # occasionally refused its first connection here.
+  (cd build-paraview && env -u DISPLAY xvfb-run -a -s "-screen 0 1280x1024x24" \
+    ctest --output-on-failure "$@")
 fi

@@ -1,4 +1,5 @@
-# The plugin's tests: pvbatch scripts under xvfb-run (Debian's ParaView needs an X server), serial
+# The plugin's tests: pvbatch scripts with an X display (Debian's ParaView needs an X server:
+# DISPLAY if set, else xvfb-run per test; see zoo_with_display.sh), serial
 # and on 2 MPI ranks (oversubscribed on a 2-core machine), and a pvserver job with a Python
 # client. zoo-render (from the VTK 9.1 build) draws the same views for comparison.
 
@@ -26,10 +27,13 @@ set(_zoo_mpirun "${ZOO_MPIRUN}" -np 2 --allow-run-as-root --oversubscribe
 function (zoo_add_paraview_test name)
   cmake_parse_arguments(PARSE_ARGV 1 _zoo "" "" "COMMAND;FIXTURES_SETUP;FIXTURES_REQUIRED")
   set(_zoo_test "ZooVolume::ParaView-${name}")
-  add_test(NAME "${_zoo_test}" COMMAND "${ZOO_XVFB_RUN}" -a ${_zoo_COMMAND})
+  add_test(NAME "${_zoo_test}"
+    COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/zoo_with_display.sh" ${_zoo_COMMAND})
   set_tests_properties("${_zoo_test}" PROPERTIES
     ENVIRONMENT "PYTHONPATH=${ZOO_PYTHON3_PARAVIEW_ROOT}/usr/lib/python3/dist-packages"
-    # xvfb-run -a picks a free display, but two starting at once can pick the same one.
+    # One test at a time: with DISPLAY unset each starts its own Xvfb, and a server starting
+    # while the last one shuts down was seen to refuse connections ("bad X server connection");
+    # test.sh therefore runs the whole suite under one Xvfb.
     RESOURCE_LOCK xvfb
     TIMEOUT 300
     FAIL_REGULAR_EXPRESSION "FAIL:|Segmentation fault|SIGSEGV")
