@@ -102,6 +102,24 @@ void TestPolyhedronBetweenHexahedra()
     "a pyramid on each quad shared with a kept hexahedron");
 }
 
+void TestMergedHexahedra()
+{
+  // A 3 x 3 block whose cubes (0,0), (1,0), (0,1) are merged into one L-shaped polyhedron of 14
+  // quads: non-convex, among six kept hexahedra, three of which share four of its quads.
+  auto grid = zootest::MergedCubeGrid(
+    3, 3, [](int i, int j) { return (i == 0 && j == 0) || (i == 1 && j == 0) || (i == 0 && j == 1); });
+  Result r;
+  Decompose(grid, r);
+  CheckOutput(r, 9.0, "L of three merged hexahedra among hexahedra");
+  ZOO_CHECK(r.Filter->GetNumberOfNonConvexPolyhedra() == 1, "the L is non-convex");
+  ZOO_CHECK(r.Filter->GetNumberOfPolyhedraDropped() == 0, "and split");
+  ZOO_CHECK(r.Filter->GetNumberOfOutputCellsOfType(VTK_HEXAHEDRON) == 6,
+    "the six hexahedra kept");
+  ZOO_CHECK(r.Filter->GetNumberOfPyramidsOnKeptFaces() == 4,
+    "a pyramid on each of the four quads shared with them (" +
+      std::to_string(r.Filter->GetNumberOfPyramidsOnKeptFaces()) + ")");
+}
+
 void TestInvertedPolyhedron()
 {
   auto grid = zootest::PolyhedraGrid(
@@ -258,6 +276,7 @@ int TestZooCellDecompositionPolyhedra(int, char*[])
 {
   TestCubesAsPolyhedra();
   TestPolyhedronBetweenHexahedra();
+  TestMergedHexahedra();
   TestInvertedPolyhedron();
   TestNonConvexPolyhedra();
   TestMalformedPolyhedra();

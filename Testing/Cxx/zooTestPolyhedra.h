@@ -118,6 +118,58 @@ vtkSmartPointer<vtkUnstructuredGrid> CubeGrid(int nx, int ny, int nz, Choice pol
   return g;
 }
 
+// nx x ny x 1 unit cubes as hexahedra, except the cubes (i, j) for which merged(i, j) holds:
+// those become one polyhedron whose faces are their faces not shared among them (so every face
+// still matches its neighbour's). Merging an L of three cubes gives a non-convex polyhedron.
+template <class Choice>
+vtkSmartPointer<vtkUnstructuredGrid> MergedCubeGrid(int nx, int ny, Choice merged)
+{
+  std::vector<double> xyz;
+  for (int k = 0; k <= 1; ++k)
+  {
+    for (int j = 0; j <= ny; ++j)
+    {
+      for (int i = 0; i <= nx; ++i)
+      {
+        xyz.insert(xyz.end(), { double(i), double(j), double(k) });
+      }
+    }
+  }
+  auto g = PolyhedraGrid(xyz);
+  auto id = [nx, ny](int i, int j, int k) -> vtkIdType {
+    return i + (nx + 1) * (j + (ny + 1) * k);
+  };
+  std::vector<std::vector<vtkIdType>> faces;
+  for (int j = 0; j < ny; ++j)
+  {
+    for (int i = 0; i < nx; ++i)
+    {
+      const vtkIdType c[8] = { id(i, j, 0), id(i + 1, j, 0), id(i + 1, j + 1, 0), id(i, j + 1, 0),
+        id(i, j, 1), id(i + 1, j, 1), id(i + 1, j + 1, 1), id(i, j + 1, 1) };
+      if (!merged(i, j))
+      {
+        g->InsertNextCell(VTK_HEXAHEDRON, 8, c);
+        continue;
+      }
+      // HexFaces order: bottom, top, -y, +x, +y, -x; the side faces go when the cube beyond is
+      // merged too.
+      const auto hex = HexFaces(c);
+      const bool drop[6] = { false, false, j > 0 && merged(i, j - 1),
+        i + 1 < nx && merged(i + 1, j), j + 1 < ny && merged(i, j + 1),
+        i > 0 && merged(i - 1, j) };
+      for (int f = 0; f < 6; ++f)
+      {
+        if (!drop[f])
+        {
+          faces.push_back(hex[f]);
+        }
+      }
+    }
+  }
+  AddPolyhedron(g, faces);
+  return g;
+}
+
 // The unit cube with its top pushed in to a point at (0.5, 0.5, depth): 9 points, the bottom
 // and side quads and four top triangles. Volume 1 - (1 - depth) / 3.
 inline vtkSmartPointer<vtkUnstructuredGrid> DentedCube(double depth)
