@@ -93,11 +93,14 @@ double CellSize(const MeshArrays& m, const vtkIdType* ids, int n)
 
 // Volume of the cell with its faces triangulated by the lowest-id rule (a zoo::CellFaceTable or
 // a zoo::PolyhedronFaceTable).
+// With `centroid`, also the volume centroid (the volume-weighted mean of the fan tetrahedra's).
 template <class FaceTable>
-double CellVolume(const MeshArrays& m, const vtkIdType* ids, const FaceTable& t)
+double CellVolume(
+  const MeshArrays& m, const vtkIdType* ids, const FaceTable& t, double* centroid = nullptr)
 {
   const double* ref = m.P(ids[0]);
   double v = 0.0;
+  double weighted[3] = { 0.0, 0.0, 0.0 };
   for (int f = 0; f < t.NumberOfFaces; ++f)
   {
     const int n = t.FaceSize[f];
@@ -106,11 +109,52 @@ double CellVolume(const MeshArrays& m, const vtkIdType* ids, const FaceTable& t)
     for (int i = 1; i + 1 < n; ++i)
     {
       // Outward triangle (a, b, c) and ref inside: the tet (a, c, b, ref) is positive.
-      v += zoo::TetVolume(m.P(ids[face[l]]), m.P(ids[face[(l + i + 1) % n]]),
-        m.P(ids[face[(l + i) % n]]), ref);
+      const double* a = m.P(ids[face[l]]);
+      const double* c = m.P(ids[face[(l + i + 1) % n]]);
+      const double* b = m.P(ids[face[(l + i) % n]]);
+      const double tv = zoo::TetVolume(a, c, b, ref);
+      v += tv;
+      for (int k = 0; centroid && k < 3; ++k)
+      {
+        weighted[k] += tv * (a[k] + b[k] + c[k] + ref[k]) / 4.0;
+      }
     }
   }
+  for (int k = 0; centroid && k < 3; ++k)
+  {
+    centroid[k] = v != 0.0 ? weighted[k] / v : ref[k];
+  }
   return v;
+}
+
+// Whether some corner of the cell lies beyond the plane of one of its faces by more than
+// `tolerance` (a cell with planar faces is then not convex).
+template <class FaceTable>
+bool CornerBeyondAFace(
+  const MeshArrays& m, const vtkIdType* ids, int n, const FaceTable& t, double tolerance)
+{
+  for (int f = 0; f < t.NumberOfFaces; ++f)
+  {
+    const int fn = t.FaceSize[f];
+    const double* p[zoo::MaxPolygonFaceSize];
+    for (int i = 0; i < fn; ++i)
+    {
+      p[i] = m.P(ids[t.Faces[f][i]]);
+    }
+    double normal[3], centre[3];
+    zoo::PolygonPlane(p, fn, normal, centre);
+    const double nn = zoo::Norm(normal);
+    for (int k = 0; k < n && nn > 0.0; ++k)
+    {
+      double d[3];
+      zoo::Sub(m.P(ids[k]), centre, d);
+      if (zoo::Dot(d, normal) / nn > tolerance)
+      {
+        return true;
+      }
+    }
+  }
+  return false;
 }
 
 // Non-planarity of face f relative to its size (see zoo::QuadNonPlanarity).
@@ -242,28 +286,8 @@ PolyhedronShape ClassifyPolyhedron(const MeshArrays& m, const vtkIdType* ids, in
       return PolyhedronShape::NonConvex;
     }
   }
-  for (int f = 0; f < t.NumberOfFaces; ++f)
-  {
-    const int fn = t.FaceSize[f];
-    const double* p[zoo::MaxPolygonFaceSize];
-    for (int i = 0; i < fn; ++i)
-    {
-      p[i] = m.P(ids[t.Faces[f][i]]);
-    }
-    double normal[3], centre[3];
-    zoo::PolygonPlane(p, fn, normal, centre);
-    const double nn = zoo::Norm(normal);
-    for (int k = 0; k < n && nn > 0.0; ++k)
-    {
-      double d[3];
-      zoo::Sub(m.P(ids[k]), centre, d);
-      if (zoo::Dot(d, normal) / nn > planarity * size)
-      {
-        return PolyhedronShape::NonConvex;
-      }
-    }
-  }
-  return PolyhedronShape::Convex;
+  return CornerBeyondAFace(m, ids, n, t, planarity * size) ? PolyhedronShape::NonConvex
+                                                           : PolyhedronShape::Convex;
 }
 
 // Whether the polyhedron, its faces fanned from their lowest-id corners, is star-shaped from x
@@ -295,31 +319,11 @@ bool StarShapedFrom(const MeshArrays& m, const vtkIdType* ids, const zoo::Polyhe
 bool FindStarCentre(const MeshArrays& m, const vtkIdType* ids, int n,
   const zoo::PolyhedronFaceTable& t, double minVolume, double* x)
 {
-  // Volume centroid from the fan tetrahedra against corner 0.
-  const double* ref = m.P(ids[0]);
-  double centroid[3] = { 0.0, 0.0, 0.0 }, volume = 0.0;
-  for (int f = 0; f < t.NumberOfFaces; ++f)
-  {
-    const int fn = t.FaceSize[f];
-    const int* face = t.Faces[f];
-    const int l = zoo::LowestCorner(ids, face, fn);
-    for (int i = 1; i + 1 < fn; ++i)
-    {
-      const double* a = m.P(ids[face[l]]);
-      const double* b = m.P(ids[face[(l + i + 1) % fn]]);
-      const double* c = m.P(ids[face[(l + i) % fn]]);
-      const double v = zoo::TetVolume(a, b, c, ref);
-      volume += v;
-      for (int k = 0; k < 3; ++k)
-      {
-        centroid[k] += v * (a[k] + b[k] + c[k] + ref[k]) / 4.0;
-      }
-    }
-  }
   std::vector<std::array<double, 3>> candidates;
-  if (volume > 0.0)
+  std::array<double, 3> centroid;
+  if (CellVolume(m, ids, t, centroid.data()) > 0.0)
   {
-    candidates.push_back({ centroid[0] / volume, centroid[1] / volume, centroid[2] / volume });
+    candidates.push_back(centroid);
   }
   std::array<double, 3> mean = { 0.0, 0.0, 0.0 };
   for (int i = 0; i < n; ++i)
@@ -485,32 +489,8 @@ struct Classifier
       }
       nonPlanar = nonPlanar || bad;
     }
-    bool nonConvex = false;
-    if (!nonPlanar)
-    {
-      for (int f = 0; f < t.NumberOfFaces && !nonConvex; ++f)
-      {
-        const int fn = t.FaceSize[f];
-        const double* p[6];
-        for (int i = 0; i < fn; ++i)
-        {
-          p[i] = m.P(ids[t.Faces[f][i]]);
-        }
-        double normal[3], centre[3];
-        zoo::PolygonPlane(p, fn, normal, centre);
-        const double nn = zoo::Norm(normal);
-        for (int k = 0; k < t.NumberOfPoints && nn > 0.0; ++k)
-        {
-          double d[3];
-          zoo::Sub(m.P(ids[k]), centre, d);
-          if (zoo::Dot(d, normal) / nn > this->PlanarityTolerance * size)
-          {
-            nonConvex = true;
-            break;
-          }
-        }
-      }
-    }
+    const bool nonConvex = !nonPlanar &&
+      CornerBeyondAFace(m, ids, t.NumberOfPoints, t, this->PlanarityTolerance * size);
     bool split = this->SplitAll || nonPlanar || nonConvex;
     if (nonPlanar || nonConvex)
     {

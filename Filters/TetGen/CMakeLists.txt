@@ -9,7 +9,7 @@ set(classes
 
 vtk_module_add_module(ZooVolume::FiltersTetGen
   CLASSES ${classes}
-  PRIVATE_HEADERS zooTetGenErrors.h)
+  PRIVATE_HEADERS zooTetGen.h)
 vtk_module_include(ZooVolume::FiltersTetGen PRIVATE "${ZOO_TETGEN_INCLUDE_DIR}")
 # Debian's libtet is built as a library (TETLIBRARY): its errors throw an int.
 vtk_module_definitions(ZooVolume::FiltersTetGen PRIVATE TETLIBRARY)

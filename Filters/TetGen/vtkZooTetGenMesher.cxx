@@ -16,7 +16,7 @@
 
 #include <tetgen.h>
 
-#include "zooTetGenErrors.h"
+#include "zooTetGen.h"
 
 #include <sys/resource.h>
 
@@ -391,18 +391,8 @@ void FillTetGenInput(const ClosedSurface& surface, tetgenio& in)
   in.facetlist = new tetgenio::facet[surface.Faces.size()];
   for (std::size_t f = 0; f < surface.Faces.size(); ++f)
   {
-    tetgenio::facet* facet = &in.facetlist[f];
-    tetgenio::init(facet);
-    facet->numberofpolygons = 1;
-    facet->polygonlist = new tetgenio::polygon[1];
-    tetgenio::polygon* polygon = &facet->polygonlist[0];
-    tetgenio::init(polygon);
-    polygon->numberofvertices = static_cast<int>(surface.Faces[f].size());
-    polygon->vertexlist = new int[surface.Faces[f].size()];
-    for (std::size_t k = 0; k < surface.Faces[f].size(); ++k)
-    {
-      polygon->vertexlist[k] = static_cast<int>(surface.Faces[f][k]);
-    }
+    zoo::SetPolygonFacet(&in.facetlist[f], surface.Faces[f].data(),
+      static_cast<int>(surface.Faces[f].size()));
   }
   if (!surface.HolePoints.empty())
   {

@@ -4,7 +4,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkPoints.h"
 
-#include "zooTetGenErrors.h"
+#include "zooTetGen.h"
 
 #include <string>
 
@@ -34,25 +34,30 @@ bool vtkZooTetGenPolyhedronTetrahedralizer::Tetrahedralize(
       in.pointlist[3 * i + k] = x[k];
     }
   }
-  in.numberoffacets = static_cast<int>(triangles->GetNumberOfCells());
-  in.facetlist = new tetgenio::facet[in.numberoffacets];
+  // Every boundary polygon must name points of `points`: TetGen does not check.
   const vtkIdType* tri = nullptr;
   vtkIdType tn = 0;
+  for (triangles->InitTraversal(); triangles->GetNextCell(tn, tri);)
+  {
+    bool valid = tn >= 3;
+    for (vtkIdType k = 0; valid && k < tn; ++k)
+    {
+      valid = tri[k] >= 0 && tri[k] < n;
+    }
+    if (!valid)
+    {
+      vtkErrorMacro("Tetrahedralize: a boundary polygon of " << tn
+                                                             << " points that are not 3 or more of the "
+                                                             << n << " points given");
+      return false;
+    }
+  }
+  in.numberoffacets = static_cast<int>(triangles->GetNumberOfCells());
+  in.facetlist = new tetgenio::facet[in.numberoffacets];
   int f = 0;
   for (triangles->InitTraversal(); triangles->GetNextCell(tn, tri); ++f)
   {
-    tetgenio::facet* facet = &in.facetlist[f];
-    tetgenio::init(facet);
-    facet->numberofpolygons = 1;
-    facet->polygonlist = new tetgenio::polygon[1];
-    tetgenio::polygon* polygon = &facet->polygonlist[0];
-    tetgenio::init(polygon);
-    polygon->numberofvertices = static_cast<int>(tn);
-    polygon->vertexlist = new int[tn];
-    for (vtkIdType k = 0; k < tn; ++k)
-    {
-      polygon->vertexlist[k] = static_cast<int>(tri[k]);
-    }
+    zoo::SetPolygonFacet(&in.facetlist[f], tri, static_cast<int>(tn));
   }
 
   // Intersecting faces first, with TetGen's detection switch d (a failing meshing run of TetGen

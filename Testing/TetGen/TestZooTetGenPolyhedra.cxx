@@ -4,10 +4,12 @@
 // on the points TetGen adds (the polyhedron's mean value coordinates reproduce linear fields),
 // conforming; and glued to a kept hexahedron by a quad, that hexahedron is split to match.
 
+#include "vtkCellArray.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkZooCellDecomposition.h"
 #include "vtkZooTetGenPolyhedronTetrahedralizer.h"
@@ -22,17 +24,28 @@
 
 namespace
 {
+// The decomposition with the TetGen tetrahedralizer, both watched for messages.
+struct Run
+{
+  vtkNew<vtkZooCellDecomposition> Filter;
+  vtkNew<vtkZooTetGenPolyhedronTetrahedralizer> TetGen;
+  vtkNew<zootest::MessageCounter> Messages;
+  explicit Run(vtkUnstructuredGrid* input)
+  {
+    this->Filter->SetPolyhedronTetrahedralizer(this->TetGen);
+    this->Messages->Observe(this->Filter);
+    this->Messages->Observe(this->TetGen);
+    this->Filter->SetInputData(input);
+    this->Filter->Update();
+  }
+};
+
 void Check(vtkUnstructuredGrid* input, double volume, const std::string& what,
   vtkIdType keptHexahedra)
 {
-  vtkNew<vtkZooCellDecomposition> filter;
-  vtkNew<vtkZooTetGenPolyhedronTetrahedralizer> tetgen;
-  filter->SetPolyhedronTetrahedralizer(tetgen);
-  vtkNew<zootest::MessageCounter> messages;
-  messages->Observe(filter);
-  messages->Observe(tetgen);
-  filter->SetInputData(input);
-  filter->Update();
+  Run run(input);
+  vtkZooCellDecomposition* filter = run.Filter;
+  zootest::MessageCounter* messages = run.Messages;
   vtkUnstructuredGrid* out = filter->GetOutput();
   ZOO_CHECK(filter->GetNumberOfPolyhedraTetrahedralized() == 1, what + ": tetrahedralized");
   ZOO_CHECK(filter->GetNumberOfPolyhedraDropped() == 0, what + ": nothing dropped");
@@ -65,6 +78,7 @@ void Check(vtkUnstructuredGrid* input, double volume, const std::string& what,
 
 int TestZooTetGenPolyhedra(int, char*[])
 {
+  const double tet[4][3] = { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } };
   Check(zootest::UPrism(), 7.0, "U prism", 0);
 
   // The U with quad sides, and a hexahedron on its outer side x = 3 (points 1, 2, 10, 9):
@@ -87,14 +101,9 @@ int TestZooTetGenPolyhedra(int, char*[])
   {
     auto bent = zootest::UPrism();
     bent->GetPoints()->SetPoint(14, 2.5, 3.0, 1.0); // above (1, 3, 0)
-    vtkNew<vtkZooCellDecomposition> filter;
-    vtkNew<vtkZooTetGenPolyhedronTetrahedralizer> tetgen;
-    filter->SetPolyhedronTetrahedralizer(tetgen);
-    vtkNew<zootest::MessageCounter> messages;
-    messages->Observe(filter);
-    messages->Observe(tetgen);
-    filter->SetInputData(bent);
-    filter->Update();
+    Run run(bent);
+    vtkZooCellDecomposition* filter = run.Filter;
+    zootest::MessageCounter* messages = run.Messages;
     ZOO_CHECK(filter->GetNumberOfPolyhedraDropped() == 1 &&
         filter->GetNumberOfPolyhedraTetrahedralized() == 0 &&
         filter->GetOutput()->GetNumberOfCells() == 0,
@@ -102,6 +111,30 @@ int TestZooTetGenPolyhedra(int, char*[])
         std::to_string(filter->GetNumberOfPolyhedraDropped()) + ")");
     ZOO_CHECK(messages->WarningText.find("intersect") != std::string::npos,
       "a warning that says the faces intersect: " + messages->WarningText + messages->ErrorText);
+  }
+
+  // Called directly with a triangle naming a point it was not given: refused, nothing filled.
+  {
+    vtkNew<vtkZooTetGenPolyhedronTetrahedralizer> tetgen;
+    vtkNew<zootest::MessageCounter> messages;
+    messages->Observe(tetgen);
+    vtkNew<vtkPoints> points;
+    for (const double* x : { tet[0], tet[1], tet[2], tet[3] })
+    {
+      points->InsertNextPoint(x);
+    }
+    vtkNew<vtkCellArray> triangles;
+    const vtkIdType faces[4][3] = { { 0, 2, 1 }, { 0, 1, 3 }, { 1, 2, 3 }, { 0, 3, 7 } };
+    for (const auto& t : faces)
+    {
+      triangles->InsertNextCell(3, t);
+    }
+    vtkNew<vtkPoints> added;
+    vtkNew<vtkCellArray> tets;
+    ZOO_CHECK(!tetgen->Tetrahedralize(points, triangles, added, tets) &&
+        tets->GetNumberOfCells() == 0 && messages->Errors == 1 &&
+        messages->ErrorText.find("not 3 or more of the 4 points") != std::string::npos,
+      "a triangle naming an unknown point is refused: " + messages->ErrorText);
   }
 
   if (zootest::Failures())

@@ -1,8 +1,8 @@
-// One TetGen run with its failures in words for our messages (Debian's libtet, built as a
-// library, throws its error codes as an int); shared by the mesher and the polyhedron
-// tetrahedralizer.
-#ifndef zooTetGenErrors_h
-#define zooTetGenErrors_h
+// What the mesher and the polyhedron tetrahedralizer share of TetGen: one facet of one polygon,
+// and one run with its failures in words for our messages (Debian's libtet, built as a library,
+// throws its error codes as an int).
+#ifndef zooTetGen_h
+#define zooTetGen_h
 
 #include <tetgen.h>
 
@@ -29,6 +29,23 @@ inline std::string TetGenErrorText(int code)
       return "TetGen rejected the input surface";
     default:
       return "TetGen failed with code " + std::to_string(code);
+  }
+}
+
+/// Makes `facet` one polygon of the `n` point indices `ids`.
+template <class Id>
+void SetPolygonFacet(tetgenio::facet* facet, const Id* ids, int n)
+{
+  tetgenio::init(facet);
+  facet->numberofpolygons = 1;
+  facet->polygonlist = new tetgenio::polygon[1];
+  tetgenio::polygon* polygon = &facet->polygonlist[0];
+  tetgenio::init(polygon);
+  polygon->numberofvertices = n;
+  polygon->vertexlist = new int[n];
+  for (int k = 0; k < n; ++k)
+  {
+    polygon->vertexlist[k] = static_cast<int>(ids[k]);
   }
 }
 
