@@ -28,7 +28,11 @@ if [ ! -f "$root/usr/lib/python3/dist-packages/paraview/simple.py" ]; then
   echo "zoovolume: unpacking python3-paraview $version into $root (not installed)"
   download=$(mktemp -d)
   chmod 755 "$download"
-  (cd "$download" && apt-get download -q "python3-paraview=$version")
+  # apt-get download needs the package lists; refresh them once if it cannot find the package.
+  if ! (cd "$download" && apt-get download -q "python3-paraview=$version"); then
+    "${sudo_cmd[@]}" apt-get update -q
+    (cd "$download" && apt-get download -q "python3-paraview=$version")
+  fi
   mkdir -p "$root"
   dpkg -x "$download"/python3-paraview_*.deb "$root"
   rm -rf "$download"

@@ -14,6 +14,7 @@
 #include "vtkSmartPointer.h"
 #include "vtkUnstructuredGrid.h"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -75,10 +76,8 @@ inline std::vector<std::vector<vtkIdType>> HexFaces(const vtkIdType* c)
     { c[1], c[2], c[6], c[5] }, { c[2], c[3], c[7], c[6] }, { c[3], c[0], c[4], c[7] } };
 }
 
-// nx x ny x nz unit cubes; cube (i, j, k) is a polyhedron when polyhedron(i, j, k), else a
-// VTK_HEXAHEDRON.
-template <class Choice>
-vtkSmartPointer<vtkUnstructuredGrid> CubeGrid(int nx, int ny, int nz, Choice polyhedron)
+// The (nx + 1) x (ny + 1) x (nz + 1) lattice points of unit cubes, with the field.
+inline vtkSmartPointer<vtkUnstructuredGrid> LatticeGrid(int nx, int ny, int nz)
 {
   std::vector<double> xyz;
   for (int k = 0; k <= nz; ++k)
@@ -91,19 +90,33 @@ vtkSmartPointer<vtkUnstructuredGrid> CubeGrid(int nx, int ny, int nz, Choice pol
       }
     }
   }
-  auto g = PolyhedraGrid(xyz);
-  auto id = [nx, ny](int i, int j, int k) -> vtkIdType {
-    return i + (nx + 1) * (j + (ny + 1) * k);
-  };
+  return PolyhedraGrid(xyz);
+}
+
+// The VTK-ordered corners of cube (i, j, k) of LatticeGrid(nx, ny, .).
+inline void CubeCorners(int nx, int ny, int i, int j, int k, vtkIdType* c)
+{
+  auto id = [nx, ny](int a, int b, int d) -> vtkIdType { return a + (nx + 1) * (b + (ny + 1) * d); };
+  const vtkIdType corners[8] = { id(i, j, k), id(i + 1, j, k), id(i + 1, j + 1, k),
+    id(i, j + 1, k), id(i, j, k + 1), id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1),
+    id(i, j + 1, k + 1) };
+  std::copy(corners, corners + 8, c);
+}
+
+// nx x ny x nz unit cubes; cube (i, j, k) is a polyhedron when polyhedron(i, j, k), else a
+// VTK_HEXAHEDRON.
+template <class Choice>
+vtkSmartPointer<vtkUnstructuredGrid> CubeGrid(int nx, int ny, int nz, Choice polyhedron)
+{
+  auto g = LatticeGrid(nx, ny, nz);
   for (int k = 0; k < nz; ++k)
   {
     for (int j = 0; j < ny; ++j)
     {
       for (int i = 0; i < nx; ++i)
       {
-        const vtkIdType c[8] = { id(i, j, k), id(i + 1, j, k), id(i + 1, j + 1, k),
-          id(i, j + 1, k), id(i, j, k + 1), id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1),
-          id(i, j + 1, k + 1) };
+        vtkIdType c[8];
+        CubeCorners(nx, ny, i, j, k, c);
         if (polyhedron(i, j, k))
         {
           AddPolyhedron(g, HexFaces(c));
@@ -124,28 +137,14 @@ vtkSmartPointer<vtkUnstructuredGrid> CubeGrid(int nx, int ny, int nz, Choice pol
 template <class Choice>
 vtkSmartPointer<vtkUnstructuredGrid> MergedCubeGrid(int nx, int ny, Choice merged)
 {
-  std::vector<double> xyz;
-  for (int k = 0; k <= 1; ++k)
-  {
-    for (int j = 0; j <= ny; ++j)
-    {
-      for (int i = 0; i <= nx; ++i)
-      {
-        xyz.insert(xyz.end(), { double(i), double(j), double(k) });
-      }
-    }
-  }
-  auto g = PolyhedraGrid(xyz);
-  auto id = [nx, ny](int i, int j, int k) -> vtkIdType {
-    return i + (nx + 1) * (j + (ny + 1) * k);
-  };
+  auto g = LatticeGrid(nx, ny, 1);
   std::vector<std::vector<vtkIdType>> faces;
   for (int j = 0; j < ny; ++j)
   {
     for (int i = 0; i < nx; ++i)
     {
-      const vtkIdType c[8] = { id(i, j, 0), id(i + 1, j, 0), id(i + 1, j + 1, 0), id(i, j + 1, 0),
-        id(i, j, 1), id(i + 1, j, 1), id(i + 1, j + 1, 1), id(i, j + 1, 1) };
+      vtkIdType c[8];
+      CubeCorners(nx, ny, i, j, 0, c);
       if (!merged(i, j))
       {
         g->InsertNextCell(VTK_HEXAHEDRON, 8, c);

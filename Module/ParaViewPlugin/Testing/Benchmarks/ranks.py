@@ -12,7 +12,6 @@ compositing) and a new view (sort, projection, compositing), wall clock around R
 rank, and the mapper's own TimeToDraw of each.
 """
 import argparse
-import json
 import os
 import re
 import subprocess

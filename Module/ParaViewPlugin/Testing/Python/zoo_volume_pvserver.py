@@ -8,6 +8,7 @@ The server is started here (mpirun, the same DISPLAY) and always stopped, on suc
 every wait has a time limit, so a broken server cannot hang the test.
 """
 import argparse
+import json
 import os
 import signal
 import socket
@@ -76,7 +77,6 @@ def main():
     port = free_port()
     server = start_server(args, port)
     try:
-        import json
         from paraview.simple import (ColorBy, Connect, LoadPlugin, OpenDataFile, Render,
                                      SaveScreenshot)
         import zoo_volume_paraview as zv
