@@ -257,6 +257,7 @@ void RecordZooFrame(const ZooRenderView& view, ZooRenderFrames& frames)
   vtkZooCellDecomposition* d = zoo->GetDecomposition();
   m["decomposed_cells"] = static_cast<Json::Int64>(d->GetNumberOfOutputCells());
   m["cells_split"] = static_cast<Json::Int64>(d->GetNumberOfCellsSplit());
+  m["planarity_tolerance"] = d->GetPlanarityTolerance();
   if (zoo->GetSortMode() != vtkZooProjectedCellMapper::SORT_CELL_CENTER)
   {
     vtkZooVisibilitySort* sort = zoo->GetVisibilitySort();
@@ -475,6 +476,10 @@ void UseVisibilitySort(const ZooRenderOptions& options, const ZooRenderVolume& v
         ? vtkZooProjectedCellMapper::PROJECTION_SOFTWARE
         : vtkZooProjectedCellMapper::PROJECTION_HARDWARE);
     zoo->SetOverlapSortAndProjection(options.Overlap);
+    if (options.PlanarityGiven)
+    {
+      zoo->GetDecomposition()->SetPlanarityTolerance(options.Planarity);
+    }
     return;
   }
   if (options.Mapper != "vtk-pt" || options.Sort == "centroid")
@@ -518,6 +523,10 @@ int main(int argc, char* argv[])
   if (options.OverlapGiven && options.Mapper != "zoo")
   {
     Fail("--overlap applies to zoo");
+  }
+  if (options.PlanarityGiven && options.Mapper != "zoo")
+  {
+    Fail("--planarity applies to zoo");
   }
   if (options.Sort.empty())
   {

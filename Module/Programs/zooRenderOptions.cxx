@@ -117,6 +117,9 @@ std::string ZooRenderUsage()
        "  --threads N         zoo's projection threads (default: the hardware's concurrency)\n"
        "  --overlap on|off    zoo in hardware: the exact sort on its own thread, each block\n"
        "                      projected as soon as it is sorted (default on)\n"
+       "  --planarity T       zoo's decomposition: a quad face is non-planar (its cell split)\n"
+       "                      when its diagonals pass farther apart than T x the longer one,\n"
+       "                      0 <= T <= 1 (default 1e-3, vtkZooCellDecomposition's)\n"
        "  --help              this text\n"
        "The images are those of the first frame; with --frames N > 1 the stats give the median\n"
        "of frames 2..N as median_frame_s. NaN or infinite scalars are reported and drawn\n"
@@ -153,7 +156,7 @@ bool ZooParseRenderOptions(int argc, char* argv[], ZooRenderOptions& o, std::str
       arg == "--elevation" || arg == "--zoom" || arg == "--dolly" || arg == "--background" ||
       arg == "--tf" || arg == "--output" || arg == "--exr" || arg == "--stats" ||
       arg == "--window" || arg == "--sort" || arg == "--projection" || arg == "--threads" ||
-      arg == "--overlap")
+      arg == "--overlap" || arg == "--planarity")
     {
       if (!value(v))
       {
@@ -294,6 +297,15 @@ bool ZooParseRenderOptions(int argc, char* argv[], ZooRenderOptions& o, std::str
         }
         o.Projection = v;
         o.ProjectionGiven = true;
+      }
+      else if (arg == "--planarity")
+      {
+        if (!ParseDouble(v, o.Planarity) || !(o.Planarity >= 0.0 && o.Planarity <= 1.0))
+        {
+          error = "bad --planarity '" + v + "': expected a number from 0 to 1";
+          return false;
+        }
+        o.PlanarityGiven = true;
       }
       else if (arg == "--overlap")
       {

@@ -319,6 +319,19 @@ zoo_render_test(BadOverlap EXPECT failure ARGS --mapper zoo --overlap maybe
   CHECKS "-DEXPECT_STDERR=${_e}bad --overlap 'maybe': expected on or off")
 zoo_render_test(OverlapNeedsZoo EXPECT failure ARGS --mapper vtk-pt --overlap off
   CHECKS "-DEXPECT_STDERR=${_e}--overlap applies to zoo")
+# --planarity: 1 keeps every cell of disk_out_ref whole, 0 splits more than the default 1e-3.
+zoo_render_test(DiskHex-zoo-planarity-1 EXPECT success
+  ARGS --input "${_zoo_data}/disk_out_ref_hex.vtu" --mapper zoo --projection software
+    --planarity 1 --size 128x128 ${_stats}
+  CHECKS ${_files} -DMIN_FRACTION=0.05 -DCELLS_SPLIT=0 -DPLANARITY=1.0)
+zoo_render_test(DiskHex-zoo-planarity-default EXPECT success
+  ARGS --input "${_zoo_data}/disk_out_ref_hex.vtu" --mapper zoo --projection software
+    --size 128x128 ${_stats}
+  CHECKS ${_files} -DMIN_FRACTION=0.05 -DMIN_CELLS_SPLIT=100 -DPLANARITY=0.001)
+zoo_render_test(BadPlanarity EXPECT failure ARGS --mapper zoo --planarity 2
+  CHECKS "-DEXPECT_STDERR=${_e}bad --planarity '2': expected a number from 0 to 1")
+zoo_render_test(PlanarityNeedsZoo EXPECT failure ARGS --mapper vtk-pt --planarity 0.01
+  CHECKS "-DEXPECT_STDERR=${_e}--planarity applies to zoo")
 zoo_render_test(BadSort EXPECT failure ARGS --mapper vtk-pt --sort random
   CHECKS "-DEXPECT_STDERR=${_e}bad --sort 'random'")
 

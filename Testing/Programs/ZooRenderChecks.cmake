@@ -10,6 +10,9 @@
 #     -DFRAMES=<n>               "frames" and the length of "frame_s" equal n
 #     -DCELL_TYPE=<name>=<n>     "cell_types"."name" equals n
 #     -DNON_FINITE=<n>           "non_finite_scalars" equals n
+#     -DCELLS_SPLIT=<n>          "zoo"."cells_split" equals n
+#     -DMIN_CELLS_SPLIT=<n>      "zoo"."cells_split" > n
+#     -DPLANARITY=<x>            "zoo"."planarity_tolerance" equals x (as printed)
 
 if (DEFINED STATS)
   if (NOT EXISTS "${WORKDIR}/${STATS}")
@@ -91,6 +94,19 @@ if (DEFINED STATS)
       string(JSON _v ERROR_VARIABLE _e GET "${_json}" cell_types ${_ctname})
       if (_e OR NOT _v EQUAL _ctcount)
         _zoo_fail("stats: cell_types.${_ctname} is '${_v}', expected ${_ctcount}")
+      endif ()
+    endif ()
+    if (DEFINED CELLS_SPLIT OR DEFINED MIN_CELLS_SPLIT)
+      string(JSON _v ERROR_VARIABLE _e GET "${_json}" zoo cells_split)
+      if (_e OR (DEFINED CELLS_SPLIT AND NOT _v EQUAL CELLS_SPLIT) OR
+          (DEFINED MIN_CELLS_SPLIT AND NOT _v GREATER MIN_CELLS_SPLIT))
+        _zoo_fail("stats: zoo.cells_split is '${_v}', expected ${CELLS_SPLIT}${MIN_CELLS_SPLIT} (exactly / more than)")
+      endif ()
+    endif ()
+    if (DEFINED PLANARITY)
+      string(JSON _v ERROR_VARIABLE _e GET "${_json}" zoo planarity_tolerance)
+      if (_e OR NOT _v STREQUAL PLANARITY)
+        _zoo_fail("stats: zoo.planarity_tolerance is '${_v}', expected ${PLANARITY}")
       endif ()
     endif ()
     if (DEFINED NON_FINITE)
