@@ -9,7 +9,9 @@ set(classes
 
 # Helpers shared by the classes (and by the tests, which include them from the source tree).
 set(private_headers
+  zooCellArrays.h
   zooCellTopology.h
+  zooDuplicatePoints.h
   zooFaceAdjacency.h
   zooFaceConformity.h
   zooImageMetrics.h

@@ -4,6 +4,7 @@
 #include "vtkCellData.h"
 #include "vtkCellTypes.h"
 #include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkGenericCell.h"
 #include "vtkIdList.h"
@@ -21,15 +22,20 @@
 #include "vtkUnstructuredGrid.h"
 #include "vtkZooPolyhedronTetrahedralizer.h"
 
+#include "zooCellArrays.h"
 #include "zooCellTopology.h"
+#include "zooDuplicatePoints.h"
 #include "zooFaceAdjacency.h"
 #include "zooPolyhedron.h"
 
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <deque>
 #include <map>
 #include <memory>
 #include <sstream>
+#include <type_traits>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -60,30 +66,125 @@ zoo::FaceKey FaceKeyOf(const vtkIdType* ids, const int* face, int n)
   return zoo::MakeKey(faceIds, n);
 }
 
-// The mesh as plain arrays: coordinates, a writable copy of the connectivity (cells are
-// reordered in place), offsets, cell types (voxels become hexahedra) and per-cell status.
+// A set of quads, each as its four sorted point ids, in one open-addressing table: the quads
+// that kept cells share with split cells, filled once, then queried for every split cell's quad.
+class QuadSet
+{
+public:
+  using Quad = std::array<vtkIdType, 4>;
+
+  static Quad Of(const vtkIdType* ids, const int* face)
+  {
+    Quad q = { ids[face[0]], ids[face[1]], ids[face[2]], ids[face[3]] };
+    std::sort(q.begin(), q.end());
+    return q;
+  }
+
+  void Build(const std::vector<Quad>& quads)
+  {
+    std::size_t size = 16;
+    while (size < 2 * quads.size())
+    {
+      size <<= 1;
+    }
+    this->Slots.assign(size, Quad{ -1, -1, -1, -1 });
+    this->Mask = size - 1;
+    for (const Quad& q : quads)
+    {
+      std::size_t slot = Hash(q) & this->Mask;
+      while (this->Slots[slot][0] >= 0 && this->Slots[slot] != q)
+      {
+        slot = (slot + 1) & this->Mask;
+      }
+      this->Slots[slot] = q;
+    }
+  }
+
+  bool Contains(const Quad& q) const
+  {
+    if (this->Slots.empty())
+    {
+      return false;
+    }
+    for (std::size_t slot = Hash(q) & this->Mask;; slot = (slot + 1) & this->Mask)
+    {
+      if (this->Slots[slot] == q)
+      {
+        return true;
+      }
+      if (this->Slots[slot][0] < 0)
+      {
+        return false;
+      }
+    }
+  }
+
+private:
+  static std::size_t Hash(const Quad& q)
+  {
+    std::uint64_t h = 0;
+    for (vtkIdType id : q)
+    {
+      h = zoo::MixBits(h ^ static_cast<std::uint64_t>(id));
+    }
+    return static_cast<std::size_t>(h);
+  }
+
+  std::vector<Quad> Slots;
+  std::size_t Mask = 0;
+};
+
+// The mesh as plain arrays. Coordinates and connectivity are the input's own where they are
+// doubles and vtkIdType (no copy), else copies; the few cells whose point order changes (voxels
+// rewritten as hexahedra, inverted cells mirrored) keep their new order on the side.
 struct MeshArrays
 {
-  std::vector<double> X;
-  std::vector<vtkIdType> Conn;
-  std::vector<vtkIdType> Offsets;
+  vtkIdType NumberOfPoints = 0;
+  const double* X = nullptr; // the input's coordinates, or XCopy
+  std::vector<double> XCopy;
+  std::vector<double> Added; // points added by splits, ids NumberOfPoints and up
+  const vtkIdType* Conn = nullptr;
+  const vtkIdType* Offsets = nullptr;
+  std::vector<vtkIdType> ConnCopy, OffsetsCopy;
   std::vector<unsigned char> Types;
   std::vector<unsigned char> Status;
   std::vector<unsigned char> Inverted;
-  const double* P(vtkIdType id) const { return X.data() + 3 * id; }
+  std::vector<unsigned char> Edited; // the cell's ids are in EditedIds
+  std::unordered_map<vtkIdType, std::array<vtkIdType, 12>> EditedIds;
+
+  const double* P(vtkIdType id) const
+  {
+    return id < this->NumberOfPoints ? this->X + 3 * id
+                                     : this->Added.data() + 3 * (id - this->NumberOfPoints);
+  }
+  int Size(vtkIdType c) const { return static_cast<int>(this->Offsets[c + 1] - this->Offsets[c]); }
+  const vtkIdType* Ids(vtkIdType c) const
+  {
+    return this->Edited[c] ? this->EditedIds.find(c)->second.data()
+                           : this->Conn + this->Offsets[c];
+  }
+  // The coordinates of the cell's n corners, by local index.
+  void Corners(const vtkIdType* ids, int n, std::vector<const double*>& x) const
+  {
+    x.resize(n);
+    for (int i = 0; i < n; ++i)
+    {
+      x[i] = this->P(ids[i]);
+    }
+  }
 };
 
-double CellSize(const MeshArrays& m, const vtkIdType* ids, int n)
+// The size of a cell: the diagonal of its corners' bounding box (x: corner coordinates).
+double CellSize(const double* const* x, int n)
 {
   double lo[3] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
   double hi[3] = { -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
   for (int i = 0; i < n; ++i)
   {
-    const double* p = m.P(ids[i]);
     for (int k = 0; k < 3; ++k)
     {
-      lo[k] = std::min(lo[k], p[k]);
-      hi[k] = std::max(hi[k], p[k]);
+      lo[k] = std::min(lo[k], x[i][k]);
+      hi[k] = std::max(hi[k], x[i][k]);
     }
   }
   double d[3];
@@ -91,92 +192,108 @@ double CellSize(const MeshArrays& m, const vtkIdType* ids, int n)
   return zoo::Norm(d);
 }
 
-// Volume of the cell with its faces triangulated by the lowest-id rule (a zoo::CellFaceTable or
-// a zoo::PolyhedronFaceTable).
+// Volume of the cell (global ids `ids`, corner coordinates `x`) with its faces triangulated as
+// every cell sharing them does (zoo::ForEachFaceTriangle: a zoo::CellFaceTable or a triangulated
+// zoo::PolyhedronFaceTable), as a fan of tetrahedra from corner 0 (the triangles through corner
+// 0 add nothing and are skipped).
 // With `centroid`, also the volume centroid (the volume-weighted mean of the fan tetrahedra's).
 template <class FaceTable>
-double CellVolume(
-  const MeshArrays& m, const vtkIdType* ids, const FaceTable& t, double* centroid = nullptr)
+double CellVolume(const vtkIdType* ids, const double* const* x, const FaceTable& t,
+  double* centroid = nullptr)
 {
-  const double* ref = m.P(ids[0]);
+  const double* ref = x[0];
   double v = 0.0;
   double weighted[3] = { 0.0, 0.0, 0.0 };
   for (int f = 0; f < t.NumberOfFaces; ++f)
   {
-    const int n = t.FaceSize[f];
-    const int* face = t.Faces[f];
-    const int l = zoo::LowestCorner(ids, face, n);
-    for (int i = 1; i + 1 < n; ++i)
+    if (!centroid && t.FaceSize[f] == 4 && std::is_same<FaceTable, zoo::CellFaceTable>::value)
     {
-      // Outward triangle (a, b, c) and ref inside: the tet (a, c, b, ref) is positive.
-      const double* a = m.P(ids[face[l]]);
-      const double* c = m.P(ids[face[(l + i + 1) % n]]);
-      const double* b = m.P(ids[face[(l + i) % n]]);
-      const double tv = zoo::TetVolume(a, c, b, ref);
+      // A quad split along the diagonal from its lowest-id corner a into (a, b, c) and
+      // (a, c, d) adds (a - ref) . ((c - ref) x (d - b)) to 6 x the volume (nothing when ref is
+      // a or c); one product instead of two, for the hexahedra, wedges and pyramids.
+      const int* face = t.Faces[f];
+      const int l = zoo::LowestCorner(ids, face, 4);
+      const int ia = face[l], ib = face[(l + 1) & 3], ic = face[(l + 2) & 3], id = face[(l + 3) & 3];
+      if (ia != 0 && ic != 0)
+      {
+        double ra[3], rc[3], db[3], cd[3];
+        zoo::Sub(x[ia], ref, ra);
+        zoo::Sub(x[ic], ref, rc);
+        zoo::Sub(x[id], x[ib], db);
+        zoo::Cross(rc, db, cd);
+        v += zoo::Dot(ra, cd);
+      }
+      continue;
+    }
+    zoo::ForEachFaceTriangle(ids, t, f, [&](int ia, int ib, int ic) {
+      if (ia == 0 || ib == 0 || ic == 0)
+      {
+        return;
+      }
+      // Outward triangle (a, b, c) and ref inside: 6 x the volume of (a, c, b, ref) is
+      // (a - ref) . ((b - ref) x (c - ref)).
+      const double* a = x[ia];
+      const double* b = x[ib];
+      const double* c = x[ic];
+      double ra[3], rb[3], rc[3], bc[3];
+      zoo::Sub(a, ref, ra);
+      zoo::Sub(b, ref, rb);
+      zoo::Sub(c, ref, rc);
+      zoo::Cross(rb, rc, bc);
+      const double tv = zoo::Dot(ra, bc);
       v += tv;
       for (int k = 0; centroid && k < 3; ++k)
       {
         weighted[k] += tv * (a[k] + b[k] + c[k] + ref[k]) / 4.0;
       }
-    }
+    });
   }
+  v /= 6.0;
   for (int k = 0; centroid && k < 3; ++k)
   {
-    centroid[k] = v != 0.0 ? weighted[k] / v : ref[k];
+    centroid[k] = v != 0.0 ? weighted[k] / (6.0 * v) : ref[k];
   }
   return v;
 }
 
-// Whether some corner of the cell lies beyond the plane of one of its faces by more than
-// `tolerance` (a cell with planar faces is then not convex).
-template <class FaceTable>
-bool CornerBeyondAFace(
-  const MeshArrays& m, const vtkIdType* ids, int n, const FaceTable& t, double tolerance)
+// A face's plane (Newell normal, not normalized, and vertex mean) and its non-planarity
+// relative to its size (zoo::QuadNonPlanarity for a quad; for a larger polygon the farthest corner
+// from that plane over the polygon's extent; 0 for a triangle).
+struct FacePlane
 {
-  for (int f = 0; f < t.NumberOfFaces; ++f)
-  {
-    const int fn = t.FaceSize[f];
-    const double* p[zoo::MaxPolygonFaceSize];
-    for (int i = 0; i < fn; ++i)
-    {
-      p[i] = m.P(ids[t.Faces[f][i]]);
-    }
-    double normal[3], centre[3];
-    zoo::PolygonPlane(p, fn, normal, centre);
-    const double nn = zoo::Norm(normal);
-    for (int k = 0; k < n && nn > 0.0; ++k)
-    {
-      double d[3];
-      zoo::Sub(m.P(ids[k]), centre, d);
-      if (zoo::Dot(d, normal) / nn > tolerance)
-      {
-        return true;
-      }
-    }
-  }
-  return false;
-}
+  double Normal[3];
+  double Centre[3];
+  double NonPlanarity;
+};
 
-// Non-planarity of face f relative to its size (see zoo::QuadNonPlanarity).
-double FaceNonPlanarity(const MeshArrays& m, const vtkIdType* ids, const int* face, int n)
+void FacePlaneOf(const double* const* x, const int* face, int n, FacePlane& plane)
 {
-  if (n == 3)
-  {
-    return 0.0;
-  }
   if (n == 4)
   {
-    return zoo::QuadNonPlanarity(
-      m.P(ids[face[0]]), m.P(ids[face[1]]), m.P(ids[face[2]]), m.P(ids[face[3]]));
+    const double *p0 = x[face[0]], *p1 = x[face[1]], *p2 = x[face[2]], *p3 = x[face[3]];
+    double d0[3], d1[3];
+    zoo::Sub(p2, p0, d0);
+    zoo::Sub(p3, p1, d1);
+    zoo::Cross(d0, d1, plane.Normal); // a quad's Newell normal
+    for (int k = 0; k < 3; ++k)
+    {
+      plane.Centre[k] = 0.25 * (p0[k] + p1[k] + p2[k] + p3[k]);
+    }
+    plane.NonPlanarity = zoo::QuadNonPlanarity(p0, p1, p2, p3, d0, d1, plane.Normal);
+    return;
   }
   const double* p[zoo::MaxPolygonFaceSize];
   for (int i = 0; i < n; ++i)
   {
-    p[i] = m.P(ids[face[i]]);
+    p[i] = x[face[i]];
   }
-  double normal[3], centre[3];
-  zoo::PolygonPlane(p, n, normal, centre);
-  const double nn = zoo::Norm(normal);
+  zoo::PolygonPlane(p, n, plane.Normal, plane.Centre);
+  plane.NonPlanarity = 0.0;
+  if (n == 3)
+  {
+    return;
+  }
+  const double nn = zoo::Norm(plane.Normal);
   double extent = 0.0;
   for (int i = 0; i < n; ++i)
   {
@@ -189,16 +306,68 @@ double FaceNonPlanarity(const MeshArrays& m, const vtkIdType* ids, const int* fa
   }
   if (nn <= 0.0 || extent <= 0.0)
   {
-    return 0.0;
+    return;
   }
   double worst = 0.0;
   for (int i = 0; i < n; ++i)
   {
     double d[3];
-    zoo::Sub(p[i], centre, d);
-    worst = std::max(worst, std::fabs(zoo::Dot(d, normal)) / nn);
+    zoo::Sub(p[i], plane.Centre, d);
+    worst = std::max(worst, std::fabs(zoo::Dot(d, plane.Normal)) / nn);
   }
-  return worst / extent;
+  plane.NonPlanarity = worst / extent;
+}
+
+// Whether some corner of the cell lies beyond the plane of one of its faces (planes[f]) by more
+// than `tolerance` (a cell with planar faces is then not convex). The face's own corners are
+// within the planarity tolerance of its plane (half the diagonals' distance for a quad), so only
+// the others are tested.
+template <class FaceTable>
+bool CornerBeyondAFace(const double* const* x, int n, const FaceTable& t, const FacePlane* planes,
+  double tolerance)
+{
+  for (int f = 0; f < t.NumberOfFaces; ++f)
+  {
+    const int fn = t.FaceSize[f];
+    const int* face = t.Faces[f];
+    const double* normal = planes[f].Normal;
+    const double* centre = planes[f].Centre;
+    // d.normal > tolerance |normal|, squared (tolerance >= 0): no square root in this hot loop.
+    const double nn2 = zoo::Dot(normal, normal);
+    if (!(nn2 > 0.0))
+    {
+      continue;
+    }
+    const double limit2 = tolerance * tolerance * nn2;
+    std::uint64_t onFace = 0; // the face's corners, while the local ids fit in the mask
+    for (int i = 0; i < fn && n <= 64; ++i)
+    {
+      onFace |= std::uint64_t(1) << face[i];
+    }
+    for (int k = 0; k < n; ++k)
+    {
+      if (k < 64 && (onFace >> k) & 1)
+      {
+        continue;
+      }
+      double d[3];
+      zoo::Sub(x[k], centre, d);
+      const double h = zoo::Dot(d, normal);
+      if (h > 0.0 && h * h > limit2)
+      {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+// Non-planarity of face `face` (n local corners) relative to its size (see FacePlane).
+double FaceNonPlanarity(const double* const* x, const int* face, int n)
+{
+  FacePlane plane;
+  FacePlaneOf(x, face, n, plane);
+  return plane.NonPlanarity;
 }
 
 // A polyhedron's shape, from its face stream: its face table (turned outward) goes into `t`.
@@ -210,7 +379,7 @@ enum class PolyhedronShape
   Invalid // `why` says what is wrong with its faces
 };
 
-PolyhedronShape ClassifyPolyhedron(const MeshArrays& m, const vtkIdType* ids, int n,
+PolyhedronShape ClassifyPolyhedron(const double* const* x, const vtkIdType* ids, int n,
   vtkIdType nfaces, const vtkIdType* stream, const std::vector<vtkIdType>* canon,
   double planarity, double degenerate, zoo::PolyhedronFaceTable& t, bool& inverted,
   std::string& why)
@@ -231,12 +400,17 @@ PolyhedronShape ClassifyPolyhedron(const MeshArrays& m, const vtkIdType* ids, in
     stream = mapped.data();
   }
   why = zoo::ReadPolyhedron(ids, n, nfaces, stream, t);
+  if (why.empty())
+  {
+    // Each face triangulated as its neighbour does it (zoo::TriangulateFace).
+    why = zoo::TriangulatePolyhedronFaces(ids, x, t);
+  }
   if (!why.empty())
   {
     return PolyhedronShape::Invalid;
   }
-  const double size = CellSize(m, ids, n);
-  const double volume = CellVolume(m, ids, t);
+  const double size = CellSize(x, n);
+  const double volume = CellVolume(ids, x, t);
   if (!(std::fabs(volume) > degenerate * size * size * size))
   {
     return PolyhedronShape::Degenerate;
@@ -246,82 +420,44 @@ PolyhedronShape ClassifyPolyhedron(const MeshArrays& m, const vtkIdType* ids, in
   {
     t.Reverse();
   }
-  // Each face is triangulated as a fan from its lowest-id corner (as its neighbour does it):
-  // every fan triangle must turn the way of the face.
+  std::vector<FacePlane> planes(t.NumberOfFaces);
   for (int f = 0; f < t.NumberOfFaces; ++f)
   {
-    const int fn = t.FaceSize[f];
-    if (fn == 3)
-    {
-      continue;
-    }
-    const int* face = t.Faces[f];
-    const double* p[zoo::MaxPolygonFaceSize];
-    for (int i = 0; i < fn; ++i)
-    {
-      p[i] = m.P(ids[face[i]]);
-    }
-    double normal[3], centre[3];
-    zoo::PolygonPlane(p, fn, normal, centre);
-    const int l = zoo::LowestCorner(ids, face, fn);
-    for (int i = 1; i + 1 < fn; ++i)
-    {
-      double u[3], v[3], w[3];
-      zoo::Sub(p[(l + i) % fn], p[l], u);
-      zoo::Sub(p[(l + i + 1) % fn], p[l], v);
-      zoo::Cross(u, v, w);
-      if (!(zoo::Dot(w, normal) > 0.0))
-      {
-        why = "face " + std::to_string(f) +
-          " is not triangulated by the fan from its lowest-id corner (a non-convex or "
-          "degenerate polygon)";
-        return PolyhedronShape::Invalid;
-      }
-    }
-  }
-  for (int f = 0; f < t.NumberOfFaces; ++f)
-  {
-    if (t.FaceSize[f] > 3 && FaceNonPlanarity(m, ids, t.Faces[f], t.FaceSize[f]) > planarity)
+    FacePlaneOf(x, t.Faces[f], t.FaceSize[f], planes[f]);
+    if (planes[f].NonPlanarity > planarity)
     {
       return PolyhedronShape::NonConvex;
     }
   }
-  return CornerBeyondAFace(m, ids, n, t, planarity * size) ? PolyhedronShape::NonConvex
-                                                           : PolyhedronShape::Convex;
+  return CornerBeyondAFace(x, n, t, planes.data(), planarity * size) ? PolyhedronShape::NonConvex
+                                                                    : PolyhedronShape::Convex;
 }
 
-// Whether the polyhedron, its faces fanned from their lowest-id corners, is star-shaped from x
-// (every tetrahedron from x to a face triangle of volume > minVolume).
-bool StarShapedFrom(const MeshArrays& m, const vtkIdType* ids, const zoo::PolyhedronFaceTable& t,
-  const double* x, double minVolume)
+// Whether the polyhedron, its faces triangulated, is star-shaped from `from` (every tetrahedron
+// from it to a face triangle of volume > minVolume).
+bool StarShapedFrom(const vtkIdType* ids, const double* const* x,
+  const zoo::PolyhedronFaceTable& t, const double* from, double minVolume)
 {
-  for (int f = 0; f < t.NumberOfFaces; ++f)
+  bool star = true;
+  for (int f = 0; f < t.NumberOfFaces && star; ++f)
   {
-    const int fn = t.FaceSize[f];
-    const int* face = t.Faces[f];
-    const int l = zoo::LowestCorner(ids, face, fn);
-    for (int i = 1; i + 1 < fn; ++i)
-    {
-      if (!(zoo::TetVolume(m.P(ids[face[l]]), m.P(ids[face[(l + i + 1) % fn]]),
-              m.P(ids[face[(l + i) % fn]]), x) > minVolume))
-      {
-        return false;
-      }
-    }
+    zoo::ForEachFaceTriangle(ids, t, f, [&](int a, int b, int c) {
+      star = star && zoo::TetVolume(x[a], x[c], x[b], from) > minVolume;
+    });
   }
-  return true;
+  return star;
 }
 
 // A point from which a non-convex polyhedron is star-shaped, into x: its volume centroid, the
 // mean of its corners, or a point 1/2, 3/4, 9/10 or 97/100 of the way from the centroid to a
 // face's centre (a dent can put the first two outside, and leave only a thin kernel over the
 // opposite face). A search, not a proof: false when none of them is.
-bool FindStarCentre(const MeshArrays& m, const vtkIdType* ids, int n,
-  const zoo::PolyhedronFaceTable& t, double minVolume, double* x)
+bool FindStarCentre(const vtkIdType* ids, const double* const* x, int n,
+  const zoo::PolyhedronFaceTable& t, double minVolume, double* found)
 {
   std::vector<std::array<double, 3>> candidates;
   std::array<double, 3> centroid;
-  if (CellVolume(m, ids, t, centroid.data()) > 0.0)
+  if (CellVolume(ids, x, t, centroid.data()) > 0.0)
   {
     candidates.push_back(centroid);
   }
@@ -330,7 +466,7 @@ bool FindStarCentre(const MeshArrays& m, const vtkIdType* ids, int n,
   {
     for (int k = 0; k < 3; ++k)
     {
-      mean[k] += m.P(ids[i])[k] / n;
+      mean[k] += x[i][k] / n;
     }
   }
   candidates.push_back(mean);
@@ -342,7 +478,7 @@ bool FindStarCentre(const MeshArrays& m, const vtkIdType* ids, int n,
     {
       for (int k = 0; k < 3; ++k)
       {
-        c[k] += m.P(ids[t.Faces[f][i]])[k] / t.FaceSize[f];
+        c[k] += x[t.Faces[f][i]][k] / t.FaceSize[f];
       }
     }
     for (double w : { 0.5, 0.75, 0.9, 0.97 })
@@ -353,9 +489,9 @@ bool FindStarCentre(const MeshArrays& m, const vtkIdType* ids, int n,
   }
   for (const auto& candidate : candidates)
   {
-    if (StarShapedFrom(m, ids, t, candidate.data(), minVolume))
+    if (StarShapedFrom(ids, x, t, candidate.data(), minVolume))
     {
-      std::copy(candidate.begin(), candidate.end(), x);
+      std::copy(candidate.begin(), candidate.end(), found);
       return true;
     }
   }
@@ -368,13 +504,14 @@ struct ClassifyCounts
   vtkIdType NonPlanarQuadFaces = 0;
   vtkIdType Problem = 0;
   vtkIdType NonConvex = 0;
+  std::vector<std::pair<vtkIdType, std::array<vtkIdType, 12>>> Edits; // cells given a new order
 };
 
-// Per-cell classification (parallel): normalizes, orients, and decides keep/split/drop.
+// Per-cell classification (parallel): normalizes, orients, and decides keep/split/drop. Reads
+// the input's connectivity; a cell whose point order changes is recorded in its thread's Edits.
 struct Classifier
 {
   MeshArrays& M;
-  const std::vector<vtkIdType>* Canon;
   double PlanarityTolerance;
   double DegenerateTolerance;
   bool SplitAll;
@@ -382,10 +519,9 @@ struct Classifier
   vtkDataArray* Scalars;
   vtkSMPThreadLocal<ClassifyCounts> Counts;
 
-  Classifier(MeshArrays& m, const std::vector<vtkIdType>* canon, double planarity,
-    double degenerate, bool splitAll, const std::vector<double>& values, vtkDataArray* scalars)
+  Classifier(MeshArrays& m, double planarity, double degenerate, bool splitAll,
+    const std::vector<double>& values, vtkDataArray* scalars)
     : M(m)
-    , Canon(canon)
     , PlanarityTolerance(planarity)
     , DegenerateTolerance(degenerate)
     , SplitAll(splitAll)
@@ -399,47 +535,41 @@ struct Classifier
   void operator()(vtkIdType begin, vtkIdType end)
   {
     ClassifyCounts& counts = this->Counts.Local();
-    zoo::CellFaceTable t;
     for (vtkIdType c = begin; c < end; ++c)
     {
-      this->Classify(c, t, counts);
+      this->Classify(c, counts);
     }
   }
 
-  void Classify(vtkIdType c, zoo::CellFaceTable& t, ClassifyCounts& counts)
+  void Classify(vtkIdType c, ClassifyCounts& counts)
   {
     MeshArrays& m = this->M;
     int type = m.Types[c];
-    const int n = static_cast<int>(m.Offsets[c + 1] - m.Offsets[c]);
-    vtkIdType* ids = m.Conn.data() + m.Offsets[c];
     m.Status[c] = StatusUnsupported;
-    if (this->Canon)
-    {
-      for (int i = 0; i < n; ++i)
-      {
-        ids[i] = (*this->Canon)[ids[i]];
-      }
-    }
     if (type == VTK_POLYHEDRON)
     {
       m.Status[c] = StatusPolyhedron;
       return;
     }
-    if (type == VTK_VOXEL && n == 8)
+    const bool voxel = type == VTK_VOXEL;
+    const zoo::CellFaceTable* table = zoo::FaceTableOf(voxel ? VTK_HEXAHEDRON : type);
+    const int n = m.Size(c);
+    const bool quadratic = type == VTK_QUADRATIC_TETRA;
+    if (!table || n != (quadratic ? 10 : table->NumberOfPoints))
+    {
+      return;
+    }
+    const zoo::CellFaceTable& t = *table;
+    vtkIdType ids[12];
+    std::copy(m.Conn + m.Offsets[c], m.Conn + m.Offsets[c] + n, ids);
+    bool edited = false;
+    if (voxel)
     {
       std::swap(ids[2], ids[3]);
       std::swap(ids[6], ids[7]);
       type = VTK_HEXAHEDRON;
       m.Types[c] = VTK_HEXAHEDRON;
-    }
-    if (!zoo::GetCellFaceTable(type, t))
-    {
-      return;
-    }
-    const bool quadratic = type == VTK_QUADRATIC_TETRA;
-    if (n != (quadratic ? 10 : t.NumberOfPoints))
-    {
-      return;
+      edited = true;
     }
     m.Status[c] = StatusDegenerate;
     for (int i = 0; i < n; ++i)
@@ -452,8 +582,14 @@ struct Classifier
         }
       }
     }
-    const double size = CellSize(m, ids, t.NumberOfPoints);
-    double volume = CellVolume(m, ids, t);
+    const int corners = t.NumberOfPoints;
+    const double* x[12];
+    for (int i = 0; i < corners; ++i)
+    {
+      x[i] = m.P(ids[i]);
+    }
+    const double size = CellSize(x, corners);
+    const double volume = CellVolume(ids, x, t);
     if (!(std::fabs(volume) > this->DegenerateTolerance * size * size * size))
     {
       return;
@@ -461,7 +597,17 @@ struct Classifier
     if (volume < 0.0)
     {
       zoo::MirrorCell(type, ids);
+      for (int i = 0; i < corners; ++i)
+      {
+        x[i] = m.P(ids[i]);
+      }
       m.Inverted[c] = 1;
+      edited = true;
+    }
+    if (edited)
+    {
+      counts.Edits.emplace_back(c, std::array<vtkIdType, 12>());
+      std::copy(ids, ids + n, counts.Edits.back().second.begin());
     }
     if (quadratic)
     {
@@ -474,14 +620,12 @@ struct Classifier
       return;
     }
     bool nonPlanar = false;
+    FacePlane planes[8];
     for (int f = 0; f < t.NumberOfFaces; ++f)
     {
       const int fn = t.FaceSize[f];
-      if (fn == 3)
-      {
-        continue;
-      }
-      const bool bad = FaceNonPlanarity(m, ids, t.Faces[f], fn) > this->PlanarityTolerance;
+      FacePlaneOf(x, t.Faces[f], fn, planes[f]);
+      const bool bad = planes[f].NonPlanarity > this->PlanarityTolerance;
       if (fn == 4)
       {
         ++counts.QuadFaces;
@@ -489,8 +633,8 @@ struct Classifier
       }
       nonPlanar = nonPlanar || bad;
     }
-    const bool nonConvex = !nonPlanar &&
-      CornerBeyondAFace(m, ids, t.NumberOfPoints, t, this->PlanarityTolerance * size);
+    const bool nonConvex =
+      !nonPlanar && CornerBeyondAFace(x, corners, t, planes, this->PlanarityTolerance * size);
     bool split = this->SplitAll || nonPlanar || nonConvex;
     if (nonPlanar || nonConvex)
     {
@@ -540,71 +684,284 @@ bool ConeChildren(const vtkIdType* ids, const FaceTable& t, const std::vector<ch
   {
     const int n = t.FaceSize[f];
     const int* face = t.Faces[f];
-    int at = -1;
-    for (int i = 0; i < n; ++i)
-    {
-      if (face[i] == apexLocal)
-      {
-        at = i;
-      }
-    }
-    const int l = zoo::LowestCorner(ids, face, n);
-    if (at >= 0)
-    {
-      // The face must be a triangle or split through the apex: the cone's other children cut a
-      // face containing the apex along the diagonal through it, so a quad kept whole for its
-      // neighbour must not contain the apex.
-      if (n == 4 && (whole[f] || (at != l && at != (l + 2) % 4)))
-      {
-        return false;
-      }
-      if (n > 4 && at != l)
-      {
-        return false;
-      }
-      continue;
-    }
+    const bool onFace = std::find(face, face + n, apexLocal) != face + n;
     if (n == 4 && whole[f])
     {
+      // A quad kept whole for its neighbour: a pyramid on it, so the apex must not be on it.
+      if (onFace)
+      {
+        return false;
+      }
       Child p{ VTK_PYRAMID, 5,
         { ids[face[0]], ids[face[3]], ids[face[2]], ids[face[1]], apex } };
       children.push_back(p);
       continue;
     }
-    for (int i = 1; i + 1 < n; ++i)
+    if (onFace)
     {
-      Child c{ VTK_TETRA, 4,
-        { ids[face[l]], ids[face[(l + i + 1) % n]], ids[face[(l + i) % n]], apex, -1 } };
-      children.push_back(c);
+      // The cone's other children meet this face along its triangles' edges through the apex:
+      // every triangle of the face must have the apex as a corner.
+      bool all = true;
+      zoo::ForEachFaceTriangle(ids, t, f, [&](int a, int b, int c) {
+        all = all && (a == apexLocal || b == apexLocal || c == apexLocal);
+      });
+      if (!all)
+      {
+        return false;
+      }
+      continue;
+    }
+    zoo::ForEachFaceTriangle(ids, t, f, [&](int a, int b, int c) {
+      children.push_back(Child{ VTK_TETRA, 4, { ids[a], ids[c], ids[b], apex, -1 } });
+    });
+  }
+  return true;
+}
+
+// Whether every child has volume above minVolume (a pyramid: both halves of its base, with the
+// apex); P(id) gives a point's coordinates.
+template <class Coordinates>
+bool ChildrenValid(const std::vector<Child>& children, const Coordinates& P, double minVolume)
+{
+  for (const Child& c : children)
+  {
+    const bool valid = c.Type == VTK_TETRA
+      ? zoo::TetVolume(P(c.Ids[0]), P(c.Ids[1]), P(c.Ids[2]), P(c.Ids[3])) > minVolume
+      : zoo::TetVolume(P(c.Ids[0]), P(c.Ids[1]), P(c.Ids[2]), P(c.Ids[4])) > minVolume &&
+        zoo::TetVolume(P(c.Ids[0]), P(c.Ids[2]), P(c.Ids[3]), P(c.Ids[4])) > minVolume;
+    if (!valid)
+    {
+      return false;
     }
   }
   return true;
 }
 
-bool ChildrenValid(const std::vector<Child>& children, const double* x, double minVolume)
+// What splitting one cell gives: its children, whose ids below zero name the points the split
+// adds (-1 - k for the k-th), and for each added point its coordinates and the input points and
+// weights that interpolate its point data.
+struct SplitResult
 {
-  auto P = [x](vtkIdType id) { return x + 3 * id; };
-  for (const Child& c : children)
+  std::vector<Child> Children;
+  std::vector<double> AddedX;
+  std::vector<vtkIdType> AddedFrom{ 0 }; // added point k: AddedIds/AddedWeights[AddedFrom[k] ..]
+  std::vector<vtkIdType> AddedIds;
+  std::vector<double> AddedWeights;
+  bool Made = true;              // false: dropped (the tetrahedralizer failed)
+  bool CentreValid = true;       // false: coned from a centre that does not see every face
+  bool Tetrahedralized = false;
+
+  void Clear()
   {
-    if (c.Type == VTK_TETRA)
+    this->Children.clear();
+    this->AddedX.clear();
+    this->AddedFrom.assign(1, 0);
+    this->AddedIds.clear();
+    this->AddedWeights.clear();
+    this->Made = this->CentreValid = true;
+    this->Tetrahedralized = false;
+  }
+  void AddPoint(const double* p, const vtkIdType* from, vtkIdType count, const double* w)
+  {
+    this->AddedX.insert(this->AddedX.end(), p, p + 3);
+    this->AddedIds.insert(this->AddedIds.end(), from, from + count);
+    this->AddedWeights.insert(this->AddedWeights.end(), w, w + count);
+    this->AddedFrom.push_back(static_cast<vtkIdType>(this->AddedIds.size()));
+  }
+};
+
+// Splits one cell marked for splitting. Safe to run on several threads at once for cells of
+// the fixed types (each thread with its own Scratch); polyhedra are split on one thread (their
+// generic cells and the tetrahedralizer are not shared safely).
+struct CellSplitter
+{
+  const MeshArrays& M;
+  vtkUnstructuredGrid* Input;
+  const QuadSet& KeptQuads;
+  const std::unordered_map<vtkIdType, zoo::PolyhedronFaceTable>& Polyhedra;
+  const std::unordered_set<vtkIdType>& ToTetrahedralize;
+  const std::unordered_map<vtkIdType, std::array<double, 3>>& PolyhedronCentres;
+  vtkZooPolyhedronTetrahedralizer* Tetrahedralizer;
+  double DegenerateTolerance;
+
+  struct Scratch // per thread; a copy starts empty (vtkSMPThreadLocal copies its exemplar)
+  {
+    Scratch() = default;
+    Scratch(const Scratch&) {}
+    Scratch& operator=(const Scratch&) { return *this; }
+    vtkNew<vtkGenericCell> Cell;
+    vtkNew<vtkIdList> HexIds;
+    std::vector<char> Whole;
+    std::vector<std::pair<vtkIdType, int>> Corners;
+    std::vector<double> Weights;
+    std::vector<const double*> X;
+  };
+
+  void Split(vtkIdType c, SplitResult& r, Scratch& s) const
+  {
+    r.Clear();
+    const int type = this->M.Types[c];
+    if (type == VTK_POLYHEDRON)
     {
-      if (!(zoo::TetVolume(P(c.Ids[0]), P(c.Ids[1]), P(c.Ids[2]), P(c.Ids[3])) > minVolume))
+      const zoo::PolyhedronFaceTable& table = this->Polyhedra.at(c);
+      if (this->ToTetrahedralize.count(c))
       {
-        return false;
+        r.Made = this->Tetrahedralize(c, table, r, s);
+        return;
       }
+      this->Cone(c, table, true, r, s);
+      return;
+    }
+    this->Cone(c, *zoo::FaceTableOf(type), false, r, s);
+  }
+
+  // Coned from the lowest-id corner that gives valid children, else from a Steiner point at the
+  // centre (point data from the cell's own interpolation functions: the corners' mean for a
+  // hexahedron, the point found when it was classified for a polyhedron, with its mean value
+  // coordinates).
+  template <class FaceTable>
+  void Cone(vtkIdType c, const FaceTable& table, bool polyhedron, SplitResult& r, Scratch& s) const
+  {
+    const MeshArrays& m = this->M;
+    const int n = m.Size(c);
+    const vtkIdType* ids = m.Ids(c);
+    s.Whole.assign(table.NumberOfFaces, 0);
+    for (int f = 0; f < table.NumberOfFaces; ++f)
+    {
+      s.Whole[f] =
+        table.FaceSize[f] == 4 && this->KeptQuads.Contains(QuadSet::Of(ids, table.Faces[f]));
+    }
+    m.Corners(ids, n, s.X);
+    const double size = CellSize(s.X.data(), n);
+    const double minVolume = this->DegenerateTolerance * size * size * size;
+    auto P = [&m](vtkIdType id) { return m.P(id); };
+    s.Corners.clear();
+    for (int i = 0; i < n; ++i)
+    {
+      s.Corners.emplace_back(ids[i], i);
+    }
+    std::sort(s.Corners.begin(), s.Corners.end());
+    for (const auto& corner : s.Corners)
+    {
+      if (ConeChildren(ids, table, s.Whole, corner.second, corner.first, r.Children) &&
+        ChildrenValid(r.Children, P, minVolume))
+      {
+        return;
+      }
+    }
+    double p[3] = { 0.0, 0.0, 0.0 };
+    vtkIdList* weightIds = s.HexIds; // else the generic cell's, once it holds cell c
+    if (m.Types[c] == VTK_HEXAHEDRON)
+    {
+      // Its parametric centre: the mean of the corners, each weighing 1/8.
+      s.Weights.assign(8, 0.125);
+      s.HexIds->SetNumberOfIds(8);
+      for (int i = 0; i < 8; ++i)
+      {
+        s.HexIds->SetId(i, ids[i]);
+        for (int j = 0; j < 3; ++j)
+        {
+          p[j] += 0.125 * s.X[i][j];
+        }
+      }
+    }
+    else if (polyhedron)
+    {
+      const auto found = this->PolyhedronCentres.find(c);
+      for (int i = 0; found == this->PolyhedronCentres.end() && i < n; ++i)
+      {
+        for (int j = 0; j < 3; ++j)
+        {
+          p[j] += s.X[i][j] / n;
+        }
+      }
+      if (found != this->PolyhedronCentres.end())
+      {
+        std::copy(found->second.begin(), found->second.end(), p);
+      }
+      this->Input->GetCell(c, s.Cell);
+      weightIds = s.Cell->GetPointIds();
+      s.Weights.assign(std::max(16, n), 0.0);
+      static_cast<vtkPolyhedron*>(s.Cell->GetRepresentativeCell())
+        ->InterpolateFunctions(p, s.Weights.data());
     }
     else
     {
-      // Pyramid: both halves of its base, with the apex.
-      if (!(zoo::TetVolume(P(c.Ids[0]), P(c.Ids[1]), P(c.Ids[2]), P(c.Ids[4])) > minVolume) ||
-        !(zoo::TetVolume(P(c.Ids[0]), P(c.Ids[2]), P(c.Ids[3]), P(c.Ids[4])) > minVolume))
-      {
-        return false;
-      }
+      this->Input->GetCell(c, s.Cell);
+      weightIds = s.Cell->GetPointIds();
+      s.Weights.assign(std::max<vtkIdType>(16, s.Cell->GetNumberOfPoints()), 0.0);
+      double pc[3];
+      s.Cell->GetParametricCenter(pc);
+      int subId = 0;
+      s.Cell->EvaluateLocation(subId, pc, p, s.Weights.data());
     }
+    r.AddPoint(p, weightIds->GetPointer(0), weightIds->GetNumberOfIds(), s.Weights.data());
+    ConeChildren(ids, table, s.Whole, -1, -1, r.Children);
+    auto withCentre = [&m, &p](vtkIdType id) { return id < 0 ? p : m.P(id); };
+    r.CentreValid = ChildrenValid(r.Children, withCentre, 0.0);
   }
-  return true;
-}
+
+  // A polyhedron no centre point splits: through the tetrahedralizer, its faces triangulated as
+  // every neighbour triangulates them (zoo::TriangulateFace); added points get the polyhedron's
+  // mean value interpolation of the point data.
+  bool Tetrahedralize(
+    vtkIdType c, const zoo::PolyhedronFaceTable& table, SplitResult& r, Scratch& s) const
+  {
+    const MeshArrays& m = this->M;
+    const int n = m.Size(c);
+    const vtkIdType* ids = m.Ids(c);
+    vtkNew<vtkPoints> local;
+    local->SetDataTypeToDouble();
+    for (int i = 0; i < n; ++i)
+    {
+      local->InsertNextPoint(m.P(ids[i]));
+    }
+    vtkNew<vtkCellArray> triangles;
+    for (int f = 0; f < table.NumberOfFaces; ++f)
+    {
+      zoo::ForEachFaceTriangle(ids, table, f, [&](int a, int b, int c) {
+        const vtkIdType tri[3] = { a, b, c };
+        triangles->InsertNextCell(3, tri);
+      });
+    }
+    vtkNew<vtkPoints> added;
+    added->SetDataTypeToDouble();
+    vtkNew<vtkCellArray> tets;
+    if (!this->Tetrahedralizer->Tetrahedralize(local, triangles, added, tets) ||
+      tets->GetNumberOfCells() == 0)
+    {
+      return false;
+    }
+    this->Input->GetCell(c, s.Cell);
+    auto* poly = static_cast<vtkPolyhedron*>(s.Cell->GetRepresentativeCell());
+    for (vtkIdType a = 0; a < added->GetNumberOfPoints(); ++a)
+    {
+      double p[3];
+      added->GetPoint(a, p);
+      s.Weights.assign(std::max(16, n), 0.0);
+      poly->InterpolateFunctions(p, s.Weights.data());
+      r.AddPoint(p, s.Cell->GetPointIds()->GetPointer(0), n, s.Weights.data());
+    }
+    auto P = [&m, &r](vtkIdType id) { return id < 0 ? r.AddedX.data() + 3 * (-1 - id) : m.P(id); };
+    const vtkIdType* tet = nullptr;
+    vtkIdType tn = 0;
+    for (tets->InitTraversal(); tets->GetNextCell(tn, tet);)
+    {
+      Child child{ VTK_TETRA, 4, { 0, 0, 0, 0, -1 } };
+      for (int i = 0; i < 4; ++i)
+      {
+        child.Ids[i] = tet[i] < n ? ids[tet[i]] : -1 - (tet[i] - n);
+      }
+      if (zoo::TetVolume(P(child.Ids[0]), P(child.Ids[1]), P(child.Ids[2]), P(child.Ids[3])) < 0.0)
+      {
+        std::swap(child.Ids[1], child.Ids[2]);
+      }
+      r.Children.push_back(child);
+    }
+    r.Tetrahedralized = true;
+    return true;
+  }
+};
 
 void AddStatistic(vtkFieldData* fd, const char* name, vtkIdType value)
 {
@@ -700,17 +1057,52 @@ int vtkZooCellDecomposition::RequestData(
   const vtkIdType numCells = input->GetNumberOfCells();
   this->NumberOfInputCells = numCells;
 
-  // Coordinates as doubles; a NaN or infinity stops everything.
+  // Coordinates as doubles (the input's own array when it holds doubles); a NaN or infinity
+  // stops everything.
   MeshArrays m;
-  m.X.resize(3 * static_cast<std::size_t>(numPts));
+  m.NumberOfPoints = numPts;
   vtkPoints* inPoints = input->GetPoints();
-  for (vtkIdType i = 0; i < numPts; ++i)
+  if (auto* doubles = vtkArrayDownCast<vtkDoubleArray>(inPoints->GetData()))
   {
-    double* p = m.X.data() + 3 * i;
-    inPoints->GetPoint(i, p);
-    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+    m.X = doubles->GetPointer(0);
+  }
+  else
+  {
+    m.XCopy.resize(3 * static_cast<std::size_t>(numPts));
+    vtkDataArray* from = inPoints->GetData();
+    double* to = m.XCopy.data();
+    vtkSMPTools::For(0, numPts, [from, to](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        from->GetTuple(i, to + 3 * i);
+      }
+    });
+    m.X = m.XCopy.data();
+  }
+  {
+    vtkSMPThreadLocal<vtkIdType> firstBad(numPts); // per thread, the lowest bad id it saw
+    const double* x = m.X;
+    vtkSMPTools::For(0, numPts, [&firstBad, x](vtkIdType begin, vtkIdType end) {
+      vtkIdType& first = firstBad.Local();
+      for (vtkIdType i = begin; i < end && i < first; ++i)
+      {
+        if (!std::isfinite(x[3 * i]) || !std::isfinite(x[3 * i + 1]) ||
+          !std::isfinite(x[3 * i + 2]))
+        {
+          first = i;
+          break;
+        }
+      }
+    });
+    vtkIdType bad = numPts;
+    for (vtkIdType first : firstBad)
     {
-      vtkErrorMacro("Point " << i << " has a non-finite coordinate (" << p[0] << ", " << p[1]
+      bad = std::min(bad, first);
+    }
+    if (bad < numPts)
+    {
+      const double* p = x + 3 * bad;
+      vtkErrorMacro("Point " << bad << " has a non-finite coordinate (" << p[0] << ", " << p[1]
                              << ", " << p[2] << "); no output.");
       return 1;
     }
@@ -718,81 +1110,53 @@ int vtkZooCellDecomposition::RequestData(
 
   // Duplicate points: counted, merged only on request.
   std::vector<vtkIdType> canon;
+  if (this->MergeDuplicatePoints)
   {
-    std::vector<vtkIdType> order(numPts);
-    for (vtkIdType i = 0; i < numPts; ++i)
-    {
-      order[i] = i;
-    }
-    const double* x = m.X.data();
-    vtkSMPTools::Sort(order.begin(), order.end(), [x](vtkIdType a, vtkIdType b) {
-      const double* p = x + 3 * a;
-      const double* q = x + 3 * b;
-      if (p[0] != q[0])
-        return p[0] < q[0];
-      if (p[1] != q[1])
-        return p[1] < q[1];
-      if (p[2] != q[2])
-        return p[2] < q[2];
-      return a < b;
-    });
-    if (this->MergeDuplicatePoints)
-    {
-      canon.resize(numPts);
-    }
-    vtkIdType first = numPts > 0 ? order[0] : 0;
-    for (vtkIdType k = 0; k < numPts; ++k)
-    {
-      const vtkIdType id = order[k];
-      if (k > 0)
-      {
-        const double* p = x + 3 * id;
-        const double* q = x + 3 * order[k - 1];
-        if (p[0] == q[0] && p[1] == q[1] && p[2] == q[2])
-        {
-          ++this->NumberOfDuplicatePoints;
-        }
-        else
-        {
-          first = id;
-        }
-      }
-      if (this->MergeDuplicatePoints)
-      {
-        canon[id] = first;
-      }
-    }
-    if (this->NumberOfDuplicatePoints > 0)
-    {
-      vtkWarningMacro(<< this->NumberOfDuplicatePoints
-                      << " points duplicate the coordinates of another point (an internal seam?); "
-                      << (this->MergeDuplicatePoints ? "merged." : "not merged."));
-    }
+    canon.resize(numPts);
+  }
+  this->NumberOfDuplicatePoints =
+    zoo::CountDuplicatePoints(m.X, numPts, this->MergeDuplicatePoints ? canon.data() : nullptr);
+  if (this->NumberOfDuplicatePoints > 0)
+  {
+    vtkWarningMacro(<< this->NumberOfDuplicatePoints
+                    << " points duplicate the coordinates of another point (an internal seam?); "
+                    << (this->MergeDuplicatePoints ? "merged." : "not merged."));
   }
 
-  // Connectivity as plain arrays.
-  vtkCellArray* inCells = input->GetCells();
-  m.Offsets.resize(numCells + 1);
+  // Connectivity: the input's own arrays, or a copy (renumbered when merging).
+  zoo::FlattenCells(input, m.OffsetsCopy, m.ConnCopy, m.Offsets, m.Conn);
+  if (this->MergeDuplicatePoints)
+  {
+    if (m.ConnCopy.empty())
+    {
+      m.OffsetsCopy.assign(m.Offsets, m.Offsets + numCells + 1);
+      m.ConnCopy.assign(m.Conn, m.Conn + m.Offsets[numCells]);
+    }
+    for (vtkIdType& id : m.ConnCopy)
+    {
+      id = canon[id];
+    }
+    m.Offsets = m.OffsetsCopy.data();
+    m.Conn = m.ConnCopy.data();
+  }
   m.Types.resize(numCells);
+  if (numCells > 0)
+  {
+    const unsigned char* types = input->GetCellTypesArray()->GetPointer(0);
+    std::copy(types, types + numCells, m.Types.begin());
+  }
   m.Status.assign(numCells, StatusUnsupported);
   m.Inverted.assign(numCells, 0);
-  m.Offsets[0] = 0;
+  m.Edited.assign(numCells, 0);
   for (vtkIdType c = 0; c < numCells; ++c)
   {
-    vtkIdType npts;
-    const vtkIdType* pts;
-    inCells->GetCellAtId(c, npts, pts);
-    m.Offsets[c + 1] = m.Offsets[c] + npts;
-    m.Conn.insert(m.Conn.end(), pts, pts + npts);
-    const int type = input->GetCellType(c);
-    m.Types[c] = static_cast<unsigned char>(type);
-    ++this->InputCellsOfType[type];
+    ++this->InputCellsOfType[m.Types[c]];
   }
 
   // Classification, in parallel, in about 5% steps for progress and abort.
   vtkDataArray* scalars = input->GetPointData()->GetScalars();
-  Classifier classifier(m, this->MergeDuplicatePoints ? &canon : nullptr, this->PlanarityTolerance,
-    this->DegenerateVolumeTolerance, this->SplitAllCells, this->SplitValues, scalars);
+  Classifier classifier(m, this->PlanarityTolerance, this->DegenerateVolumeTolerance,
+    this->SplitAllCells, this->SplitValues, scalars);
   const vtkIdType step = numCells / 20 + 1;
   bool abort = false;
   for (vtkIdType begin = 0; begin < numCells && !abort; begin += step)
@@ -806,12 +1170,19 @@ int vtkZooCellDecomposition::RequestData(
     output->Initialize();
     return 1;
   }
-  for (const ClassifyCounts& c : classifier.Counts)
+  for (ClassifyCounts& c : classifier.Counts)
   {
     this->NumberOfQuadFaces += c.QuadFaces;
     this->NumberOfNonPlanarQuadFaces += c.NonPlanarQuadFaces;
     this->NumberOfProblemCells += c.Problem;
     this->NumberOfNonConvexCells += c.NonConvex;
+    for (const auto& edit : c.Edits)
+    {
+      m.EditedIds.emplace(edit.first, edit.second);
+      m.Edited[edit.first] = 1;
+    }
+    c.Edits.clear();
+    c.Edits.shrink_to_fit();
   }
   // Polyhedra: read from their face streams and classified here, serially (they need the input's
   // face arrays), then split like any split cell (always: the sort and the projections take the
@@ -822,7 +1193,7 @@ int vtkZooCellDecomposition::RequestData(
   std::unordered_set<zoo::FaceKey, zoo::FaceKeyHash> forcedSplitQuads;
   vtkIdType notStarShaped = 0;
   std::string firstInvalid;
-  zoo::CellFaceTable t;
+  std::vector<const double*> x;
   for (vtkIdType c = 0; c < numCells; ++c)
   {
     if (m.Status[c] != StatusPolyhedron)
@@ -832,12 +1203,14 @@ int vtkZooCellDecomposition::RequestData(
     vtkIdType nfaces = 0;
     const vtkIdType* stream = nullptr;
     input->GetFaceStream(c, nfaces, stream);
-    const int n = static_cast<int>(m.Offsets[c + 1] - m.Offsets[c]);
+    const int n = m.Size(c);
+    const vtkIdType* ids = m.Ids(c);
+    m.Corners(ids, n, x);
     zoo::PolyhedronFaceTable table;
     bool inverted = false;
     std::string why;
-    const PolyhedronShape shape = ClassifyPolyhedron(m, m.Conn.data() + m.Offsets[c], n, nfaces,
-      stream, this->MergeDuplicatePoints ? &canon : nullptr, this->PlanarityTolerance,
+    const PolyhedronShape shape = ClassifyPolyhedron(x.data(), ids, n, nfaces, stream,
+      this->MergeDuplicatePoints ? &canon : nullptr, this->PlanarityTolerance,
       this->DegenerateVolumeTolerance, table, inverted, why);
     if (shape == PolyhedronShape::Invalid)
     {
@@ -861,11 +1234,10 @@ int vtkZooCellDecomposition::RequestData(
       ++this->NumberOfNonConvexPolyhedra;
       ++this->NumberOfProblemCells;
       ++this->NumberOfNonConvexCells;
-      const vtkIdType* ids = m.Conn.data() + m.Offsets[c];
-      const double size = CellSize(m, ids, n);
+      const double size = CellSize(x.data(), n);
       std::array<double, 3> centre;
-      if (FindStarCentre(m, ids, n, table, this->DegenerateVolumeTolerance * size * size * size,
-            centre.data()))
+      if (FindStarCentre(ids, x.data(), n, table,
+            this->DegenerateVolumeTolerance * size * size * size, centre.data()))
       {
         polyhedronCentres.emplace(c, centre);
       }
@@ -892,34 +1264,52 @@ int vtkZooCellDecomposition::RequestData(
     }
     polyhedra.emplace(c, std::move(table));
   }
-  // Calls visit(cell, ids, local corners of the quad) for every quad face of every kept cell.
-  auto forEachKeptQuad = [&](auto visit) {
-    zoo::CellFaceTable table;
-    for (vtkIdType c = 0; c < numCells; ++c)
-    {
-      if (m.Status[c] != StatusKeep || m.Types[c] == VTK_TETRA)
+  // Calls visit(cell, ids, local corners of the quad) for every quad face of every kept cell
+  // whose four corners are all marked in `corner` (most cells are skipped on that test alone),
+  // in parallel: `visit` must be safe to call from several threads.
+  auto forEachKeptQuad = [&](const std::vector<char>& corner, auto visit) {
+    vtkSMPTools::For(0, numCells, [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType c = begin; c < end; ++c)
       {
-        continue;
-      }
-      const vtkIdType* ids = m.Conn.data() + m.Offsets[c];
-      zoo::GetCellFaceTable(m.Types[c], table);
-      for (int f = 0; f < table.NumberOfFaces; ++f)
-      {
-        if (table.FaceSize[f] == 4)
+        if (m.Status[c] != StatusKeep || m.Types[c] == VTK_TETRA)
         {
-          visit(c, ids, table.Faces[f]);
+          continue;
+        }
+        const vtkIdType* ids = m.Ids(c);
+        const zoo::CellFaceTable& table = *zoo::FaceTableOf(m.Types[c]);
+        for (int f = 0; f < table.NumberOfFaces; ++f)
+        {
+          const int* quad = table.Faces[f];
+          if (table.FaceSize[f] == 4 && corner[ids[quad[0]]] && corner[ids[quad[1]]] &&
+            corner[ids[quad[2]]] && corner[ids[quad[3]]])
+          {
+            visit(c, ids, quad);
+          }
         }
       }
-    }
+    });
   };
   if (!forcedSplitQuads.empty())
   {
-    forEachKeptQuad([&](vtkIdType c, const vtkIdType* ids, const int* quad) {
+    std::vector<char> onForcedQuad(numPts, 0);
+    for (const zoo::FaceKey& key : forcedSplitQuads)
+    {
+      for (int i = 1; i <= 4; ++i)
+      {
+        onForcedQuad[key[i]] = 1;
+      }
+    }
+    std::vector<char> forced(numCells, 0);
+    forEachKeptQuad(onForcedQuad, [&](vtkIdType c, const vtkIdType* ids, const int* quad) {
       if (forcedSplitQuads.count(FaceKeyOf(ids, quad, 4)))
       {
-        m.Status[c] = StatusSplit; // its other quads are still visited: harmless, it is split
+        forced[c] = 1; // one byte per cell: threads never write the same one
       }
     });
+    for (vtkIdType c = 0; c < numCells; ++c)
+    {
+      m.Status[c] = forced[c] ? StatusSplit : m.Status[c];
+    }
   }
   if (notStarShaped > 0)
   {
@@ -936,13 +1326,15 @@ int vtkZooCellDecomposition::RequestData(
   }
 
   std::map<int, vtkIdType> unsupported;
+  bool hasPrisms = false;
   for (vtkIdType c = 0; c < numCells; ++c)
   {
-    if (m.Status[c] == StatusUnsupported)
+    const unsigned char status = m.Status[c];
+    if (status == StatusUnsupported)
     {
       ++unsupported[input->GetCellType(c)];
     }
-    else if (m.Status[c] == StatusDegenerate)
+    else if (status == StatusDegenerate)
     {
       ++this->NumberOfDegenerateCellsDropped;
     }
@@ -950,6 +1342,7 @@ int vtkZooCellDecomposition::RequestData(
     {
       this->NumberOfInvertedCellsRepaired += m.Inverted[c];
     }
+    hasPrisms = hasPrisms || m.Types[c] == VTK_PENTAGONAL_PRISM || m.Types[c] == VTK_HEXAGONAL_PRISM;
   }
   if (!unsupported.empty())
   {
@@ -969,7 +1362,7 @@ int vtkZooCellDecomposition::RequestData(
   }
 
   // Prisms sharing a (split) polygon face with a split cell are split too.
-  bool changed = true;
+  bool changed = hasPrisms;
   while (changed)
   {
     changed = false;
@@ -981,8 +1374,7 @@ int vtkZooCellDecomposition::RequestData(
       {
         if (pt.FaceSize[f] == 5 || pt.FaceSize[f] == 6)
         {
-          splitPolygons[FaceKeyOf(
-            m.Conn.data() + m.Offsets[entry.first], pt.Faces[f], pt.FaceSize[f])] = 1;
+          splitPolygons[FaceKeyOf(m.Ids(entry.first), pt.Faces[f], pt.FaceSize[f])] = 1;
         }
       }
     }
@@ -992,10 +1384,10 @@ int vtkZooCellDecomposition::RequestData(
       if (m.Status[c] == StatusSplit &&
         (type == VTK_PENTAGONAL_PRISM || type == VTK_HEXAGONAL_PRISM))
       {
-        zoo::GetCellFaceTable(type, t);
+        const zoo::CellFaceTable& t = *zoo::FaceTableOf(type);
         for (int f = 0; f < 2; ++f)
         {
-          splitPolygons[FaceKeyOf(m.Conn.data() + m.Offsets[c], t.Faces[f], t.FaceSize[f])] = 1;
+          splitPolygons[FaceKeyOf(m.Ids(c), t.Faces[f], t.FaceSize[f])] = 1;
         }
       }
     }
@@ -1009,11 +1401,10 @@ int vtkZooCellDecomposition::RequestData(
       if (m.Status[c] == StatusKeep &&
         (type == VTK_PENTAGONAL_PRISM || type == VTK_HEXAGONAL_PRISM))
       {
-        zoo::GetCellFaceTable(type, t);
+        const zoo::CellFaceTable& t = *zoo::FaceTableOf(type);
         for (int f = 0; f < 2; ++f)
         {
-          if (splitPolygons.count(
-                FaceKeyOf(m.Conn.data() + m.Offsets[c], t.Faces[f], t.FaceSize[f])))
+          if (splitPolygons.count(FaceKeyOf(m.Ids(c), t.Faces[f], t.FaceSize[f])))
           {
             m.Status[c] = StatusSplit;
             changed = true;
@@ -1023,284 +1414,114 @@ int vtkZooCellDecomposition::RequestData(
     }
   }
 
-  // Planar quads of split cells that a kept cell shares stay whole (value 1).
-  std::unordered_map<zoo::FaceKey, char, zoo::FaceKeyHash> planarQuads;
+  // The split cells, in order, and the quads they must keep whole: those a kept cell has (the
+  // split cell puts a pyramid on them). Only a quad whose four corners all lie on split cells can
+  // be one: the kept cells' quads that pass that test, sorted.
+  std::vector<vtkIdType> splitCells;
   for (vtkIdType c = 0; c < numCells; ++c)
   {
-    if (m.Status[c] != StatusSplit)
+    if (m.Status[c] == StatusSplit)
     {
-      continue;
-    }
-    ++this->NumberOfCellsSplit;
-    const vtkIdType* ids = m.Conn.data() + m.Offsets[c];
-    auto addPlanarQuads = [&](const auto& table) {
-      for (int f = 0; f < table.NumberOfFaces; ++f)
-      {
-        if (table.FaceSize[f] == 4 &&
-          FaceNonPlanarity(m, ids, table.Faces[f], 4) <= this->PlanarityTolerance)
-        {
-          planarQuads.emplace(FaceKeyOf(ids, table.Faces[f], 4), 0);
-        }
-      }
-    };
-    if (m.Types[c] == VTK_POLYHEDRON)
-    {
-      addPlanarQuads(polyhedra.at(c));
-    }
-    else
-    {
-      zoo::GetCellFaceTable(m.Types[c], t);
-      addPlanarQuads(t);
+      splitCells.push_back(c);
     }
   }
-  if (!planarQuads.empty())
+  this->NumberOfCellsSplit = static_cast<vtkIdType>(splitCells.size());
+  QuadSet keptQuads;
+  if (!splitCells.empty())
   {
-    // Only a quad whose four corners all belong to split cells can be in the table: mark those
-    // points first, so that most kept cells need no hashing at all.
     std::vector<char> onSplitCell(numPts, 0);
-    for (vtkIdType c = 0; c < numCells; ++c)
+    for (vtkIdType c : splitCells)
     {
-      if (m.Status[c] == StatusSplit)
+      const vtkIdType* ids = m.Ids(c);
+      for (int i = 0, n = m.Size(c); i < n; ++i)
       {
-        for (vtkIdType k = m.Offsets[c]; k < m.Offsets[c + 1]; ++k)
-        {
-          onSplitCell[m.Conn[k]] = 1;
-        }
+        onSplitCell[ids[i]] = 1;
       }
     }
-    forEachKeptQuad([&](vtkIdType, const vtkIdType* ids, const int* quad) {
-      if (onSplitCell[ids[quad[0]]] && onSplitCell[ids[quad[1]]] && onSplitCell[ids[quad[2]]] &&
-        onSplitCell[ids[quad[3]]])
-      {
-        auto it = planarQuads.find(FaceKeyOf(ids, quad, 4));
-        if (it != planarQuads.end())
-        {
-          it->second = 1;
-        }
-      }
+    vtkSMPThreadLocal<std::vector<QuadSet::Quad>> found;
+    forEachKeptQuad(onSplitCell, [&](vtkIdType, const vtkIdType* ids, const int* quad) {
+      found.Local().push_back(QuadSet::Of(ids, quad));
     });
+    std::vector<QuadSet::Quad> quads;
+    for (const std::vector<QuadSet::Quad>& some : found)
+    {
+      quads.insert(quads.end(), some.begin(), some.end());
+    }
+    keptQuads.Build(quads);
   }
   this->UpdateProgress(0.5);
 
-  // Output.
-  // Centre points are collected first: when there are none, the output shares the input's points
-  // and point data instead of copying them.
-  struct CentrePoint
-  {
-    double X[3];
-    vtkNew<vtkIdList> Ids;
-    std::vector<double> Weights;
-  };
-  std::vector<std::unique_ptr<CentrePoint>> centres;
-  vtkPointData* inPD = input->GetPointData();
-  vtkPointData* outPD = output->GetPointData();
-  vtkCellData* inCD = input->GetCellData();
-  vtkCellData* outCD = output->GetCellData();
-  vtkNew<vtkCellArray> outCells;
-  outCells->AllocateEstimate(numCells, 4);
-  vtkNew<vtkUnsignedCharArray> outTypes;
-  outTypes->Allocate(numCells);
-  vtkNew<vtkIdTypeArray> originalIds;
-  originalIds->SetName("vtkOriginalCellIds");
-  originalIds->Allocate(numCells);
-
-  auto emit = [&](vtkIdType c, int type, int n, const vtkIdType* ids) {
-    outCells->InsertNextCell(n, ids);
-    outTypes->InsertNextValue(static_cast<unsigned char>(type));
-    originalIds->InsertNextValue(c);
-    ++this->OutputCellsOfType[type];
-  };
-
-  vtkNew<vtkGenericCell> cell;
-  std::vector<Child> children;
-  std::vector<char> whole;
-  std::vector<std::pair<vtkIdType, int>> corners;
-  std::vector<double> weights(16);
-  vtkNew<vtkIdList> weightIds;
+  // The children of every split cell and the points they add: in blocks of split cells, each
+  // block split in parallel (its polyhedra on this thread), then its added points numbered in
+  // cell order and its children appended.
+  // Added point k (coordinates in m.Added) interpolates the point data of the input points
+  // addedIds[addedFrom[k] ..] with the weights addedWeights[addedFrom[k] ..].
+  std::vector<vtkIdType> addedFrom(1, 0);
+  std::vector<vtkIdType> addedIds;
+  std::vector<double> addedWeights;
+  std::deque<Child> splitChildren; // grows by blocks: no doubled copy at its peak
+  std::vector<vtkIdType> childrenBegin(1, 0); // per split cell, into splitChildren
   vtkIdType tetrahedralizerFailures = 0;
-  for (vtkIdType c = 0; c < numCells && !abort; ++c)
+  const CellSplitter splitter{ m, input, keptQuads, polyhedra, toTetrahedralize, polyhedronCentres,
+    this->PolyhedronTetrahedralizer, this->DegenerateVolumeTolerance };
+  vtkSMPThreadLocal<CellSplitter::Scratch> scratch;
+  CellSplitter::Scratch serialScratch;
+  const std::size_t splitBlock = 4096;
+  std::vector<SplitResult> results(std::min(splitBlock, splitCells.size()));
+  for (std::size_t first = 0; first < splitCells.size() && !abort; first += splitBlock)
   {
-    if (c % step == 0)
-    {
-      this->UpdateProgress(0.5 + 0.5 * static_cast<double>(c) / numCells);
-      abort = this->GetAbortExecute() != 0;
-    }
-    const int type = m.Types[c];
-    const int n = static_cast<int>(m.Offsets[c + 1] - m.Offsets[c]);
-    vtkIdType* ids = m.Conn.data() + m.Offsets[c];
-    const unsigned char status = m.Status[c];
-    if (status == StatusKeep || status == StatusQuadratic)
-    {
-      emit(c, type, n, ids);
-      this->NumberOfQuadraticCellsPassed += status == StatusQuadratic ? 1 : 0;
-      continue;
-    }
-    if (status != StatusSplit)
-    {
-      continue;
-    }
-    // Coned from the lowest-id corner that gives valid children, else from a Steiner point at
-    // the centre (point data from the cell's own interpolation functions); a polyhedron that is
-    // not star-shaped from its centre either goes to the tetrahedralizer, or is dropped.
-    // A polyhedron no centre point splits: through the tetrahedralizer, its faces fanned from
-    // their lowest-id corners (as every neighbour triangulates them); added points get the
-    // polyhedron's mean value interpolation of the point data.
-    auto tetrahedralize = [&](const auto& table) -> bool {
-      vtkNew<vtkPoints> local;
-      local->SetDataTypeToDouble();
-      for (int i = 0; i < n; ++i)
+    const std::size_t count = std::min(splitBlock, splitCells.size() - first);
+    vtkSMPTools::For(0, static_cast<vtkIdType>(count), [&](vtkIdType begin, vtkIdType end) {
+      CellSplitter::Scratch& local = scratch.Local();
+      for (vtkIdType k = begin; k < end; ++k)
       {
-        local->InsertNextPoint(m.P(ids[i]));
-      }
-      vtkNew<vtkCellArray> triangles;
-      for (int f = 0; f < table.NumberOfFaces; ++f)
-      {
-        const int fn = table.FaceSize[f];
-        const int* face = table.Faces[f];
-        const int l = zoo::LowestCorner(ids, face, fn);
-        for (int i = 1; i + 1 < fn; ++i)
+        const vtkIdType c = splitCells[first + k];
+        if (m.Types[c] != VTK_POLYHEDRON)
         {
-          const vtkIdType tri[3] = { face[l], face[(l + i) % fn], face[(l + i + 1) % fn] };
-          triangles->InsertNextCell(3, tri);
+          splitter.Split(c, results[k], local);
         }
       }
-      vtkNew<vtkPoints> added;
-      added->SetDataTypeToDouble();
-      vtkNew<vtkCellArray> tets;
-      if (!this->PolyhedronTetrahedralizer->Tetrahedralize(local, triangles, added, tets) ||
-        tets->GetNumberOfCells() == 0)
+    });
+    for (std::size_t k = 0; k < count; ++k)
+    {
+      const vtkIdType c = splitCells[first + k];
+      SplitResult& r = results[k];
+      if (m.Types[c] == VTK_POLYHEDRON)
+      {
+        splitter.Split(c, r, serialScratch);
+      }
+      if (!r.Made)
       {
         ++tetrahedralizerFailures;
-        return false;
+        ++this->NumberOfPolyhedraDropped;
+        childrenBegin.push_back(static_cast<vtkIdType>(splitChildren.size()));
+        continue;
       }
-      input->GetCell(c, cell);
-      auto* poly = static_cast<vtkPolyhedron*>(cell->GetRepresentativeCell());
-      const vtkIdType firstAdded = numPts + static_cast<vtkIdType>(centres.size());
-      for (vtkIdType k = 0; k < added->GetNumberOfPoints(); ++k)
+      const vtkIdType firstAdded = numPts + static_cast<vtkIdType>(m.Added.size() / 3);
+      const vtkIdType numAdded = static_cast<vtkIdType>(r.AddedFrom.size()) - 1;
+      m.Added.insert(m.Added.end(), r.AddedX.begin(), r.AddedX.end());
+      addedIds.insert(addedIds.end(), r.AddedIds.begin(), r.AddedIds.end());
+      addedWeights.insert(addedWeights.end(), r.AddedWeights.begin(), r.AddedWeights.end());
+      for (vtkIdType a = 1; a <= numAdded; ++a)
       {
-        double x[3];
-        added->GetPoint(k, x);
-        weights.assign(std::max<vtkIdType>(16, n), 0.0);
-        poly->InterpolateFunctions(x, weights.data());
-        centres.emplace_back(new CentrePoint);
-        std::copy(x, x + 3, centres.back()->X);
-        centres.back()->Ids->DeepCopy(cell->GetPointIds());
-        centres.back()->Weights.assign(weights.begin(), weights.begin() + n);
-        m.X.insert(m.X.end(), x, x + 3);
-        ++this->NumberOfPointsAdded;
+        addedFrom.push_back(addedFrom.back() + (r.AddedFrom[a] - r.AddedFrom[a - 1]));
       }
-      children.clear();
-      const vtkIdType* tet = nullptr;
-      vtkIdType tn = 0;
-      for (tets->InitTraversal(); tets->GetNextCell(tn, tet);)
+      this->NumberOfPointsAdded += numAdded;
+      this->NumberOfPolyhedraTetrahedralized += r.Tetrahedralized ? 1 : 0;
+      this->NumberOfInvalidChildren += r.CentreValid ? 0 : 1;
+      for (Child child : r.Children)
       {
-        Child child{ VTK_TETRA, 4, { 0, 0, 0, 0, -1 } };
-        for (int k = 0; k < 4; ++k)
+        for (int i = 0; i < child.Size; ++i)
         {
-          child.Ids[k] = tet[k] < n ? ids[tet[k]] : firstAdded + (tet[k] - n);
+          child.Ids[i] = child.Ids[i] < 0 ? firstAdded + (-1 - child.Ids[i]) : child.Ids[i];
         }
-        const double* x = m.X.data();
-        if (zoo::TetVolume(x + 3 * child.Ids[0], x + 3 * child.Ids[1], x + 3 * child.Ids[2],
-              x + 3 * child.Ids[3]) < 0.0)
-        {
-          std::swap(child.Ids[1], child.Ids[2]);
-        }
-        children.push_back(child);
+        splitChildren.push_back(child);
+        this->NumberOfPyramidsOnKeptFaces += child.Type == VTK_PYRAMID ? 1 : 0;
       }
-      ++this->NumberOfPolyhedraTetrahedralized;
-      return true;
-    };
-    auto split = [&](const auto& table, bool polyhedron) -> bool {
-      if (polyhedron && toTetrahedralize.count(c))
-      {
-        return tetrahedralize(table);
-      }
-      whole.assign(table.NumberOfFaces, 0);
-      for (int f = 0; f < table.NumberOfFaces; ++f)
-      {
-        if (table.FaceSize[f] == 4)
-        {
-          auto it = planarQuads.find(FaceKeyOf(ids, table.Faces[f], 4));
-          whole[f] = it != planarQuads.end() && it->second == 1;
-        }
-      }
-      const double size = CellSize(m, ids, n);
-      const double minVolume = this->DegenerateVolumeTolerance * size * size * size;
-      corners.clear();
-      for (int i = 0; i < n; ++i)
-      {
-        corners.emplace_back(ids[i], i);
-      }
-      std::sort(corners.begin(), corners.end());
-      for (const auto& corner : corners)
-      {
-        if (ConeChildren(ids, table, whole, corner.second, corner.first, children) &&
-          ChildrenValid(children, m.X.data(), minVolume))
-        {
-          return true;
-        }
-      }
-      input->GetCell(c, cell);
-      double x[3] = { 0.0, 0.0, 0.0 };
-      weights.assign(std::max<vtkIdType>(16, cell->GetNumberOfPoints()), 0.0);
-      if (polyhedron)
-      {
-        // The point found when it was classified (the mean of the corners for a convex one),
-        // weighted by the polyhedron's mean value coordinates.
-        const auto found = polyhedronCentres.find(c);
-        for (int i = 0; found == polyhedronCentres.end() && i < n; ++i)
-        {
-          for (int k = 0; k < 3; ++k)
-          {
-            x[k] += m.P(ids[i])[k] / n;
-          }
-        }
-        if (found != polyhedronCentres.end())
-        {
-          std::copy(found->second.begin(), found->second.end(), x);
-        }
-        static_cast<vtkPolyhedron*>(cell->GetRepresentativeCell())
-          ->InterpolateFunctions(x, weights.data());
-      }
-      else
-      {
-        double pc[3];
-        cell->GetParametricCenter(pc);
-        int subId = 0;
-        cell->EvaluateLocation(subId, pc, x, weights.data());
-      }
-      const vtkIdType centre = numPts + static_cast<vtkIdType>(centres.size());
-      m.X.insert(m.X.end(), x, x + 3);
-      ConeChildren(ids, table, whole, -1, centre, children);
-      const bool valid = ChildrenValid(children, m.X.data(), 0.0);
-      centres.emplace_back(new CentrePoint);
-      std::copy(x, x + 3, centres.back()->X);
-      centres.back()->Ids->DeepCopy(cell->GetPointIds());
-      centres.back()->Weights.assign(weights.begin(), weights.begin() + cell->GetNumberOfPoints());
-      ++this->NumberOfPointsAdded;
-      this->NumberOfInvalidChildren += valid ? 0 : 1;
-      return true;
-    };
-    bool made = false;
-    if (type == VTK_POLYHEDRON)
-    {
-      made = split(polyhedra.at(c), true);
+      childrenBegin.push_back(static_cast<vtkIdType>(splitChildren.size()));
     }
-    else
-    {
-      zoo::GetCellFaceTable(type, t);
-      made = split(t, false);
-    }
-    if (!made)
-    {
-      ++this->NumberOfPolyhedraDropped;
-      continue;
-    }
-    for (const Child& child : children)
-    {
-      emit(c, child.Type, child.Size, child.Ids);
-      this->NumberOfPyramidsOnKeptFaces += child.Type == VTK_PYRAMID ? 1 : 0;
-    }
+    this->UpdateProgress(0.5 + 0.25 * static_cast<double>(first + count) / splitCells.size());
+    abort = this->GetAbortExecute() != 0;
   }
   if (abort)
   {
@@ -1320,46 +1541,154 @@ int vtkZooCellDecomposition::RequestData(
                        "tetrahedra are inverted or flat.");
   }
 
-  if (centres.empty())
+  // Output cells, in parallel over blocks of input cells: each block counts its output cells
+  // and ids, then fills its part of exactly allocated arrays. Every input cell kept as it is
+  // (none split, dropped, reordered or renumbered): the output shares the input's cell arrays.
+  bool identity = splitCells.empty();
+  for (vtkIdType c = 0; identity && c < numCells; ++c)
+  {
+    identity = m.Status[c] == StatusKeep || m.Status[c] == StatusQuadratic;
+  }
+  const bool unchangedCells = identity && m.EditedIds.empty() && !this->MergeDuplicatePoints &&
+    input->GetCellTypesArray() && input->GetCells();
+  vtkNew<vtkIdTypeArray> originalIds;
+  originalIds->SetName("vtkOriginalCellIds");
+  const vtkIdType blockSize = 65536;
+  const vtkIdType numBlocks = (numCells + blockSize - 1) / blockSize;
+  struct BlockCounts
+  {
+    vtkIdType Cells = 0;
+    vtkIdType Ids = 0;
+    vtkIdType OfType[VTK_NUMBER_OF_CELL_TYPES] = {};
+  };
+  std::vector<BlockCounts> blocks(numBlocks + 1);
+  // Calls emit(cell, type, size, ids) for each output cell of input cells [begin, end).
+  auto forEachOutputCell = [&](vtkIdType begin, vtkIdType end, auto emit) {
+    std::size_t k = static_cast<std::size_t>(
+      std::lower_bound(splitCells.begin(), splitCells.end(), begin) - splitCells.begin());
+    for (vtkIdType c = begin; c < end; ++c)
+    {
+      const unsigned char status = m.Status[c];
+      if (status == StatusKeep || status == StatusQuadratic)
+      {
+        emit(c, m.Types[c], m.Size(c), m.Ids(c));
+      }
+      else if (status == StatusSplit)
+      {
+        for (vtkIdType i = childrenBegin[k]; i < childrenBegin[k + 1]; ++i)
+        {
+          const Child& child = splitChildren[i];
+          emit(c, child.Type, child.Size, child.Ids);
+        }
+        ++k;
+      }
+    }
+  };
+  vtkSMPTools::For(0, numBlocks, [&](vtkIdType first, vtkIdType last) {
+    for (vtkIdType b = first; b < last; ++b)
+    {
+      BlockCounts& counts = blocks[b + 1];
+      forEachOutputCell(b * blockSize, std::min(numCells, (b + 1) * blockSize),
+        [&counts](vtkIdType, int type, int n, const vtkIdType*) {
+          ++counts.Cells;
+          counts.Ids += n;
+          ++counts.OfType[type];
+        });
+    }
+  });
+  for (vtkIdType b = 0; b < numBlocks; ++b)
+  {
+    for (int type = 0; type < VTK_NUMBER_OF_CELL_TYPES; ++type)
+    {
+      this->OutputCellsOfType[type] += blocks[b + 1].OfType[type];
+    }
+    blocks[b + 1].Cells += blocks[b].Cells; // now the start of block b + 1
+    blocks[b + 1].Ids += blocks[b].Ids;
+  }
+  const vtkIdType numOut = blocks[numBlocks].Cells;
+  for (vtkIdType c = 0; c < numCells; ++c)
+  {
+    this->NumberOfQuadraticCellsPassed += m.Status[c] == StatusQuadratic ? 1 : 0;
+  }
+  originalIds->SetNumberOfValues(numOut);
+  vtkIdType* originalAt = originalIds->GetPointer(0);
+  if (unchangedCells)
+  {
+    vtkSMPTools::For(0, numOut, [originalAt](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        originalAt[i] = i;
+      }
+    });
+    output->SetCells(input->GetCellTypesArray(), input->GetCells());
+  }
+  else
+  {
+    vtkNew<vtkIdTypeArray> offsets;
+    offsets->SetNumberOfValues(numOut + 1);
+    vtkNew<vtkIdTypeArray> connectivity;
+    connectivity->SetNumberOfValues(blocks[numBlocks].Ids);
+    vtkNew<vtkUnsignedCharArray> types;
+    types->SetNumberOfValues(numOut);
+    vtkIdType* offsetAt = offsets->GetPointer(0);
+    vtkIdType* connAt = connectivity->GetPointer(0);
+    unsigned char* typeAt = types->GetPointer(0);
+    offsetAt[numOut] = blocks[numBlocks].Ids;
+    vtkSMPTools::For(0, numBlocks, [&](vtkIdType first, vtkIdType last) {
+      for (vtkIdType b = first; b < last; ++b)
+      {
+        vtkIdType cellAt = blocks[b].Cells;
+        vtkIdType idAt = blocks[b].Ids;
+        forEachOutputCell(b * blockSize, std::min(numCells, (b + 1) * blockSize),
+          [&](vtkIdType c, int type, int n, const vtkIdType* ids) {
+            offsetAt[cellAt] = idAt;
+            typeAt[cellAt] = static_cast<unsigned char>(type);
+            originalAt[cellAt] = c;
+            std::copy(ids, ids + n, connAt + idAt);
+            ++cellAt;
+            idAt += n;
+          });
+      }
+    });
+    vtkNew<vtkCellArray> cells;
+    cells->SetData(offsets, connectivity);
+    output->SetCells(types, cells);
+  }
+  this->UpdateProgress(0.9);
+
+  // Points: the input's when none were added, else a copy with the added points appended.
+  vtkPointData* inPD = input->GetPointData();
+  vtkPointData* outPD = output->GetPointData();
+  const vtkIdType numAdded = static_cast<vtkIdType>(addedFrom.size()) - 1;
+  if (numAdded == 0)
   {
     output->SetPoints(inPoints);
     outPD->PassData(inPD);
   }
   else
   {
+    const vtkIdType total = numPts + numAdded;
     vtkNew<vtkPoints> outPoints;
     outPoints->SetDataType(inPoints->GetDataType());
-    outPoints->DeepCopy(inPoints);
-    const vtkIdType total = numPts + static_cast<vtkIdType>(centres.size());
+    outPoints->SetNumberOfPoints(total);
+    outPoints->GetData()->InsertTuples(0, numPts, 0, inPoints->GetData());
     outPD->InterpolateAllocate(inPD, total);
     outPD->CopyData(inPD, 0, numPts, 0);
-    for (std::size_t k = 0; k < centres.size(); ++k)
+    vtkNew<vtkIdList> from;
+    for (vtkIdType k = 0; k < numAdded; ++k)
     {
-      const vtkIdType id = outPoints->InsertNextPoint(centres[k]->X);
-      outPD->InterpolatePoint(inPD, id, centres[k]->Ids, centres[k]->Weights.data());
+      const vtkIdType id = numPts + k;
+      outPoints->SetPoint(id, m.P(id));
+      from->SetNumberOfIds(addedFrom[k + 1] - addedFrom[k]);
+      std::copy(addedIds.begin() + addedFrom[k], addedIds.begin() + addedFrom[k + 1],
+        from->GetPointer(0));
+      outPD->InterpolatePoint(inPD, id, from, addedWeights.data() + addedFrom[k]);
     }
     output->SetPoints(outPoints);
   }
   // Cell data: passed through when every input cell came out once, as it was; else one bulk copy.
-  const vtkIdType numOut = originalIds->GetNumberOfTuples();
-  bool identity = numOut == numCells;
-  for (vtkIdType i = 0; identity && i < numOut; ++i)
-  {
-    identity = originalIds->GetValue(i) == i;
-  }
-  // Every cell kept with its points in the same order (none split, repaired or renumbered by a
-  // merge): the output shares the input's cell arrays instead of a copy of them.
-  const bool unchangedCells = identity && centres.empty() &&
-    this->NumberOfInvertedCellsRepaired == 0 && !this->MergeDuplicatePoints &&
-    input->GetCellTypesArray() && input->GetCells();
-  if (unchangedCells)
-  {
-    output->SetCells(input->GetCellTypesArray(), input->GetCells());
-  }
-  else
-  {
-    output->SetCells(outTypes, outCells);
-  }
+  vtkCellData* inCD = input->GetCellData();
+  vtkCellData* outCD = output->GetCellData();
   if (identity)
   {
     outCD->PassData(inCD);
@@ -1368,7 +1697,7 @@ int vtkZooCellDecomposition::RequestData(
   {
     outCD->CopyAllocate(inCD, numOut);
     vtkNew<vtkIdList> from;
-    from->SetArray(originalIds->GetPointer(0), numOut);
+    from->SetArray(originalAt, numOut);
     vtkNew<vtkIdList> to;
     to->SetNumberOfIds(numOut);
     for (vtkIdType i = 0; i < numOut; ++i)

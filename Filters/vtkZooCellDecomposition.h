@@ -15,7 +15,9 @@
  *   active point scalar range holds one of SplitCellsContainingValues strictly inside.
  * - General polyhedra (VTK_POLYHEDRON) are always split (the sort and the projections take the
  *   fixed types only): read from the face stream (faces of 3 to 32 points that must close a
- *   consistently oriented surface over the cell's points, else the cell is dropped and counted
+ *   consistently oriented surface over the cell's points, each face triangulated as its
+ *   neighbour does it: the fan from its lowest-id corner when that fan is valid, else ear
+ *   clipping from the same canonical corner order; else the cell is dropped and counted
  *   in GetNumberOfPolyhedraDropped() with one warning naming the first bad cell); inverted ones
  *   (inward faces) are turned outward; convex ones are coned from a corner like any split cell,
  *   non-convex ones from a corner or from a point at the mean of their corners (point data by
@@ -32,9 +34,11 @@
  *
  * Planarity: a quadrilateral face is non-planar when the distance between the lines of its two
  * diagonals exceeds PlanarityTolerance x its longer diagonal; a pentagon or hexagon when a corner
- * lies farther than that from its mean plane. The default 1e-3 is provisional: it is to be chosen
- * by measuring its image effect against zoo-reference once the projected-cell mapper exists.
- * The same relative tolerance decides convexity (a corner beyond the plane of a face).
+ * lies farther than that from its mean plane. The default 1e-3 was chosen by measuring its image
+ * effect against zoo-reference (Documents/cell-decomposition.md): up to it, the mapper's error
+ * changes by at most 6% on the shared meshes; above it, kept folded faces raise the largest
+ * pixel error. The same relative tolerance decides convexity (a corner beyond the plane of a
+ * face).
  *
  * Crack-free rule. A quad face is split into two triangles along the diagonal from its corner of
  * lowest global point id; a pentagon or hexagon into a fan from that corner. Both cells sharing a
@@ -73,7 +77,12 @@
  * without "Get" (e.g. "NumberOfProblemCells"), plus "InputCellsOfType" and "OutputCellsOfType"
  * indexed by VTK cell type.
  *
- * Per-cell classification runs in parallel (vtkSMPTools); progress is reported about every 5%.
+ * Cost: linear in cells and points. The classification, the duplicate-point hash, the splits
+ * of the fixed cell types and the output arrays run in parallel (vtkSMPTools; polyhedra are split
+ * on one thread); the input's coordinates (when doubles) and cell arrays (when 64-bit) are read
+ * in place, kept cells are copied once into exactly sized output arrays, and an input whose
+ * cells all stay as they are is passed through without a copy. Progress is reported about every
+ * 5%.
  *
  * @sa vtkDataSetTriangleFilter
  */

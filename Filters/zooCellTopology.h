@@ -93,6 +93,27 @@ inline bool GetCellFaceTable(int type, CellFaceTable& t)
   }
 }
 
+/// The face table of a cell type as GetCellFaceTable makes it, built once per type (for the
+/// per-cell loops); nullptr for a type that has none.
+inline const CellFaceTable* FaceTableOf(int type)
+{
+  struct Tables
+  {
+    CellFaceTable Table[VTK_NUMBER_OF_CELL_TYPES];
+    bool Has[VTK_NUMBER_OF_CELL_TYPES] = {};
+    Tables()
+    {
+      for (int type = 0; type < VTK_NUMBER_OF_CELL_TYPES; ++type)
+      {
+        this->Has[type] = GetCellFaceTable(type, this->Table[type]);
+      }
+    }
+  };
+  static const Tables tables; // thread-safe initialization
+  return type >= 0 && type < VTK_NUMBER_OF_CELL_TYPES && tables.Has[type] ? &tables.Table[type]
+                                                                          : nullptr;
+}
+
 /// The local point order that mirrors a cell (turns an inverted cell right side out).
 inline void MirrorCell(int type, vtkIdType* ids)
 {
@@ -176,52 +197,82 @@ inline int LowestCorner(const vtkIdType* global, const int* face, int n)
 /// Non-planarity of a quadrilateral (p0, p1, p2, p3) relative to its size: the distance between
 /// the lines of its two diagonals divided by the longer diagonal (0 for a planar quad). When the
 /// diagonals are parallel (a degenerate quad), the distance of p3 from the plane of p0, p1, p2.
-inline double QuadNonPlanarity(const double* p0, const double* p1, const double* p2, const double* p3)
+/// This form takes the diagonals d0 = p2 - p0, d1 = p3 - p1 and n = d0 x d1 (the quad's Newell
+/// normal) from a caller that has them. (Squared lengths throughout and one square root at the
+/// end: it runs for every quad face.)
+inline double QuadNonPlanarity(const double* p0, const double* p1, const double* p2,
+  const double* p3, const double* d0, const double* d1, const double* n)
 {
-  double d0[3], d1[3], n[3], w[3];
-  Sub(p2, p0, d0);
-  Sub(p3, p1, d1);
-  const double scale = std::max(Norm(d0), Norm(d1));
-  if (scale <= 0.0)
+  const double scale2 = std::max(Dot(d0, d0), Dot(d1, d1));
+  if (scale2 <= 0.0)
   {
     return 0.0;
   }
-  Cross(d0, d1, n);
-  double nn = Norm(n);
-  if (nn <= 1e-12 * scale * scale)
+  double w[3];
+  double nn2 = Dot(n, n);
+  if (nn2 <= 1e-24 * scale2 * scale2)
   {
-    double e0[3], e1[3];
+    double e0[3], e1[3], m[3];
     Sub(p1, p0, e0);
     Sub(p2, p0, e1);
-    Cross(e0, e1, n);
-    nn = Norm(n);
-    if (nn <= 0.0)
+    Cross(e0, e1, m);
+    nn2 = Dot(m, m);
+    if (nn2 <= 0.0)
     {
       return 0.0;
     }
     Sub(p3, p0, w);
-    return std::fabs(Dot(w, n)) / nn / scale;
+    const double h = Dot(w, m);
+    return std::sqrt(h * h / (nn2 * scale2));
   }
   Sub(p1, p0, w);
-  return std::fabs(Dot(w, n)) / nn / scale;
+  const double h = Dot(w, n);
+  return std::sqrt(h * h / (nn2 * scale2));
+}
+
+/// Non-planarity of a quadrilateral (see above).
+inline double QuadNonPlanarity(const double* p0, const double* p1, const double* p2, const double* p3)
+{
+  double d0[3], d1[3], n[3];
+  Sub(p2, p0, d0);
+  Sub(p3, p1, d1);
+  Cross(d0, d1, n);
+  return QuadNonPlanarity(p0, p1, p2, p3, d0, d1, n);
 }
 
 /// Newell normal (not normalized) and vertex average of a polygon given by coordinate pointers.
 inline void PolygonPlane(const double* const* p, int n, double* normal, double* centre)
 {
+  if (n == 4)
+  {
+    // A quad's Newell normal is the cross product of its diagonals (fewer operations).
+    double d0[3], d1[3];
+    Sub(p[2], p[0], d0);
+    Sub(p[3], p[1], d1);
+    Cross(d0, d1, normal);
+    for (int k = 0; k < 3; ++k)
+    {
+      centre[k] = 0.25 * (p[0][k] + p[1][k] + p[2][k] + p[3][k]);
+    }
+    return;
+  }
   normal[0] = normal[1] = normal[2] = 0.0;
   centre[0] = centre[1] = centre[2] = 0.0;
   for (int i = 0; i < n; ++i)
   {
     const double* a = p[i];
-    const double* b = p[(i + 1) % n];
+    const double* b = p[i + 1 < n ? i + 1 : 0];
     normal[0] += (a[1] - b[1]) * (a[2] + b[2]);
     normal[1] += (a[2] - b[2]) * (a[0] + b[0]);
     normal[2] += (a[0] - b[0]) * (a[1] + b[1]);
-    centre[0] += a[0] / n;
-    centre[1] += a[1] / n;
-    centre[2] += a[2] / n;
+    centre[0] += a[0];
+    centre[1] += a[1];
+    centre[2] += a[2];
   }
+  const double scale = 1.0 / n;
+  centre[0] *= scale;
+  centre[1] *= scale;
+  centre[2] *= scale;
 }
 }
 

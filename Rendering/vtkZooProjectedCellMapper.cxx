@@ -1,5 +1,6 @@
 #include "vtkZooProjectedCellMapper.h"
 
+#include "zooCellArrays.h"
 #include "zooCellFans.h"
 #include "zooCellRasterizer.h"
 #include "zooFanCompositor.h"
@@ -237,48 +238,6 @@ void vtkZooProjectedCellMapper::ReleaseGraphicsResources(vtkWindow* window)
 
 namespace
 {
-// The cell offsets and connectivity of `grid` as vtkIdType arrays: the grid's own when its cell
-// array stores vtkIdType-sized ids (no copy; `offsets` and `connectivity` are left empty), else
-// copies in the vectors.
-void FlattenCells(vtkUnstructuredGrid* grid, std::vector<vtkIdType>& offsets,
-  std::vector<vtkIdType>& connectivity, const vtkIdType*& offsetsAt, const vtkIdType*& connectivityAt)
-{
-  vtkCellArray* cells = grid->GetCells();
-  const vtkIdType n = grid->GetNumberOfCells();
-  if (cells && sizeof(vtkIdType) == sizeof(vtkTypeInt64) && cells->IsStorage64Bit())
-  {
-    offsets.clear();
-    connectivity.clear();
-    offsets.shrink_to_fit();
-    connectivity.shrink_to_fit();
-    offsetsAt = reinterpret_cast<const vtkIdType*>(cells->GetOffsetsArray64()->GetPointer(0));
-    connectivityAt =
-      reinterpret_cast<const vtkIdType*>(cells->GetConnectivityArray64()->GetPointer(0));
-    return;
-  }
-  offsets.resize(n + 1);
-  connectivity.resize(cells ? cells->GetNumberOfConnectivityIds() : 0);
-  if (!cells)
-  {
-    std::fill(offsets.begin(), offsets.end(), 0);
-    offsetsAt = offsets.data();
-    connectivityAt = connectivity.data();
-    return;
-  }
-  vtkDataArray* off = cells->GetOffsetsArray();
-  vtkDataArray* conn = cells->GetConnectivityArray();
-  for (vtkIdType i = 0; i <= n; ++i)
-  {
-    offsets[i] = static_cast<vtkIdType>(off->GetComponent(i, 0));
-  }
-  for (vtkIdType i = 0; i < static_cast<vtkIdType>(connectivity.size()); ++i)
-  {
-    connectivity[i] = static_cast<vtkIdType>(conn->GetComponent(i, 0));
-  }
-  offsetsAt = offsets.data();
-  connectivityAt = connectivity.data();
-}
-
 // The volume property's first colour and opacity functions as one piecewise-linear function of
 // colour and extinction: breakpoints at every node of both, and NonLinearSamples more in every
 // segment that is not linear (midpoint, sharpness, colour space).
@@ -435,7 +394,7 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   // 2. What is derived from the cells, each redone only when its source changed.
   if (in.TopologyOf != cells || in.TopologyTime < cells->GetMTime())
   {
-    FlattenCells(cells, in.Offsets, in.Connectivity, in.OffsetsAt, in.ConnectivityAt);
+    zoo::FlattenCells(cells, in.Offsets, in.Connectivity, in.OffsetsAt, in.ConnectivityAt);
     in.TopologyOf = cells;
     in.TopologyTime = cells->GetMTime();
     // A presorted input skips the decomposition, which checks all this for everything else.

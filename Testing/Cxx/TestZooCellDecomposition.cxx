@@ -14,12 +14,15 @@
 #include "vtkUnstructuredGrid.h"
 #include "vtkZooCellDecomposition.h"
 
+#include "zooDuplicatePoints.h"
 #include "zooFaceConformity.h"
 
 #include "zooTestSupport.h"
 
+#include <array>
 #include <cmath>
 #include <iostream>
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
@@ -167,6 +170,12 @@ void TestSingleCells()
           std::to_string(c.OutCells));
       ZOO_CHECK(run.Filter->GetNumberOfOutputCellsOfType(c.OutType) == c.OutCells,
         what + ": output type");
+      bool typesRight = true;
+      for (vtkIdType i = 0; i < out->GetNumberOfCells(); ++i)
+      {
+        typesRight = typesRight && out->GetCellType(i) == c.OutType;
+      }
+      ZOO_CHECK(typesRight, what + ": the output grid's cell types are the counted ones");
       ZOO_CHECK(run.Filter->GetNumberOfInputCellsOfType(c.Type) == 1, what + ": input type count");
       ZOO_CHECK(run.Filter->GetNumberOfProblemCells() == bent, what + ": problem cells");
       ZOO_CHECK(run.Filter->GetNumberOfCellsSplit() == bent, what + ": cells split");
@@ -342,6 +351,91 @@ void TestData()
   ZOO_CHECK(types && types->GetValue(VTK_HEXAHEDRON) == 2, "field data per-type stats");
 }
 
+// zoo::CountDuplicatePoints against a brute-force count: duplicates in runs and scattered,
+// -0 equal to +0, the lowest id as the canonical one, the same answer on every repetition (the
+// table is filled by several threads).
+void TestDuplicatePointHash()
+{
+  const vtkIdType n = 200000;
+  std::vector<double> x(3 * n);
+  unsigned state = 12345;
+  auto next = [&state]() {
+    state = state * 1103515245u + 12345u;
+    return static_cast<double>((state >> 8) % 1000) / 7.0;
+  };
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      x[3 * i + k] = next();
+    }
+  }
+  // Plant duplicates: every 97th point copies an earlier one; point 5 is (-0, 0, -0), point 9
+  // (0, -0, 0).
+  for (vtkIdType i = 97; i < n; i += 97)
+  {
+    std::copy(x.begin() + 3 * (i / 3), x.begin() + 3 * (i / 3) + 3, x.begin() + 3 * i);
+  }
+  x[15] = -0.0;
+  x[16] = 0.0;
+  x[17] = -0.0;
+  x[27] = 0.0;
+  x[28] = -0.0;
+  x[29] = 0.0;
+  std::map<std::array<double, 3>, vtkIdType> first;
+  std::vector<vtkIdType> expected(n);
+  vtkIdType duplicates = 0;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const std::array<double, 3> key = { x[3 * i] + 0.0, x[3 * i + 1] + 0.0, x[3 * i + 2] + 0.0 };
+    auto inserted = first.emplace(key, i);
+    duplicates += inserted.second ? 0 : 1;
+    expected[i] = inserted.first->second;
+  }
+  ZOO_CHECK(duplicates > n / 100, "duplicate hash: the test plants duplicates");
+  for (int repeat = 0; repeat < 5; ++repeat)
+  {
+    std::vector<vtkIdType> canon(n, -7);
+    const vtkIdType found = zoo::CountDuplicatePoints(x.data(), n, canon.data());
+    ZOO_CHECK(found == duplicates,
+      "duplicate hash: " + std::to_string(found) + " found, " + std::to_string(duplicates) +
+        " expected");
+    ZOO_CHECK(canon == expected, "duplicate hash: each point maps to the lowest id of its set");
+    ZOO_CHECK(zoo::CountDuplicatePoints(x.data(), n) == duplicates, "duplicate hash: count only");
+  }
+  ZOO_CHECK(zoo::CountDuplicatePoints(x.data(), 0) == 0, "duplicate hash: no points");
+}
+
+// What the output shares with the input: an all-tetrahedra mesh comes out with the input's very
+// cell arrays and points (nothing copied); a split adds points and then copies them.
+void TestSharing()
+{
+  vtkNew<vtkUnstructuredGrid> g = MakeGrid({ 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 1, 1 });
+  AddCell(g, VTK_TETRA, { 0, 1, 2, 3 });
+  AddCell(g, VTK_TETRA, { 1, 2, 3, 4 });
+  Run run;
+  vtkUnstructuredGrid* out = run.Execute(g);
+  ZOO_CHECK(out->GetCells() == g->GetCells(), "sharing: kept cells share the input's cell array");
+  ZOO_CHECK(out->GetPoints() == g->GetPoints(), "sharing: no point added, points shared");
+  auto* orig = vtkIdTypeArray::SafeDownCast(out->GetCellData()->GetArray("vtkOriginalCellIds"));
+  ZOO_CHECK(orig && orig->GetNumberOfTuples() == 2 && orig->GetValue(1) == 1,
+    "sharing: original ids still there");
+  // The second tetrahedron inverted: repaired in the output, the input untouched.
+  vtkNew<vtkUnstructuredGrid> h = MakeGrid({ 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 1, 1 });
+  AddCell(h, VTK_TETRA, { 0, 1, 2, 3 });
+  AddCell(h, VTK_TETRA, { 1, 3, 2, 4 });
+  Run repaired;
+  out = repaired.Execute(h);
+  vtkIdType npts = 0;
+  const vtkIdType* pts = nullptr;
+  h->GetCellPoints(1, npts, pts);
+  ZOO_CHECK(pts[1] == 3 && pts[2] == 2, "sharing: the input's inverted cell is left as it was");
+  ZOO_CHECK(out->GetCells() != h->GetCells() && repaired.Filter->GetNumberOfInvertedCellsRepaired() == 1,
+    "sharing: a repaired cell makes new cell arrays");
+  out->GetCellPoints(1, npts, pts);
+  ZOO_CHECK(pts[1] == 2 && pts[2] == 3, "sharing: the output's copy is repaired");
+}
+
 void TestCentrePoint()
 {
   // A hexahedron whose top face is pushed deep into the cell: not star-shaped from any corner,
@@ -483,6 +577,8 @@ int TestZooCellDecomposition(int, char*[])
   TestData();
   TestCentrePoint();
   TestBadInput();
+  TestDuplicatePointHash();
+  TestSharing();
   if (zootest::Failures())
   {
     std::cerr << zootest::Failures() << " check(s) failed\n";

@@ -2,7 +2,7 @@
 // decomposition's tests and the TetGen tetrahedralizer's: unit cubes written as polyhedra in a
 // grid, a cube with a dented top (non-convex, star-shaped from its centre), a U-shaped prism
 // (non-convex, star-shaped from no point), each with the point field
-// linear = 0.3 + 0.5x - 0.2y + 0.4z.
+// linear = 0.3 + 0.5x - 0.2y + 0.4z; and the reading of Testing/Data's polyhedral dual mesh.
 #ifndef zooTestPolyhedra_h
 #define zooTestPolyhedra_h
 
@@ -12,7 +12,9 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkSmartPointer.h"
+#include "vtkTestUtilities.h"
 #include "vtkUnstructuredGrid.h"
+#include "vtkXMLUnstructuredGridReader.h"
 
 #include <algorithm>
 #include <cmath>
@@ -23,6 +25,32 @@ namespace zootest
 inline double LinearField(const double* x)
 {
   return 0.3 + 0.5 * x[0] - 0.2 * x[1] + 0.4 * x[2];
+}
+
+// The largest difference between the point array `linear` and LinearField over every point of
+// `grid` (1 when the array is missing).
+inline double LinearFieldError(vtkUnstructuredGrid* grid)
+{
+  vtkDataArray* field = grid->GetPointData()->GetArray("linear");
+  double worst = field ? 0.0 : 1.0;
+  for (vtkIdType p = 0; field && p < grid->GetNumberOfPoints(); ++p)
+  {
+    double x[3];
+    grid->GetPoint(p, x);
+    worst = std::max(worst, std::fabs(field->GetTuple1(p) - LinearField(x)));
+  }
+  return worst;
+}
+
+// A .vtu of Testing/Data (the test driver's -D folder).
+inline vtkSmartPointer<vtkUnstructuredGrid> ReadTestGrid(int argc, char* argv[], const char* name)
+{
+  char* path = vtkTestUtilities::ExpandDataFileName(argc, argv, name);
+  vtkNew<vtkXMLUnstructuredGridReader> reader;
+  reader->SetFileName(path);
+  reader->Update();
+  delete[] path;
+  return reader->GetOutput();
 }
 
 // A grid with `xyz` points and the field `linear` on them.

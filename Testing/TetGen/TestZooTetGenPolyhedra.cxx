@@ -76,7 +76,39 @@ void Check(vtkUnstructuredGrid* input, double volume, const std::string& what,
 }
 }
 
-int TestZooTetGenPolyhedra(int, char*[])
+// OpenFOAM's polyhedral dual of a TetGen mesh of the L block [0,2]x[0,2]x[0,1] minus
+// [1,2]x[1,2]x[0,1] (Testing/Data/dual_L_polyhedra.vtu): with TetGen for the polyhedra no centre
+// point splits, every cell is kept, the volume is the block's 3 to 1e-9 (its faces are planar,
+// so the triangulated boundary encloses exactly the block), conforming, the field exact.
+void TestDualMesh(int argc, char* argv[])
+{
+  vtkSmartPointer<vtkUnstructuredGrid> dual =
+    zootest::ReadTestGrid(argc, argv, "dual_L_polyhedra.vtu");
+  Run run(dual);
+  vtkZooCellDecomposition* filter = run.Filter;
+  vtkUnstructuredGrid* out = filter->GetOutput();
+  ZOO_CHECK(filter->GetNumberOfInputCells() == 683, "dual mesh: read");
+  ZOO_CHECK(filter->GetNumberOfPolyhedraTetrahedralized() > 0 &&
+      filter->GetNumberOfPolyhedraDropped() == 0,
+    "dual mesh: " + std::to_string(filter->GetNumberOfPolyhedraTetrahedralized()) +
+      " tetrahedralized, " + std::to_string(filter->GetNumberOfPolyhedraDropped()) + " dropped");
+  ZOO_CHECK(run.Messages->Errors == 0 && run.Messages->Warnings == 0,
+    "dual mesh: no messages: " + run.Messages->WarningText + run.Messages->ErrorText);
+  const zoo::FaceConformityReport report = zoo::CheckFaceConformity(out);
+  ZOO_CHECK(report.Mismatches() == 0, "dual mesh: conforming (mismatches " +
+      std::to_string(report.Mismatches()) + ")");
+  double smallest = 0.0;
+  const double v = zoo::GridVolume(out, &smallest);
+  ZOO_CHECK(smallest > 0.0 && std::fabs(v - 3.0) <= 1e-9 * 3.0,
+    "dual mesh: volume " + std::to_string(v) + " of 3, every cell positive");
+  const double worst = zootest::LinearFieldError(out);
+  // Added points get vtkPolyhedron's mean value coordinates, which reproduce a linear field
+  // to 3e-8 on these warped cells (within 1e-9 on the made-for-purpose polyhedra).
+  ZOO_CHECK(worst < 1e-6, "dual mesh: the linear field on every point (error " +
+      std::to_string(worst) + ")");
+}
+
+int TestZooTetGenPolyhedra(int argc, char* argv[])
 {
   const double tet[4][3] = { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } };
   Check(zootest::UPrism(), 7.0, "U prism", 0);
@@ -137,6 +169,7 @@ int TestZooTetGenPolyhedra(int, char*[])
       "a triangle naming an unknown point is refused: " + messages->ErrorText);
   }
 
+  TestDualMesh(argc, argv);
   if (zootest::Failures())
   {
     std::cerr << zootest::Failures() << " check(s) failed\n";
