@@ -258,6 +258,10 @@ void RecordZooFrame(const ZooRenderView& view, ZooRenderFrames& frames)
   m["decomposed_cells"] = static_cast<Json::Int64>(d->GetNumberOfOutputCells());
   m["cells_split"] = static_cast<Json::Int64>(d->GetNumberOfCellsSplit());
   m["planarity_tolerance"] = d->GetPlanarityTolerance();
+  // Input cells the decomposition could not draw (degenerate, unsupported types, polyhedra it
+  // could not split): rendered_cells counts the cells handed to the mapper.
+  m["cells_dropped"] = static_cast<Json::Int64>(d->GetNumberOfDegenerateCellsDropped() +
+    d->GetNumberOfUnsupportedCellsDropped() + d->GetNumberOfPolyhedraDropped());
   if (zoo->GetSortMode() != vtkZooProjectedCellMapper::SORT_CELL_CENTER)
   {
     vtkZooVisibilitySort* sort = zoo->GetVisibilitySort();

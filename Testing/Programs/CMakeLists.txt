@@ -328,6 +328,13 @@ zoo_render_test(DiskHex-zoo-planarity-default EXPECT success
   ARGS --input "${_zoo_data}/disk_out_ref_hex.vtu" --mapper zoo --projection software
     --size 128x128 ${_stats}
   CHECKS ${_files} -DMIN_FRACTION=0.05 -DMIN_CELLS_SPLIT=100 -DPLANARITY=0.001)
+# A real mesher's polyhedral mesh: drawn, the polyhedra no centre point splits dropped (zoo-render
+# sets no tetrahedralizer), counted in the stats and said in a warning.
+zoo_render_test(DualPolyhedra-zoo EXPECT success
+  ARGS --input "${_zoo_data}/dual_L_polyhedra.vtu" --mapper zoo --projection software
+    --size 128x128 ${_stats}
+  CHECKS ${_files} -DMIN_FRACTION=0.2 -DCELLS_DROPPED=18
+    "-DEXPECT_STDERR=zoo-render: warning: VTK: vtkZooCellDecomposition: Dropped 18 non-convex polyhedra")
 zoo_render_test(BadPlanarity EXPECT failure ARGS --mapper zoo --planarity 2
   CHECKS "-DEXPECT_STDERR=${_e}bad --planarity '2': expected a number from 0 to 1")
 zoo_render_test(PlanarityNeedsZoo EXPECT failure ARGS --mapper vtk-pt --planarity 0.01

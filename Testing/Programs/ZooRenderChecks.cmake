@@ -13,6 +13,7 @@
 #     -DCELLS_SPLIT=<n>          "zoo"."cells_split" equals n
 #     -DMIN_CELLS_SPLIT=<n>      "zoo"."cells_split" > n
 #     -DPLANARITY=<x>            "zoo"."planarity_tolerance" equals x (as printed)
+#     -DCELLS_DROPPED=<n>        "zoo"."cells_dropped" equals n
 
 if (DEFINED STATS)
   if (NOT EXISTS "${WORKDIR}/${STATS}")
@@ -101,6 +102,12 @@ if (DEFINED STATS)
       if (_e OR (DEFINED CELLS_SPLIT AND NOT _v EQUAL CELLS_SPLIT) OR
           (DEFINED MIN_CELLS_SPLIT AND NOT _v GREATER MIN_CELLS_SPLIT))
         _zoo_fail("stats: zoo.cells_split is '${_v}', expected ${CELLS_SPLIT}${MIN_CELLS_SPLIT} (exactly / more than)")
+      endif ()
+    endif ()
+    if (DEFINED CELLS_DROPPED)
+      string(JSON _v ERROR_VARIABLE _e GET "${_json}" zoo cells_dropped)
+      if (_e OR NOT _v EQUAL CELLS_DROPPED)
+        _zoo_fail("stats: zoo.cells_dropped is '${_v}', expected ${CELLS_DROPPED}")
       endif ()
     endif ()
     if (DEFINED PLANARITY)
