@@ -1655,6 +1655,16 @@ int vtkZooCellDecomposition::RequestData(
     output->SetCells(types, cells);
   }
   this->UpdateProgress(0.9);
+  // What only the cells needed goes before the points and point data are copied (the peak).
+  keptQuads = QuadSet();
+  results = std::vector<SplitResult>();
+  splitChildren = std::deque<Child>();
+  childrenBegin = std::vector<vtkIdType>();
+  splitCells = std::vector<vtkIdType>();
+  m.ConnCopy = std::vector<vtkIdType>();
+  m.OffsetsCopy = std::vector<vtkIdType>();
+  m.EditedIds.clear();
+  canon = std::vector<vtkIdType>();
 
   // Points: the input's when none were added, else a copy with the added points appended.
   vtkPointData* inPD = input->GetPointData();
