@@ -63,5 +63,31 @@ class CellDecompositionTest(unittest.TestCase):
         self.assertEqual(len(observer_hits), 1)
 
 
+    def test_polyhedra_example(self):
+        # Examples/Python/polyhedra.py on OpenFOAM's polyhedral dual: every cell kept with TetGen
+        # (the optional module, built here by default), a few dropped without it; the written
+        # output has only fixed zoo types.
+        import subprocess
+        import sys
+        import tempfile
+        example = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..",
+                               "Examples", "Python", "polyhedra.py")
+        with tempfile.TemporaryDirectory(dir=os.environ.get("ZOO_TEST_TEMP")) as work:
+            out = os.path.join(work, "dual.vtu")
+            run = subprocess.run([sys.executable, example, os.path.join(DATA, "dual_L_polyhedra.vtu"),
+                                  out], capture_output=True, text=True)
+            self.assertEqual(run.returncode, 0, run.stderr)
+            self.assertIn("683 cells in (673 polyhedra)", run.stdout)
+            with_tetgen = hasattr(zoovolume, "vtkZooTetGenPolyhedronTetrahedralizer")
+            self.assertIn("0 dropped" if with_tetgen else "18 dropped", run.stdout)
+            reader = vtk.vtkXMLUnstructuredGridReader()
+            reader.SetFileName(out)
+            reader.Update()
+            grid = reader.GetOutput()
+            self.assertGreater(grid.GetNumberOfCells(), 683)
+            types = {grid.GetCellType(c) for c in range(grid.GetNumberOfCells())}
+            self.assertTrue(types <= {vtk.VTK_TETRA, vtk.VTK_PYRAMID, vtk.VTK_HEXAHEDRON}, types)
+
+
 if __name__ == "__main__":
     unittest.main()
