@@ -31,7 +31,6 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <deque>
 #include <map>
 #include <memory>
 #include <sstream>
@@ -142,7 +141,6 @@ struct MeshArrays
   vtkIdType NumberOfPoints = 0;
   const double* X = nullptr; // the input's coordinates, or XCopy
   std::vector<double> XCopy;
-  std::vector<double> Added; // points added by splits, ids NumberOfPoints and up
   const vtkIdType* Conn = nullptr;
   const vtkIdType* Offsets = nullptr;
   std::vector<vtkIdType> ConnCopy, OffsetsCopy;
@@ -152,11 +150,7 @@ struct MeshArrays
   std::vector<unsigned char> Edited; // the cell's ids are in EditedIds
   std::unordered_map<vtkIdType, std::array<vtkIdType, 12>> EditedIds;
 
-  const double* P(vtkIdType id) const
-  {
-    return id < this->NumberOfPoints ? this->X + 3 * id
-                                     : this->Added.data() + 3 * (id - this->NumberOfPoints);
-  }
+  const double* P(vtkIdType id) const { return this->X + 3 * id; } // an input point's
   int Size(vtkIdType c) const { return static_cast<int>(this->Offsets[c + 1] - this->Offsets[c]); }
   const vtkIdType* Ids(vtkIdType c) const
   {
@@ -849,11 +843,28 @@ struct CellSplitter
         return;
       }
     }
-    double p[3] = { 0.0, 0.0, 0.0 };
-    vtkIdList* weightIds = s.HexIds; // else the generic cell's, once it holds cell c
+    double p[3];
+    vtkIdList* weightIds = this->Centre(c, polyhedron, s, p);
+    r.AddPoint(p, weightIds->GetPointer(0), weightIds->GetNumberOfIds(), s.Weights.data());
+    ConeChildren(ids, table, s.Whole, -1, -1, r.Children);
+    auto withCentre = [&m, &p](vtkIdType id) { return id < 0 ? p : m.P(id); };
+    r.CentreValid = ChildrenValid(r.Children, withCentre, 0.0);
+  }
+
+  // The point a cell is coned from when no corner will do, into p, with the input points
+  // (returned) and weights (s.Weights) that interpolate its point data there: its parametric
+  // centre and its own interpolation functions (the corners' mean for a hexahedron); for a
+  // polyhedron the point found when it was classified (else the corners' mean) and its mean
+  // value coordinates.
+  vtkIdList* Centre(vtkIdType c, bool polyhedron, Scratch& s, double* p) const
+  {
+    const MeshArrays& m = this->M;
+    const int n = m.Size(c);
+    const vtkIdType* ids = m.Ids(c);
+    m.Corners(ids, n, s.X);
+    p[0] = p[1] = p[2] = 0.0;
     if (m.Types[c] == VTK_HEXAHEDRON)
     {
-      // Its parametric centre: the mean of the corners, each weighing 1/8.
       s.Weights.assign(8, 0.125);
       s.HexIds->SetNumberOfIds(8);
       for (int i = 0; i < 8; ++i)
@@ -864,8 +875,9 @@ struct CellSplitter
           p[j] += 0.125 * s.X[i][j];
         }
       }
+      return s.HexIds;
     }
-    else if (polyhedron)
+    if (polyhedron)
     {
       const auto found = this->PolyhedronCentres.find(c);
       for (int i = 0; found == this->PolyhedronCentres.end() && i < n; ++i)
@@ -880,25 +892,18 @@ struct CellSplitter
         std::copy(found->second.begin(), found->second.end(), p);
       }
       this->Input->GetCell(c, s.Cell);
-      weightIds = s.Cell->GetPointIds();
       s.Weights.assign(std::max(16, n), 0.0);
       static_cast<vtkPolyhedron*>(s.Cell->GetRepresentativeCell())
         ->InterpolateFunctions(p, s.Weights.data());
+      return s.Cell->GetPointIds();
     }
-    else
-    {
-      this->Input->GetCell(c, s.Cell);
-      weightIds = s.Cell->GetPointIds();
-      s.Weights.assign(std::max<vtkIdType>(16, s.Cell->GetNumberOfPoints()), 0.0);
-      double pc[3];
-      s.Cell->GetParametricCenter(pc);
-      int subId = 0;
-      s.Cell->EvaluateLocation(subId, pc, p, s.Weights.data());
-    }
-    r.AddPoint(p, weightIds->GetPointer(0), weightIds->GetNumberOfIds(), s.Weights.data());
-    ConeChildren(ids, table, s.Whole, -1, -1, r.Children);
-    auto withCentre = [&m, &p](vtkIdType id) { return id < 0 ? p : m.P(id); };
-    r.CentreValid = ChildrenValid(r.Children, withCentre, 0.0);
+    this->Input->GetCell(c, s.Cell);
+    s.Weights.assign(std::max<vtkIdType>(16, s.Cell->GetNumberOfPoints()), 0.0);
+    double pc[3];
+    s.Cell->GetParametricCenter(pc);
+    int subId = 0;
+    s.Cell->EvaluateLocation(subId, pc, p, s.Weights.data());
+    return s.Cell->GetPointIds();
   }
 
   // A polyhedron no centre point splits: through the tetrahedralizer, its faces triangulated as
@@ -1451,82 +1456,95 @@ int vtkZooCellDecomposition::RequestData(
   }
   this->UpdateProgress(0.5);
 
-  // The children of every split cell and the points they add: in blocks of split cells, each
-  // block split in parallel (its polyhedra on this thread), then its added points numbered in
-  // cell order and its children appended.
-  // Added point k (coordinates in m.Added) interpolates the point data of the input points
-  // addedIds[addedFrom[k] ..] with the weights addedWeights[addedFrom[k] ..].
-  std::vector<vtkIdType> addedFrom(1, 0);
-  std::vector<vtkIdType> addedIds;
-  std::vector<double> addedWeights;
-  std::deque<Child> splitChildren; // grows by blocks: no doubled copy at its peak
-  std::vector<vtkIdType> childrenBegin(1, 0); // per split cell, into splitChildren
+  // Splitting, in two passes so that no split cell's children are held: the first splits every
+  // split cell (in parallel blocks; polyhedra on this thread) and keeps only how many children,
+  // ids and added points it makes; the output arrays are then sized, and the second pass splits
+  // again (the same computation, so the same result) and writes the children in place. Only the
+  // polyhedra keep their results (few, and a tetrahedralizer is not called twice).
+  struct SplitCount
+  {
+    std::uint32_t Children = 0;
+    std::uint32_t Ids = 0;
+    std::uint32_t Added = 0;
+  };
+  std::vector<SplitCount> splitCounts(splitCells.size());
+  std::unordered_map<std::size_t, SplitResult> polyhedronResults; // by index into splitCells
+  struct SplitStatistics
+  {
+    vtkIdType Tetrahedra = 0;
+    vtkIdType Pyramids = 0;
+    vtkIdType InvalidCentres = 0;
+  };
+  vtkSMPThreadLocal<SplitStatistics> splitStatistics;
   vtkIdType tetrahedralizerFailures = 0;
   const CellSplitter splitter{ m, input, keptQuads, polyhedra, toTetrahedralize, polyhedronCentres,
     this->PolyhedronTetrahedralizer, this->DegenerateVolumeTolerance };
   vtkSMPThreadLocal<CellSplitter::Scratch> scratch;
+  vtkSMPThreadLocal<SplitResult> splitResult;
   CellSplitter::Scratch serialScratch;
-  const std::size_t splitBlock = 4096;
-  std::vector<SplitResult> results(std::min(splitBlock, splitCells.size()));
+  auto record = [&splitCounts](std::size_t k, const SplitResult& r, SplitStatistics& statistics) {
+    SplitCount& count = splitCounts[k];
+    count.Children = static_cast<std::uint32_t>(r.Children.size());
+    for (const Child& child : r.Children)
+    {
+      count.Ids += child.Size;
+      statistics.Tetrahedra += child.Type == VTK_TETRA ? 1 : 0;
+      statistics.Pyramids += child.Type == VTK_PYRAMID ? 1 : 0;
+    }
+    count.Added = static_cast<std::uint32_t>(r.AddedFrom.size() - 1);
+    statistics.InvalidCentres += r.CentreValid ? 0 : 1;
+  };
+  const std::size_t splitBlock = 16384;
   for (std::size_t first = 0; first < splitCells.size() && !abort; first += splitBlock)
   {
     const std::size_t count = std::min(splitBlock, splitCells.size() - first);
     vtkSMPTools::For(0, static_cast<vtkIdType>(count), [&](vtkIdType begin, vtkIdType end) {
       CellSplitter::Scratch& local = scratch.Local();
+      SplitResult& r = splitResult.Local();
+      SplitStatistics& statistics = splitStatistics.Local();
       for (vtkIdType k = begin; k < end; ++k)
       {
         const vtkIdType c = splitCells[first + k];
         if (m.Types[c] != VTK_POLYHEDRON)
         {
-          splitter.Split(c, results[k], local);
+          splitter.Split(c, r, local);
+          record(first + k, r, statistics);
         }
       }
     });
-    for (std::size_t k = 0; k < count; ++k)
+    for (std::size_t k = first; k < first + count; ++k)
     {
-      const vtkIdType c = splitCells[first + k];
-      SplitResult& r = results[k];
-      if (m.Types[c] == VTK_POLYHEDRON)
+      const vtkIdType c = splitCells[k];
+      if (m.Types[c] != VTK_POLYHEDRON)
       {
-        splitter.Split(c, r, serialScratch);
+        continue;
       }
+      SplitResult& r = polyhedronResults[k];
+      splitter.Split(c, r, serialScratch);
       if (!r.Made)
       {
         ++tetrahedralizerFailures;
         ++this->NumberOfPolyhedraDropped;
-        childrenBegin.push_back(static_cast<vtkIdType>(splitChildren.size()));
+        r.Clear();
         continue;
       }
-      const vtkIdType firstAdded = numPts + static_cast<vtkIdType>(m.Added.size() / 3);
-      const vtkIdType numAdded = static_cast<vtkIdType>(r.AddedFrom.size()) - 1;
-      m.Added.insert(m.Added.end(), r.AddedX.begin(), r.AddedX.end());
-      addedIds.insert(addedIds.end(), r.AddedIds.begin(), r.AddedIds.end());
-      addedWeights.insert(addedWeights.end(), r.AddedWeights.begin(), r.AddedWeights.end());
-      for (vtkIdType a = 1; a <= numAdded; ++a)
-      {
-        addedFrom.push_back(addedFrom.back() + (r.AddedFrom[a] - r.AddedFrom[a - 1]));
-      }
-      this->NumberOfPointsAdded += numAdded;
       this->NumberOfPolyhedraTetrahedralized += r.Tetrahedralized ? 1 : 0;
-      this->NumberOfInvalidChildren += r.CentreValid ? 0 : 1;
-      for (Child child : r.Children)
-      {
-        for (int i = 0; i < child.Size; ++i)
-        {
-          child.Ids[i] = child.Ids[i] < 0 ? firstAdded + (-1 - child.Ids[i]) : child.Ids[i];
-        }
-        splitChildren.push_back(child);
-        this->NumberOfPyramidsOnKeptFaces += child.Type == VTK_PYRAMID ? 1 : 0;
-      }
-      childrenBegin.push_back(static_cast<vtkIdType>(splitChildren.size()));
+      record(k, r, splitStatistics.Local());
     }
-    this->UpdateProgress(0.5 + 0.25 * static_cast<double>(first + count) / splitCells.size());
+    this->UpdateProgress(0.5 + 0.2 * static_cast<double>(first + count) / splitCells.size());
     abort = this->GetAbortExecute() != 0;
   }
   if (abort)
   {
     output->Initialize();
     return 1;
+  }
+  for (const SplitStatistics& statistics : splitStatistics)
+  {
+    this->OutputCellsOfType[VTK_TETRA] += statistics.Tetrahedra;
+    this->OutputCellsOfType[VTK_PYRAMID] += statistics.Pyramids;
+    this->NumberOfPyramidsOnKeptFaces += statistics.Pyramids;
+    this->NumberOfInvalidChildren += statistics.InvalidCentres;
   }
   if (tetrahedralizerFailures > 0)
   {
@@ -1540,6 +1558,15 @@ int vtkZooCellDecomposition::RequestData(
                     << " split cells are not star-shaped from their centre either; some of their "
                        "tetrahedra are inverted or flat.");
   }
+  // Added points are numbered in split-cell order: split cell k's first is addedFirst[k].
+  std::vector<vtkIdType> addedFirst(splitCells.size() + 1, numPts);
+  for (std::size_t k = 0; k < splitCells.size(); ++k)
+  {
+    addedFirst[k + 1] = addedFirst[k] + splitCounts[k].Added;
+  }
+  const vtkIdType numAdded = addedFirst.back() - numPts;
+  this->NumberOfPointsAdded = numAdded;
+  std::vector<double> addedX(3 * static_cast<std::size_t>(numAdded));
 
   // Output cells, in parallel over blocks of input cells: each block counts its output cells
   // and ids, then fills its part of exactly allocated arrays. Every input cell kept as it is
@@ -1559,41 +1586,36 @@ int vtkZooCellDecomposition::RequestData(
   {
     vtkIdType Cells = 0;
     vtkIdType Ids = 0;
-    vtkIdType OfType[VTK_NUMBER_OF_CELL_TYPES] = {};
+    vtkIdType OfType[VTK_NUMBER_OF_CELL_TYPES] = {}; // of the kept cells
   };
   std::vector<BlockCounts> blocks(numBlocks + 1);
-  // Calls emit(cell, type, size, ids) for each output cell of input cells [begin, end).
-  auto forEachOutputCell = [&](vtkIdType begin, vtkIdType end, auto emit) {
-    std::size_t k = static_cast<std::size_t>(
+  // The index into splitCells of the first split cell at or after input cell `begin`.
+  auto firstSplit = [&splitCells](vtkIdType begin) {
+    return static_cast<std::size_t>(
       std::lower_bound(splitCells.begin(), splitCells.end(), begin) - splitCells.begin());
-    for (vtkIdType c = begin; c < end; ++c)
-    {
-      const unsigned char status = m.Status[c];
-      if (status == StatusKeep || status == StatusQuadratic)
-      {
-        emit(c, m.Types[c], m.Size(c), m.Ids(c));
-      }
-      else if (status == StatusSplit)
-      {
-        for (vtkIdType i = childrenBegin[k]; i < childrenBegin[k + 1]; ++i)
-        {
-          const Child& child = splitChildren[i];
-          emit(c, child.Type, child.Size, child.Ids);
-        }
-        ++k;
-      }
-    }
   };
-  vtkSMPTools::For(0, numBlocks, [&](vtkIdType first, vtkIdType last) {
-    for (vtkIdType b = first; b < last; ++b)
+  vtkSMPTools::For(0, numBlocks, [&](vtkIdType firstBlock, vtkIdType lastBlock) {
+    for (vtkIdType b = firstBlock; b < lastBlock; ++b)
     {
       BlockCounts& counts = blocks[b + 1];
-      forEachOutputCell(b * blockSize, std::min(numCells, (b + 1) * blockSize),
-        [&counts](vtkIdType, int type, int n, const vtkIdType*) {
+      std::size_t k = firstSplit(b * blockSize);
+      for (vtkIdType c = b * blockSize, end = std::min(numCells, (b + 1) * blockSize); c < end;
+           ++c)
+      {
+        const unsigned char status = m.Status[c];
+        if (status == StatusKeep || status == StatusQuadratic)
+        {
           ++counts.Cells;
-          counts.Ids += n;
-          ++counts.OfType[type];
-        });
+          counts.Ids += m.Size(c);
+          ++counts.OfType[m.Types[c]];
+        }
+        else if (status == StatusSplit)
+        {
+          counts.Cells += splitCounts[k].Children;
+          counts.Ids += splitCounts[k].Ids;
+          ++k;
+        }
+      }
     }
   });
   for (vtkIdType b = 0; b < numBlocks; ++b)
@@ -1634,20 +1656,60 @@ int vtkZooCellDecomposition::RequestData(
     vtkIdType* connAt = connectivity->GetPointer(0);
     unsigned char* typeAt = types->GetPointer(0);
     offsetAt[numOut] = blocks[numBlocks].Ids;
-    vtkSMPTools::For(0, numBlocks, [&](vtkIdType first, vtkIdType last) {
-      for (vtkIdType b = first; b < last; ++b)
+    vtkSMPTools::For(0, numBlocks, [&](vtkIdType firstBlock, vtkIdType lastBlock) {
+      CellSplitter::Scratch& local = scratch.Local();
+      SplitResult& again = splitResult.Local();
+      for (vtkIdType b = firstBlock; b < lastBlock; ++b)
       {
         vtkIdType cellAt = blocks[b].Cells;
         vtkIdType idAt = blocks[b].Ids;
-        forEachOutputCell(b * blockSize, std::min(numCells, (b + 1) * blockSize),
-          [&](vtkIdType c, int type, int n, const vtkIdType* ids) {
-            offsetAt[cellAt] = idAt;
-            typeAt[cellAt] = static_cast<unsigned char>(type);
-            originalAt[cellAt] = c;
-            std::copy(ids, ids + n, connAt + idAt);
-            ++cellAt;
-            idAt += n;
-          });
+        auto emit = [&](vtkIdType c, int type, int n, const vtkIdType* ids) {
+          offsetAt[cellAt] = idAt;
+          typeAt[cellAt] = static_cast<unsigned char>(type);
+          originalAt[cellAt] = c;
+          for (int i = 0; i < n; ++i)
+          {
+            connAt[idAt + i] = ids[i];
+          }
+          ++cellAt;
+          idAt += n;
+        };
+        std::size_t k = firstSplit(b * blockSize);
+        for (vtkIdType c = b * blockSize, end = std::min(numCells, (b + 1) * blockSize); c < end;
+             ++c)
+        {
+          const unsigned char status = m.Status[c];
+          if (status == StatusKeep || status == StatusQuadratic)
+          {
+            emit(c, m.Types[c], m.Size(c), m.Ids(c));
+            continue;
+          }
+          if (status != StatusSplit)
+          {
+            continue;
+          }
+          const SplitResult* r = &again;
+          if (m.Types[c] == VTK_POLYHEDRON)
+          {
+            r = &polyhedronResults.at(k);
+          }
+          else
+          {
+            splitter.Split(c, again, local);
+          }
+          for (Child child : r->Children)
+          {
+            for (int i = 0; i < child.Size; ++i)
+            {
+              // The split's own points (-1 - j) get their numbers.
+              child.Ids[i] = child.Ids[i] < 0 ? addedFirst[k] + (-1 - child.Ids[i]) : child.Ids[i];
+            }
+            emit(c, child.Type, child.Size, child.Ids);
+          }
+          std::copy(r->AddedX.begin(), r->AddedX.end(),
+            addedX.begin() + 3 * (addedFirst[k] - numPts));
+          ++k;
+        }
       }
     });
     vtkNew<vtkCellArray> cells;
@@ -1657,19 +1719,16 @@ int vtkZooCellDecomposition::RequestData(
   this->UpdateProgress(0.9);
   // What only the cells needed goes before the points and point data are copied (the peak).
   keptQuads = QuadSet();
-  results = std::vector<SplitResult>();
-  splitChildren = std::deque<Child>();
-  childrenBegin = std::vector<vtkIdType>();
-  splitCells = std::vector<vtkIdType>();
+  splitCounts = std::vector<SplitCount>();
   m.ConnCopy = std::vector<vtkIdType>();
   m.OffsetsCopy = std::vector<vtkIdType>();
-  m.EditedIds.clear();
   canon = std::vector<vtkIdType>();
 
-  // Points: the input's when none were added, else a copy with the added points appended.
+  // Points: the input's when none were added, else a copy with the added points appended, their
+  // point data interpolated (the weights computed again for the centre points, taken from the
+  // kept results for the polyhedra).
   vtkPointData* inPD = input->GetPointData();
   vtkPointData* outPD = output->GetPointData();
-  const vtkIdType numAdded = static_cast<vtkIdType>(addedFrom.size()) - 1;
   if (numAdded == 0)
   {
     output->SetPoints(inPoints);
@@ -1682,17 +1741,36 @@ int vtkZooCellDecomposition::RequestData(
     outPoints->SetDataType(inPoints->GetDataType());
     outPoints->SetNumberOfPoints(total);
     outPoints->GetData()->InsertTuples(0, numPts, 0, inPoints->GetData());
+    for (vtkIdType a = 0; a < numAdded; ++a)
+    {
+      outPoints->SetPoint(numPts + a, addedX.data() + 3 * a);
+    }
     outPD->InterpolateAllocate(inPD, total);
     outPD->CopyData(inPD, 0, numPts, 0);
     vtkNew<vtkIdList> from;
-    for (vtkIdType k = 0; k < numAdded; ++k)
+    for (std::size_t k = 0; k < splitCells.size(); ++k)
     {
-      const vtkIdType id = numPts + k;
-      outPoints->SetPoint(id, m.P(id));
-      from->SetNumberOfIds(addedFrom[k + 1] - addedFrom[k]);
-      std::copy(addedIds.begin() + addedFrom[k], addedIds.begin() + addedFrom[k + 1],
-        from->GetPointer(0));
-      outPD->InterpolatePoint(inPD, id, from, addedWeights.data() + addedFrom[k]);
+      if (addedFirst[k + 1] == addedFirst[k])
+      {
+        continue;
+      }
+      const vtkIdType c = splitCells[k];
+      if (m.Types[c] == VTK_POLYHEDRON)
+      {
+        SplitResult& r = polyhedronResults.at(k);
+        for (vtkIdType a = 0; a + 1 < static_cast<vtkIdType>(r.AddedFrom.size()); ++a)
+        {
+          from->SetNumberOfIds(r.AddedFrom[a + 1] - r.AddedFrom[a]);
+          std::copy(r.AddedIds.begin() + r.AddedFrom[a], r.AddedIds.begin() + r.AddedFrom[a + 1],
+            from->GetPointer(0));
+          outPD->InterpolatePoint(
+            inPD, addedFirst[k] + a, from, r.AddedWeights.data() + r.AddedFrom[a]);
+        }
+        continue;
+      }
+      double p[3];
+      vtkIdList* weightIds = splitter.Centre(c, false, serialScratch, p);
+      outPD->InterpolatePoint(inPD, addedFirst[k], weightIds, serialScratch.Weights.data());
     }
     output->SetPoints(outPoints);
   }
