@@ -80,9 +80,10 @@
  * Cost: linear in cells and points. The classification, the duplicate-point hash, the splits
  * of the fixed cell types and the output arrays run in parallel (vtkSMPTools; polyhedra are split
  * on one thread); the input's coordinates (when doubles) and cell arrays (when 64-bit) are read
- * in place, kept cells are copied once into exactly sized output arrays, and an input whose
- * cells all stay as they are is passed through without a copy. Progress is reported about every
- * 5%.
+ * in place, cells are written once into exactly sized output arrays (split cells are split
+ * twice, once to count their children and once to write them, so that none are held), and an
+ * input whose cells all stay as they are is passed through without a copy. Progress is reported
+ * about every 5%.
  *
  * @sa vtkDataSetTriangleFilter
  */
