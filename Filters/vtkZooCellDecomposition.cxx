@@ -858,11 +858,39 @@ struct CellSplitter
   // value coordinates.
   vtkIdList* Centre(vtkIdType c, bool polyhedron, Scratch& s, double* p) const
   {
+    if (!polyhedron)
+    {
+      return this->CentreWeights(c, s, p);
+    }
     const MeshArrays& m = this->M;
     const int n = m.Size(c);
-    const vtkIdType* ids = m.Ids(c);
-    m.Corners(ids, n, s.X);
+    m.Corners(m.Ids(c), n, s.X);
     p[0] = p[1] = p[2] = 0.0;
+    const auto found = this->PolyhedronCentres.find(c);
+    for (int i = 0; found == this->PolyhedronCentres.end() && i < n; ++i)
+    {
+      for (int j = 0; j < 3; ++j)
+      {
+        p[j] += s.X[i][j] / n;
+      }
+    }
+    if (found != this->PolyhedronCentres.end())
+    {
+      std::copy(found->second.begin(), found->second.end(), p);
+    }
+    this->Input->GetCell(c, s.Cell);
+    s.Weights.assign(std::max(16, n), 0.0);
+    static_cast<vtkPolyhedron*>(s.Cell->GetRepresentativeCell())
+      ->InterpolateFunctions(p, s.Weights.data());
+    return s.Cell->GetPointIds();
+  }
+
+  // Centre() of a cell of the fixed types; with p null, only its interpolation (the mesh's
+  // coordinates are then not read: they may be gone).
+  vtkIdList* CentreWeights(vtkIdType c, Scratch& s, double* p) const
+  {
+    const MeshArrays& m = this->M;
+    const vtkIdType* ids = m.Ids(c);
     if (m.Types[c] == VTK_HEXAHEDRON)
     {
       s.Weights.assign(8, 0.125);
@@ -870,39 +898,27 @@ struct CellSplitter
       for (int i = 0; i < 8; ++i)
       {
         s.HexIds->SetId(i, ids[i]);
-        for (int j = 0; j < 3; ++j)
+      }
+      if (p)
+      {
+        m.Corners(ids, 8, s.X);
+        p[0] = p[1] = p[2] = 0.0;
+        for (int i = 0; i < 8; ++i)
         {
-          p[j] += 0.125 * s.X[i][j];
+          for (int j = 0; j < 3; ++j)
+          {
+            p[j] += 0.125 * s.X[i][j];
+          }
         }
       }
       return s.HexIds;
     }
-    if (polyhedron)
-    {
-      const auto found = this->PolyhedronCentres.find(c);
-      for (int i = 0; found == this->PolyhedronCentres.end() && i < n; ++i)
-      {
-        for (int j = 0; j < 3; ++j)
-        {
-          p[j] += s.X[i][j] / n;
-        }
-      }
-      if (found != this->PolyhedronCentres.end())
-      {
-        std::copy(found->second.begin(), found->second.end(), p);
-      }
-      this->Input->GetCell(c, s.Cell);
-      s.Weights.assign(std::max(16, n), 0.0);
-      static_cast<vtkPolyhedron*>(s.Cell->GetRepresentativeCell())
-        ->InterpolateFunctions(p, s.Weights.data());
-      return s.Cell->GetPointIds();
-    }
     this->Input->GetCell(c, s.Cell);
     s.Weights.assign(std::max<vtkIdType>(16, s.Cell->GetNumberOfPoints()), 0.0);
-    double pc[3];
+    double pc[3], x[3];
     s.Cell->GetParametricCenter(pc);
     int subId = 0;
-    s.Cell->EvaluateLocation(subId, pc, p, s.Weights.data());
+    s.Cell->EvaluateLocation(subId, pc, p ? p : x, s.Weights.data());
     return s.Cell->GetPointIds();
   }
 
@@ -1736,6 +1752,10 @@ int vtkZooCellDecomposition::RequestData(
   }
   else
   {
+    // The double copy of float coordinates and the added points' coordinates go as soon as the
+    // output's points hold them: the interpolation below reads neither.
+    m.XCopy = std::vector<double>();
+    m.X = nullptr;
     const vtkIdType total = numPts + numAdded;
     vtkNew<vtkPoints> outPoints;
     outPoints->SetDataType(inPoints->GetDataType());
@@ -1745,6 +1765,7 @@ int vtkZooCellDecomposition::RequestData(
     {
       outPoints->SetPoint(numPts + a, addedX.data() + 3 * a);
     }
+    addedX = std::vector<double>();
     outPD->InterpolateAllocate(inPD, total);
     outPD->CopyData(inPD, 0, numPts, 0);
     vtkNew<vtkIdList> from;
@@ -1768,8 +1789,7 @@ int vtkZooCellDecomposition::RequestData(
         }
         continue;
       }
-      double p[3];
-      vtkIdList* weightIds = splitter.Centre(c, false, serialScratch, p);
+      vtkIdList* weightIds = splitter.CentreWeights(c, serialScratch, nullptr);
       outPD->InterpolatePoint(inPD, addedFirst[k], weightIds, serialScratch.Weights.data());
     }
     output->SetPoints(outPoints);
