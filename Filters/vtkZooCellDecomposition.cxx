@@ -29,6 +29,7 @@
 #include "zooPolyhedron.h"
 
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <map>
@@ -966,8 +967,20 @@ struct CellSplitter
     auto P = [&m, &r](vtkIdType id) { return id < 0 ? r.AddedX.data() + 3 * (-1 - id) : m.P(id); };
     const vtkIdType* tet = nullptr;
     vtkIdType tn = 0;
+    const vtkIdType known = n + added->GetNumberOfPoints();
     for (tets->InitTraversal(); tets->GetNextCell(tn, tet);)
     {
+      // A tetrahedralizer is a plug-in: what it returns is checked before it is used.
+      bool usable = tn == 4;
+      for (int i = 0; usable && i < 4; ++i)
+      {
+        usable = tet[i] >= 0 && tet[i] < known;
+      }
+      if (!usable)
+      {
+        r.Clear();
+        return false;
+      }
       Child child{ VTK_TETRA, 4, { 0, 0, 0, 0, -1 } };
       for (int i = 0; i < 4; ++i)
       {
@@ -1148,7 +1161,7 @@ int vtkZooCellDecomposition::RequestData(
   zoo::FlattenCells(input, m.OffsetsCopy, m.ConnCopy, m.Offsets, m.Conn);
   if (this->MergeDuplicatePoints)
   {
-    if (m.ConnCopy.empty())
+    if (m.OffsetsCopy.empty()) // read in place so far (a copy has numCells + 1 offsets)
     {
       m.OffsetsCopy.assign(m.Offsets, m.Offsets + numCells + 1);
       m.ConnCopy.assign(m.Conn, m.Conn + m.Offsets[numCells]);
@@ -1171,7 +1184,10 @@ int vtkZooCellDecomposition::RequestData(
   m.Edited.assign(numCells, 0);
   for (vtkIdType c = 0; c < numCells; ++c)
   {
-    ++this->InputCellsOfType[m.Types[c]];
+    if (m.Types[c] < VTK_NUMBER_OF_CELL_TYPES) // (a bogus type byte is counted as unsupported)
+    {
+      ++this->InputCellsOfType[m.Types[c]];
+    }
   }
 
   // Classification, in parallel, in about 5% steps for progress and abort.
@@ -1672,6 +1688,7 @@ int vtkZooCellDecomposition::RequestData(
     vtkIdType* connAt = connectivity->GetPointer(0);
     unsigned char* typeAt = types->GetPointer(0);
     offsetAt[numOut] = blocks[numBlocks].Ids;
+    std::atomic<bool> splitMismatch(false);
     vtkSMPTools::For(0, numBlocks, [&](vtkIdType firstBlock, vtkIdType lastBlock) {
       CellSplitter::Scratch& local = scratch.Local();
       SplitResult& again = splitResult.Local();
@@ -1713,6 +1730,19 @@ int vtkZooCellDecomposition::RequestData(
           {
             splitter.Split(c, again, local);
           }
+          // The arrays were sized from the first split: a second one that differs must not
+          // write past its share (it cannot, the computation being the same; checked anyway).
+          std::uint32_t ids = 0;
+          for (const Child& child : r->Children)
+          {
+            ids += child.Size;
+          }
+          if (r->Children.size() != splitCounts[k].Children || ids != splitCounts[k].Ids ||
+            r->AddedFrom.size() - 1 != splitCounts[k].Added)
+          {
+            splitMismatch = true;
+            return;
+          }
           for (Child child : r->Children)
           {
             for (int i = 0; i < child.Size; ++i)
@@ -1728,6 +1758,12 @@ int vtkZooCellDecomposition::RequestData(
         }
       }
     });
+    if (splitMismatch)
+    {
+      vtkErrorMacro("Internal error: a cell split differently the second time; no output.");
+      output->Initialize();
+      return 1;
+    }
     vtkNew<vtkCellArray> cells;
     cells->SetData(offsets, connectivity);
     output->SetCells(types, cells);
@@ -1736,8 +1772,6 @@ int vtkZooCellDecomposition::RequestData(
   // What only the cells needed goes before the points and point data are copied (the peak).
   keptQuads = QuadSet();
   splitCounts = std::vector<SplitCount>();
-  m.ConnCopy = std::vector<vtkIdType>();
-  m.OffsetsCopy = std::vector<vtkIdType>();
   canon = std::vector<vtkIdType>();
 
   // Points: the input's when none were added, else a copy with the added points appended, their

@@ -3,6 +3,7 @@
 // split neighbours; inverted, degenerate, NaN, empty and unsupported input; point and cell data;
 // duplicate points; SplitAllCells and split values. Keeps going after a failure and reports all.
 
+#include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkCommand.h"
 #include "vtkDoubleArray.h"
@@ -467,6 +468,42 @@ void TestCentrePoint()
   Conforming(out, "centre or cone split");
   std::cout << "centre case: " << added << " point(s) added, " << out->GetNumberOfCells()
             << " cells\n";
+
+  // The same cell from 32-bit cell arrays (read through a copy, not in place), and with
+  // MergeDuplicatePoints (a renumbered copy): the same output, centre point and data included.
+  vtkNew<vtkUnstructuredGrid> g32 = MakeGrid(x);
+  g32->GetPointData()->SetScalars(f);
+  vtkNew<vtkCellArray> cells32;
+  cells32->Use32BitStorage();
+  const vtkIdType hex[8] = { 0, 1, 2, 3, 4, 5, 6, 7 };
+  cells32->InsertNextCell(8, hex);
+  g32->SetCells(VTK_HEXAHEDRON, cells32);
+  for (int merge = 0; merge < 2; ++merge)
+  {
+    Run copied;
+    copied.Filter->SetMergeDuplicatePoints(merge);
+    vtkUnstructuredGrid* other = copied.Execute(merge ? g.Get() : g32.Get());
+    bool same = other->GetNumberOfCells() == out->GetNumberOfCells() &&
+      other->GetNumberOfPoints() == out->GetNumberOfPoints();
+    for (vtkIdType c = 0; same && c < out->GetNumberOfCells(); ++c)
+    {
+      vtkIdType n1 = 0, n2 = 0;
+      const vtkIdType *p1 = nullptr, *p2 = nullptr;
+      out->GetCellPoints(c, n1, p1);
+      other->GetCellPoints(c, n2, p2);
+      same = n1 == n2 && std::equal(p1, p1 + n1, p2);
+    }
+    for (vtkIdType i = 0; same && i < out->GetNumberOfPoints(); ++i)
+    {
+      const double* a = out->GetPoint(i);
+      const double* b = other->GetPoint(i);
+      same = a[0] == b[0] && a[1] == b[1] && a[2] == b[2] &&
+        out->GetPointData()->GetArray("f")->GetComponent(i, 0) ==
+          other->GetPointData()->GetArray("f")->GetComponent(i, 0);
+    }
+    ZOO_CHECK(same, merge ? "centre: the same output with MergeDuplicatePoints"
+                          : "centre: the same output from 32-bit cell arrays");
+  }
 }
 
 void TestBadInput()
