@@ -1,8 +1,21 @@
 #!/bin/sh
 # Runs its arguments with an X display (Debian's ParaView is X-only): the one in DISPLAY when
 # there is one (Module/Scripts/test.sh runs the whole plugin suite under one Xvfb), else a
-# private Xvfb through xvfb-run -a.
-if [ -n "$DISPLAY" ]; then
-  exec "$@"
+# private Xvfb through xvfb-run -a. The shared Xvfb now and then refuses a connection ("bad X
+# server connection", seen twice in a row for one test in about 40 suite runs): the command then
+# runs once more on a private Xvfb.
+if [ -z "$DISPLAY" ]; then
+  exec xvfb-run -a "$@"
 fi
-exec xvfb-run -a "$@"
+log=$(mktemp)
+"$@" > "$log" 2>&1
+rc=$?
+cat "$log"
+if [ $rc -ne 0 ] && grep -q "bad X server connection" "$log"; then
+  rm -f "$log"
+  echo "zoo_with_display.sh: the shared X display refused the connection; again on a private Xvfb"
+  unset DISPLAY
+  exec xvfb-run -a "$@"
+fi
+rm -f "$log"
+exit $rc
