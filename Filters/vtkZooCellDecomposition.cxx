@@ -33,7 +33,6 @@
 #include <cmath>
 #include <cstdint>
 #include <map>
-#include <memory>
 #include <sstream>
 #include <type_traits>
 #include <unordered_map>
@@ -355,14 +354,6 @@ bool CornerBeyondAFace(const double* const* x, int n, const FaceTable& t, const 
     }
   }
   return false;
-}
-
-// Non-planarity of face `face` (n local corners) relative to its size (see FacePlane).
-double FaceNonPlanarity(const double* const* x, const int* face, int n)
-{
-  FacePlane plane;
-  FacePlaneOf(x, face, n, plane);
-  return plane.NonPlanarity;
 }
 
 // A polyhedron's shape, from its face stream: its face table (turned outward) goes into `t`.

@@ -35,9 +35,9 @@
  * Planarity: a quadrilateral face is non-planar when the distance between the lines of its two
  * diagonals exceeds PlanarityTolerance x its longer diagonal; a pentagon or hexagon when a corner
  * lies farther than that from its mean plane. The default 1e-3 was chosen by measuring its image
- * effect against zoo-reference (Documents/cell-decomposition.md): up to it, the mapper's error
- * changes by at most 6% on the shared meshes; above it, kept folded faces raise the largest
- * pixel error. The same relative tolerance decides convexity (a corner beyond the plane of a
+ * effect against zoo-reference (Documents/cell-decomposition.md): up to it, the mapper's RMSE
+ * changes by -12% to +5% on the shared meshes (against splitting every fold); above it, kept
+ * folded faces raise the largest pixel error. The same relative tolerance decides convexity (a corner beyond the plane of a
  * face).
  *
  * Crack-free rule. A quad face is split into two triangles along the diagonal from its corner of

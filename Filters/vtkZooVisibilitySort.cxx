@@ -137,6 +137,12 @@ struct vtkZooVisibilitySort::vtkInternals
       this->Worker.join();
     }
   }
+  // The sort's statistics, written by whichever thread ran it and copied to the object's own
+  // members once that thread is joined (JoinSort), so that no getter reads them while written.
+  vtkIdType CellsInCycles = 0;
+  vtkIdType CyclesBroken = 0;
+  double Seconds = 0.0;
+  bool StatisticsPending = false;
   vtkTimeStamp SortTime;
   vtkMTimeType SortedCameraTime = 0;
   vtkMTimeType SortedModelTime = 0;
@@ -197,14 +203,28 @@ vtkZooVisibilitySort::~vtkZooVisibilitySort()
 //------------------------------------------------------------------------------
 void vtkZooVisibilitySort::FinishTraversal()
 {
-  this->Internals->Join();
+  this->JoinSort();
+}
+
+//------------------------------------------------------------------------------
+void vtkZooVisibilitySort::JoinSort()
+{
+  vtkInternals& in = *this->Internals;
+  in.Join();
+  if (in.StatisticsPending)
+  {
+    this->NumberOfCellsInCycles = in.CellsInCycles;
+    this->NumberOfCyclesBroken = in.CyclesBroken;
+    this->SortSeconds = in.Seconds;
+    in.StatisticsPending = false;
+  }
 }
 
 //------------------------------------------------------------------------------
 bool vtkZooVisibilitySort::BuildAdjacency()
 {
   vtkInternals& in = *this->Internals;
-  in.Join(); // a background sort reads the adjacency
+  this->JoinSort(); // a background sort reads the adjacency
   if (!this->Input)
   {
     return false;
@@ -763,7 +783,7 @@ void vtkZooVisibilitySort::vtkInternals::Sort(
 void vtkZooVisibilitySort::InitTraversal()
 {
   vtkInternals& in = *this->Internals;
-  in.Join(); // a background sort still running belongs to the previous traversal
+  this->JoinSort(); // a background sort still running belongs to the previous traversal
   in.Position = 0;
   if (!this->Input)
   {
@@ -852,22 +872,20 @@ void vtkZooVisibilitySort::InitTraversal()
       const Index fourth = adj.InteriorPlaneFourth.empty() ? -1 : adj.InteriorPlaneFourth[f];
       if (fourth >= 0)
       {
-        // A quad: the cross product of the diagonals, through the corners' mean.
-        double p3[3];
+        // A quad: its Newell normal (the cross product of the diagonals), through the corners'
+        // mean.
+        double p3[3], centre[3];
         points.Get(fourth, p3);
-        zoo::Sub(p2, p0, u);
-        zoo::Sub(p3, p1, v);
-        for (int k = 0; k < 3; ++k)
-        {
-          p0[k] = 0.25 * (p0[k] + p1[k] + p2[k] + p3[k]);
-        }
+        const double* quad[4] = { p0, p1, p2, p3 };
+        zoo::PolygonPlane(quad, 4, n, centre);
+        std::copy(centre, centre + 3, p0);
       }
       else
       {
         zoo::Sub(p1, p0, u);
         zoo::Sub(p2, p0, v);
+        zoo::Cross(u, v, n); // out of A, into B
       }
-      zoo::Cross(u, v, n); // out of A, into B
       double side, scale;
       if (parallel)
       {
@@ -962,13 +980,16 @@ void vtkZooVisibilitySort::InitTraversal()
   const bool reverse = this->Direction == FRONT_TO_BACK;
   auto run = [this, numCells, reverse, start] {
     vtkInternals& internals = *this->Internals;
-    internals.Sort(numCells, this->NumberOfCellsInCycles, this->NumberOfCyclesBroken);
+    internals.CellsInCycles = 0;
+    internals.CyclesBroken = 0;
+    internals.Sort(numCells, internals.CellsInCycles, internals.CyclesBroken);
     if (reverse)
     {
       vtkIdType* order = internals.Order->GetPointer(0);
       std::reverse(order, order + numCells);
     }
-    this->SortSeconds = Seconds(start);
+    internals.Seconds = Seconds(start);
+    internals.StatisticsPending = true;
     internals.Publish(numCells);
   };
   if (this->SortInBackground && !reverse)
@@ -978,6 +999,7 @@ void vtkZooVisibilitySort::InitTraversal()
   else
   {
     run();
+    this->JoinSort();
   }
 }
 
@@ -988,7 +1010,7 @@ vtkIdTypeArray* vtkZooVisibilitySort::GetNextCells()
   const vtkIdType total = in.Order->GetNumberOfTuples();
   if (in.Position >= total)
   {
-    in.Join(); // the statistics are final now
+    this->JoinSort(); // the statistics are final now
     return nullptr;
   }
   // In the background: as soon as a full block (or the rest) is final.

@@ -146,6 +146,9 @@ protected:
   vtkZooVisibilitySort();
   ~vtkZooVisibilitySort() override;
 
+  // Joins a background sort and takes over its statistics.
+  void JoinSort();
+
   int SortMode = Auto;
   bool SortInBackground = false;
   int ViewportSize[2] = { 0, 0 };

@@ -475,6 +475,17 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     in.PropertyTime = property->GetMTime();
   }
 
+  // The scalars must cover the cells (or points) drawn; checked before any sorting.
+  const vtkIdType scalarsNeeded = in.CellScalars ? cells->GetNumberOfCells() : points->GetNumberOfPoints();
+  if (static_cast<vtkIdType>(in.Scalars.size()) != scalarsNeeded)
+  {
+    vtkErrorMacro(<< "The scalar array has " << in.Scalars.size() << " tuples for "
+                  << scalarsNeeded << (in.CellScalars ? " cells" : " points")
+                  << ": nothing drawn");
+    this->InvokeEvent(vtkCommand::VolumeMapperRenderEndEvent, nullptr);
+    return;
+  }
+
   // 3. The view.
   int width = 0, height = 0, x0 = 0, y0 = 0;
   ren->GetTiledSizeAndOrigin(&width, &height, &x0, &y0);
@@ -605,16 +616,6 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   mesh.NumberOfCells = cells->GetNumberOfCells();
   mesh.Scalars = in.Scalars.data();
   mesh.CellScalars = in.CellScalars;
-  if (static_cast<vtkIdType>(in.Scalars.size()) !=
-    (in.CellScalars ? mesh.NumberOfCells : mesh.NumberOfPoints))
-  {
-    vtkErrorMacro(<< "The scalar array has " << in.Scalars.size() << " tuples for "
-                  << (in.CellScalars ? mesh.NumberOfCells : mesh.NumberOfPoints)
-                  << (in.CellScalars ? " cells" : " points") << ": nothing drawn");
-    in.FinishOrder();
-    this->InvokeEvent(vtkCommand::VolumeMapperRenderEndEvent, nullptr);
-    return;
-  }
   vtkRenderWindow* window = ren->GetRenderWindow();
   in.Image.assign(static_cast<std::size_t>(width) * height * 4, 0.0);
   bool hardware = this->ProjectionMode == PROJECTION_HARDWARE;

@@ -6,6 +6,8 @@
 
 #include "zooTetGen.h"
 
+#include <limits>
+
 #include <string>
 
 vtkStandardNewMacro(vtkZooTetGenPolyhedronTetrahedralizer);
@@ -18,6 +20,15 @@ bool vtkZooTetGenPolyhedronTetrahedralizer::Tetrahedralize(
     triangles->GetNumberOfCells() < 4)
   {
     vtkErrorMacro("Tetrahedralize needs at least 4 points and 4 boundary triangles");
+    return false;
+  }
+  // TetGen counts in int, and three coordinates per point.
+  if (points->GetNumberOfPoints() > std::numeric_limits<int>::max() / 3 ||
+    triangles->GetNumberOfCells() > std::numeric_limits<int>::max())
+  {
+    vtkErrorMacro("Tetrahedralize: " << points->GetNumberOfPoints() << " points and "
+                                     << triangles->GetNumberOfCells()
+                                     << " boundary polygons are more than TetGen can index");
     return false;
   }
   const int n = static_cast<int>(points->GetNumberOfPoints());

@@ -19,6 +19,8 @@ import sys
 import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from peers import DATASETS  # noqa: E402  (one list of the shared datasets)
 VIEWS = [
     ("front", ["--start-azimuth", "30", "--elevation", "25"]),
     ("parallel", ["--parallel", "--start-azimuth", "110", "--elevation", "-35"]),
@@ -26,9 +28,8 @@ VIEWS = [
     ("parallel top", ["--parallel", "--start-azimuth", "0", "--elevation", "89"]),
     ("inside", ["--dolly", "6"]),
 ]
-MESHES = ["vtk_post_tet.vtu", "su2_knowles_beam_mixed.vtu", "disk_out_ref_hex.vtu",
-          "bluntfin_hex.vtu", "bluntfin_tet5.vtu", "comb_hex.vtu",
-          "heating_coil_fluid_mixed.vtu", "lox_post_tet6.vtu", "PentaHexa.vtk"]
+# The shared datasets of peers.py but the quadratic one (zoo-sortcheck takes linear cells).
+MESHES = [name for name, _ in DATASETS if name != "Quadratic_CylinderQuadratic.vtk"]
 
 
 def main():
