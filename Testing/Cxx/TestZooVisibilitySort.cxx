@@ -633,7 +633,8 @@ void TestBackgroundSort()
         what + ": the statistics after the last block");
     }
   }
-  // A traversal abandoned half way, then a new one: no wait on the old thread, no mix-up.
+  // A traversal abandoned half way, then a new one: InitTraversal joins the old thread first,
+  // so no order or statistics of the two are mixed.
   vtkNew<vtkZooVisibilitySort> sort;
   sort->SetInput(grid);
   sort->SetSortInBackground(true);
