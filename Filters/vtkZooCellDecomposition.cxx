@@ -1764,6 +1764,25 @@ int vtkZooCellDecomposition::RequestData(
   keptQuads = QuadSet();
   splitCounts = std::vector<SplitCount>();
   canon = std::vector<vtkIdType>();
+  // Of the split cells, the point data needs only those that added points (usually few).
+  struct AddingCell
+  {
+    std::size_t Index; // into splitCells, the key of polyhedronResults
+    vtkIdType Cell;
+    vtkIdType FirstAdded;
+  };
+  std::vector<AddingCell> addingCells;
+  for (std::size_t k = 0; k < splitCells.size(); ++k)
+  {
+    if (addedFirst[k + 1] != addedFirst[k])
+    {
+      addingCells.push_back({ k, splitCells[k], addedFirst[k] });
+    }
+  }
+  splitCells = std::vector<vtkIdType>();
+  addedFirst = std::vector<vtkIdType>();
+  m.Status = std::vector<unsigned char>();
+  m.Inverted = std::vector<unsigned char>();
 
   // Points: the input's when none were added, else a copy with the added points appended, their
   // point data interpolated (the weights computed again for the centre points, taken from the
@@ -1794,13 +1813,10 @@ int vtkZooCellDecomposition::RequestData(
     outPD->InterpolateAllocate(inPD, total);
     outPD->CopyData(inPD, 0, numPts, 0);
     vtkNew<vtkIdList> from;
-    for (std::size_t k = 0; k < splitCells.size(); ++k)
+    for (const AddingCell& adding : addingCells)
     {
-      if (addedFirst[k + 1] == addedFirst[k])
-      {
-        continue;
-      }
-      const vtkIdType c = splitCells[k];
+      const std::size_t k = adding.Index;
+      const vtkIdType c = adding.Cell;
       if (m.Types[c] == VTK_POLYHEDRON)
       {
         SplitResult& r = polyhedronResults.at(k);
@@ -1810,35 +1826,42 @@ int vtkZooCellDecomposition::RequestData(
           std::copy(r.AddedIds.begin() + r.AddedFrom[a], r.AddedIds.begin() + r.AddedFrom[a + 1],
             from->GetPointer(0));
           outPD->InterpolatePoint(
-            inPD, addedFirst[k] + a, from, r.AddedWeights.data() + r.AddedFrom[a]);
+            inPD, adding.FirstAdded + a, from, r.AddedWeights.data() + r.AddedFrom[a]);
         }
         continue;
       }
       vtkIdList* weightIds = splitter.CentreWeights(c, serialScratch, nullptr);
-      outPD->InterpolatePoint(inPD, addedFirst[k], weightIds, serialScratch.Weights.data());
+      outPD->InterpolatePoint(inPD, adding.FirstAdded, weightIds, serialScratch.Weights.data());
     }
     output->SetPoints(outPoints);
   }
-  // Cell data: passed through when every input cell came out once, as it was; else one bulk copy.
+  // Cell data: passed through when every input cell came out once, as it was; else copied from
+  // each output cell's original, in blocks, so that the list of destination ids stays short
+  // (a list as long as the output would be this step's peak).
   vtkCellData* inCD = input->GetCellData();
   vtkCellData* outCD = output->GetCellData();
   if (identity)
   {
     outCD->PassData(inCD);
   }
-  else
+  else if (inCD->GetNumberOfArrays() > 0)
   {
     outCD->CopyAllocate(inCD, numOut);
+    constexpr vtkIdType copyBlock = 16384;
     vtkNew<vtkIdList> from;
-    from->SetArray(originalAt, numOut);
     vtkNew<vtkIdList> to;
-    to->SetNumberOfIds(numOut);
-    for (vtkIdType i = 0; i < numOut; ++i)
+    for (vtkIdType first = 0; first < numOut; first += copyBlock)
     {
-      to->SetId(i, i);
+      const vtkIdType n = std::min(copyBlock, numOut - first);
+      from->SetArray(originalAt + first, n); // a view into originalIds, released below
+      to->SetNumberOfIds(n);
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        to->SetId(i, first + i);
+      }
+      outCD->CopyData(inCD, from, to);
+      from->Release();
     }
-    outCD->CopyData(inCD, from, to);
-    from->Release(); // the ids belong to originalIds
   }
   outCD->AddArray(originalIds);
   this->NumberOfOutputCells = output->GetNumberOfCells();

@@ -70,6 +70,16 @@ void TestMesh(const std::string& path, const std::string& name)
   const zoo::FaceConformityReport rin = zoo::CheckFaceConformity(input);
   std::cout << name << ": " << input->GetNumberOfCells() << " cells, volume " << vinAll << "\n";
   Report("input ", rin);
+  // A cell array holding each cell's own id: every output cell must carry its original's value
+  // (the filter copies cell data in blocks; these meshes span many).
+  vtkNew<vtkIdTypeArray> ownIds;
+  ownIds->SetName("zooTestOwnId");
+  ownIds->SetNumberOfValues(input->GetNumberOfCells());
+  for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
+  {
+    ownIds->SetValue(c, c);
+  }
+  input->GetCellData()->AddArray(ownIds);
   for (int all = 0; all < 2; ++all)
   {
     vtkNew<vtkZooCellDecomposition> filter;
@@ -110,6 +120,13 @@ void TestMesh(const std::string& path, const std::string& name)
     vtkNew<vtkUnstructuredGrid> kept;
     kept->SetPoints(input->GetPoints());
     auto* orig = vtkIdTypeArray::SafeDownCast(out->GetCellData()->GetArray("vtkOriginalCellIds"));
+    auto* carried = vtkIdTypeArray::SafeDownCast(out->GetCellData()->GetArray("zooTestOwnId"));
+    bool carriedOk = orig && carried && carried->GetNumberOfValues() == out->GetNumberOfCells();
+    for (vtkIdType c = 0; carriedOk && c < out->GetNumberOfCells(); ++c)
+    {
+      carriedOk = carried->GetValue(c) == orig->GetValue(c);
+    }
+    ZOO_CHECK(carriedOk, what + ": every output cell carries its original's cell data");
     std::vector<char> survives(input->GetNumberOfCells(), 0);
     for (vtkIdType c = 0; orig && c < orig->GetNumberOfValues(); ++c)
     {
