@@ -91,7 +91,7 @@ public:
     for (const Quad& q : quads)
     {
       std::size_t slot = Hash(q) & this->Mask;
-      while (this->Slots[slot][0] >= 0 && this->Slots[slot] != q)
+      while (this->Slots[slot][0] >= 0 && !Same(this->Slots[slot], q))
       {
         slot = (slot + 1) & this->Mask;
       }
@@ -107,7 +107,7 @@ public:
     }
     for (std::size_t slot = Hash(q) & this->Mask;; slot = (slot + 1) & this->Mask)
     {
-      if (this->Slots[slot] == q)
+      if (Same(this->Slots[slot], q))
       {
         return true;
       }
@@ -119,6 +119,12 @@ public:
   }
 
 private:
+  // Four comparisons in line (std::array's == becomes a call to memcmp: a profile's 5%).
+  static bool Same(const Quad& a, const Quad& b)
+  {
+    return a[0] == b[0] && a[1] == b[1] && a[2] == b[2] && a[3] == b[3];
+  }
+
   static std::size_t Hash(const Quad& q)
   {
     std::uint64_t h = 0;
@@ -250,17 +256,19 @@ double CellVolume(const vtkIdType* ids, const double* const* x, const FaceTable&
   return v;
 }
 
-// A face's plane (Newell normal, not normalized, and vertex mean) and its non-planarity
-// relative to its size (zoo::QuadNonPlanarity for a quad; for a larger polygon the farthest corner
-// from that plane over the polygon's extent; 0 for a triangle).
+// A face's plane (Newell normal, not normalized, and vertex mean) and whether its non-planarity
+// relative to its size exceeds the planarity tolerance (zoo::QuadNonPlanarity for a quad; for a
+// larger polygon the farthest corner from that plane over the polygon's extent; 0 for a
+// triangle).
 struct FacePlane
 {
   double Normal[3];
   double Centre[3];
-  double NonPlanarity;
+  bool NonPlanar;
 };
 
-void FacePlaneOf(const double* const* x, const int* face, int n, FacePlane& plane)
+void FacePlaneOf(
+  const double* const* x, const int* face, int n, double tolerance, FacePlane& plane)
 {
   if (n == 4)
   {
@@ -273,7 +281,7 @@ void FacePlaneOf(const double* const* x, const int* face, int n, FacePlane& plan
     {
       plane.Centre[k] = 0.25 * (p0[k] + p1[k] + p2[k] + p3[k]);
     }
-    plane.NonPlanarity = zoo::QuadNonPlanarity(p0, p1, p2, p3, d0, d1, plane.Normal);
+    plane.NonPlanar = zoo::QuadBeyondPlanarity(p0, p1, p2, p3, d0, d1, plane.Normal, tolerance);
     return;
   }
   const double* p[zoo::MaxPolygonFaceSize];
@@ -282,7 +290,7 @@ void FacePlaneOf(const double* const* x, const int* face, int n, FacePlane& plan
     p[i] = x[face[i]];
   }
   zoo::PolygonPlane(p, n, plane.Normal, plane.Centre);
-  plane.NonPlanarity = 0.0;
+  plane.NonPlanar = false;
   if (n == 3)
   {
     return;
@@ -309,7 +317,46 @@ void FacePlaneOf(const double* const* x, const int* face, int n, FacePlane& plan
     zoo::Sub(p[i], plane.Centre, d);
     worst = std::max(worst, std::fabs(zoo::Dot(d, plane.Normal)) / nn);
   }
-  plane.NonPlanarity = worst / extent;
+  plane.NonPlanar = worst / extent > tolerance;
+}
+
+// Whether visit(k) is true for some corner k of the n-corner cell not on face f (stops there):
+// the fixed types' tables list those corners, a polyhedron's face gives a mask of its own.
+template <class Visit>
+bool AnyCornerOffFace(const zoo::CellFaceTable& t, int f, int, Visit&& visit)
+{
+  for (int i = 0; i < t.OffFaceSize[f]; ++i)
+  {
+    if (visit(t.OffFace[f][i]))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+template <class Visit>
+bool AnyCornerOffFace(const zoo::PolyhedronFaceTable& t, int f, int n, Visit&& visit)
+{
+  const int fn = t.FaceSize[f];
+  const int* face = t.Faces[f];
+  std::uint64_t onFace = 0; // the face's corners, while the local ids fit in the mask
+  for (int i = 0; i < fn && n <= 64; ++i)
+  {
+    onFace |= std::uint64_t(1) << face[i];
+  }
+  for (int k = 0; k < n; ++k)
+  {
+    if (k < 64 && (onFace >> k) & 1)
+    {
+      continue;
+    }
+    if (visit(k))
+    {
+      return true;
+    }
+  }
+  return false;
 }
 
 // Whether some corner of the cell lies beyond the plane of one of its faces (planes[f]) by more
@@ -322,8 +369,6 @@ bool CornerBeyondAFace(const double* const* x, int n, const FaceTable& t, const 
 {
   for (int f = 0; f < t.NumberOfFaces; ++f)
   {
-    const int fn = t.FaceSize[f];
-    const int* face = t.Faces[f];
     const double* normal = planes[f].Normal;
     const double* centre = planes[f].Centre;
     // d.normal > tolerance |normal|, squared (tolerance >= 0): no square root in this hot loop.
@@ -333,24 +378,15 @@ bool CornerBeyondAFace(const double* const* x, int n, const FaceTable& t, const 
       continue;
     }
     const double limit2 = tolerance * tolerance * nn2;
-    std::uint64_t onFace = 0; // the face's corners, while the local ids fit in the mask
-    for (int i = 0; i < fn && n <= 64; ++i)
-    {
-      onFace |= std::uint64_t(1) << face[i];
-    }
-    for (int k = 0; k < n; ++k)
-    {
-      if (k < 64 && (onFace >> k) & 1)
-      {
-        continue;
-      }
+    const bool beyond = AnyCornerOffFace(t, f, n, [&](int k) {
       double d[3];
       zoo::Sub(x[k], centre, d);
       const double h = zoo::Dot(d, normal);
-      if (h > 0.0 && h * h > limit2)
-      {
-        return true;
-      }
+      return h > 0.0 && h * h > limit2;
+    });
+    if (beyond)
+    {
+      return true;
     }
   }
   return false;
@@ -409,8 +445,8 @@ PolyhedronShape ClassifyPolyhedron(const double* const* x, const vtkIdType* ids,
   std::vector<FacePlane> planes(t.NumberOfFaces);
   for (int f = 0; f < t.NumberOfFaces; ++f)
   {
-    FacePlaneOf(x, t.Faces[f], t.FaceSize[f], planes[f]);
-    if (planes[f].NonPlanarity > planarity)
+    FacePlaneOf(x, t.Faces[f], t.FaceSize[f], planarity, planes[f]);
+    if (planes[f].NonPlanar)
     {
       return PolyhedronShape::NonConvex;
     }
@@ -610,8 +646,8 @@ struct Classifier
     for (int f = 0; f < t.NumberOfFaces; ++f)
     {
       const int fn = t.FaceSize[f];
-      FacePlaneOf(x, t.Faces[f], fn, planes[f]);
-      const bool bad = planes[f].NonPlanarity > this->PlanarityTolerance;
+      FacePlaneOf(x, t.Faces[f], fn, this->PlanarityTolerance, planes[f]);
+      const bool bad = planes[f].NonPlanar;
       if (fn == 4)
       {
         ++counts.QuadFaces;

@@ -23,11 +23,14 @@ struct CellFaceTable
   int NumberOfFaces = 0;
   int FaceSize[8] = {};
   int Faces[8][6] = {};
+  // The corners not on face f (OffFace[f][0 .. OffFaceSize[f])): the convexity test's loop.
+  int OffFaceSize[8] = {};
+  int OffFace[8][12] = {};
 };
 
-/// Outward faces of a linear 3D cell type (tet, hex, wedge, pyramid, pentagonal and hexagonal
-/// prism; a quadratic tetrahedron gets the faces of its corner tetrahedron). False for others.
-inline bool GetCellFaceTable(int type, CellFaceTable& t)
+namespace detail
+{
+inline bool GetCellFaces(int type, CellFaceTable& t)
 {
   t = CellFaceTable();
   auto add = [&t](std::initializer_list<int> ids) {
@@ -91,6 +94,28 @@ inline bool GetCellFaceTable(int type, CellFaceTable& t)
     default:
       return false;
   }
+}
+}
+
+/// Outward faces of a linear 3D cell type (tet, hex, wedge, pyramid, pentagonal and hexagonal
+/// prism; a quadratic tetrahedron gets the faces of its corner tetrahedron). False for others.
+inline bool GetCellFaceTable(int type, CellFaceTable& t)
+{
+  if (!detail::GetCellFaces(type, t))
+  {
+    return false;
+  }
+  for (int f = 0; f < t.NumberOfFaces; ++f)
+  {
+    for (int k = 0; k < t.NumberOfPoints; ++k)
+    {
+      if (std::find(t.Faces[f], t.Faces[f] + t.FaceSize[f], k) == t.Faces[f] + t.FaceSize[f])
+      {
+        t.OffFace[f][t.OffFaceSize[f]++] = k;
+      }
+    }
+  }
+  return true;
 }
 
 /// The face table of a cell type as GetCellFaceTable makes it, built once per type (for the
@@ -228,6 +253,38 @@ inline double QuadNonPlanarity(const double* p0, const double* p1, const double*
   Sub(p1, p0, w);
   const double h = Dot(w, n);
   return std::sqrt(h * h / (nn2 * scale2));
+}
+
+/// Whether QuadNonPlanarity(p0, p1, p2, p3, d0, d1, n) > tolerance (tolerance >= 0), compared
+/// squared: no square root or division, for the decomposition's per-face test.
+inline bool QuadBeyondPlanarity(const double* p0, const double* p1, const double* p2,
+  const double* p3, const double* d0, const double* d1, const double* n, double tolerance)
+{
+  const double scale2 = std::max(Dot(d0, d0), Dot(d1, d1));
+  if (scale2 <= 0.0)
+  {
+    return false;
+  }
+  double w[3];
+  double nn2 = Dot(n, n);
+  if (nn2 <= 1e-24 * scale2 * scale2)
+  {
+    double e0[3], e1[3], m[3];
+    Sub(p1, p0, e0);
+    Sub(p2, p0, e1);
+    Cross(e0, e1, m);
+    nn2 = Dot(m, m);
+    if (nn2 <= 0.0)
+    {
+      return false;
+    }
+    Sub(p3, p0, w);
+    const double h = Dot(w, m);
+    return h * h > tolerance * tolerance * nn2 * scale2;
+  }
+  Sub(p1, p0, w);
+  const double h = Dot(w, n);
+  return h * h > tolerance * tolerance * nn2 * scale2;
 }
 
 /// Non-planarity of a quadrilateral (see above).

@@ -15,11 +15,13 @@
 #include "vtkUnstructuredGrid.h"
 #include "vtkZooCellDecomposition.h"
 
+#include "zooCellTopology.h"
 #include "zooDuplicatePoints.h"
 #include "zooFaceConformity.h"
 
 #include "zooTestSupport.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <iostream>
@@ -407,6 +409,60 @@ void TestDuplicatePointHash()
   ZOO_CHECK(zoo::CountDuplicatePoints(x.data(), 0) == 0, "duplicate hash: no points");
 }
 
+// The decomposition's squared planarity test agrees with zoo::QuadNonPlanarity against the
+// tolerance, on quads from flat to strongly folded and on ones whose diagonals are parallel
+// (the other branch).
+void TestQuadPlanarityTest()
+{
+  unsigned state = 777;
+  auto next = [&state]() {
+    state = state * 1103515245u + 12345u;
+    return static_cast<double>((state >> 8) % 100000) / 100000.0 - 0.5;
+  };
+  int disagree = 0, beyond = 0, within = 0;
+  for (int q = 0; q < 20000; ++q)
+  {
+    const double fold = q % 4 == 0 ? 0.0 : std::pow(10.0, -1 - 4 * (q % 97) / 97.0);
+    double p[4][3] = { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 } };
+    for (auto& c : p)
+    {
+      c[0] += 0.2 * next();
+      c[1] += 0.2 * next();
+      c[2] += fold * next();
+    }
+    if (q % 50 == 0)
+    {
+      // Parallel diagonals (a folded-over quad): the normal vanishes, p3 is lifted by at most
+      // 1e-12 off the plane of the other three.
+      const double p0[3] = { 0, 0, 0 }, p1[3] = { 0.3, 0.5, 0.1 }, p2[3] = { 1, 0, 0 };
+      const double p3[3] = { 0.8, 0.5, 0.1 + 1e-12 * next() };
+      std::copy(p0, p0 + 3, p[0]);
+      std::copy(p1, p1 + 3, p[1]);
+      std::copy(p2, p2 + 3, p[2]);
+      std::copy(p3, p3 + 3, p[3]);
+    }
+    double d0[3], d1[3], n[3];
+    zoo::Sub(p[2], p[0], d0);
+    zoo::Sub(p[3], p[1], d1);
+    zoo::Cross(d0, d1, n);
+    const double value = zoo::QuadNonPlanarity(p[0], p[1], p[2], p[3], d0, d1, n);
+    for (double tol : { 0.0, 1e-4, 1e-3, 1e-2 })
+    {
+      // Values within rounding of the tolerance may go either way.
+      if (std::fabs(value - tol) <= 1e-12 * std::max(tol, 1e-300))
+      {
+        continue;
+      }
+      const bool fast = zoo::QuadBeyondPlanarity(p[0], p[1], p[2], p[3], d0, d1, n, tol);
+      disagree += fast != (value > tol) ? 1 : 0;
+      (fast ? beyond : within) += 1;
+    }
+  }
+  ZOO_CHECK(disagree == 0, "quad planarity: the squared test agrees (" +
+      std::to_string(disagree) + " disagreements)");
+  ZOO_CHECK(beyond > 1000 && within > 1000, "quad planarity: both outcomes exercised");
+}
+
 // What the output shares with the input: an all-tetrahedra mesh comes out with the input's very
 // cell arrays and points (nothing copied); a split adds points and then copies them.
 void TestSharing()
@@ -615,6 +671,7 @@ int TestZooCellDecomposition(int, char*[])
   TestCentrePoint();
   TestBadInput();
   TestDuplicatePointHash();
+  TestQuadPlanarityTest();
   TestSharing();
   if (zootest::Failures())
   {
