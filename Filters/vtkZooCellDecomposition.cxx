@@ -32,6 +32,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <map>
 #include <sstream>
 #include <type_traits>
@@ -1840,7 +1841,22 @@ int vtkZooCellDecomposition::RequestData(
     vtkNew<vtkPoints> outPoints;
     outPoints->SetDataType(inPoints->GetDataType());
     outPoints->SetNumberOfPoints(total);
-    outPoints->GetData()->InsertTuples(0, numPts, 0, inPoints->GetData());
+    vtkDataArray* fromX = inPoints->GetData();
+    vtkDataArray* toX = outPoints->GetData();
+    if (fromX->HasStandardMemoryLayout() && toX->HasStandardMemoryLayout())
+    {
+      // In parallel: the copy's time is mostly first touches of the new pages.
+      const std::size_t tupleBytes = 3 * static_cast<std::size_t>(fromX->GetDataTypeSize());
+      const char* from = static_cast<const char*>(fromX->GetVoidPointer(0));
+      char* to = static_cast<char*>(toX->GetVoidPointer(0));
+      vtkSMPTools::For(0, numPts, 65536, [=](vtkIdType begin, vtkIdType end) {
+        std::memcpy(to + begin * tupleBytes, from + begin * tupleBytes, (end - begin) * tupleBytes);
+      });
+    }
+    else
+    {
+      toX->InsertTuples(0, numPts, 0, fromX);
+    }
     for (vtkIdType a = 0; a < numAdded; ++a)
     {
       outPoints->SetPoint(numPts + a, addedX.data() + 3 * a);
