@@ -1,6 +1,6 @@
 // Points with identical coordinates, for vtkZooCellDecomposition's duplicate-point report and
-// merge: one parallel pass (vtkSMPTools) over the points with an open-addressing hash table keyed
-// by the coordinates' bit patterns (linear in the number of points).
+// merge: the points hashed by their coordinates' bit patterns, grouped by hash into small
+// buckets, each bucket resolved in cache (vtkSMPTools; linear in the number of points).
 #ifndef zooDuplicatePoints_h
 #define zooDuplicatePoints_h
 
@@ -8,7 +8,7 @@
 #include "vtkSMPTools.h"
 #include "vtkType.h" // For vtkIdType
 
-#include <atomic>
+#include <algorithm>
 #include <memory>
 #include <utility>
 
@@ -44,85 +44,131 @@ inline std::uint64_t PointHash(const double* p)
   return MixBits(CoordinateBits(p[0]) ^ MixBits(CoordinateBits(p[1]) ^ MixBits(CoordinateBits(p[2]))));
 }
 
-// Lock-free insertion from several threads: a slot holds the lowest id seen with its
-// coordinates (lowered with compare-and-swap), so the result does not depend on the schedule.
-template <class Slot>
+// Points are grouped by the top bits of their hash into buckets of about kBucketPoints (a
+// stable counting sort, in parallel over fixed chunks of ids), then each bucket is resolved
+// alone with a small open-addressing table that stays in cache: equal coordinates hash alike,
+// so duplicates share a bucket, and a bucket lists its points by increasing id, so the first of
+// each set is the lowest id whatever the schedule. Coordinates are compared only when the full
+// 64-bit hashes match.
+constexpr vtkIdType kBucketPoints = 2048;
+constexpr vtkIdType kChunks = 64;
+
+template <class Id>
+struct HashedPoint
+{
+  std::uint64_t Hash;
+  Id Point;
+};
+
+template <class Id>
 vtkIdType CountDuplicatePoints(const double* x, vtkIdType n, vtkIdType* canon)
 {
-  std::size_t size = 16;
-  while (size < 2 * static_cast<std::size_t>(n))
+  int bits = 0;
+  while (bits < 24 && (n >> bits) > kBucketPoints)
   {
-    size <<= 1;
+    ++bits;
   }
-  const std::size_t mask = size - 1;
-  std::unique_ptr<std::atomic<Slot>[]> table(new std::atomic<Slot>[size]);
-  vtkSMPTools::For(0, static_cast<vtkIdType>(size), [&table](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType i = begin; i < end; ++i)
+  const std::size_t buckets = std::size_t(1) << bits;
+  auto bucketOf = [bits](std::uint64_t h) {
+    return bits == 0 ? std::size_t(0) : static_cast<std::size_t>(h >> (64 - bits));
+  };
+  const vtkIdType chunkSize = (n + kChunks - 1) / kChunks;
+  // starts[chunk * buckets + b]: where chunk's points of bucket b go (after the prefix sum).
+  std::vector<vtkIdType> starts(static_cast<std::size_t>(kChunks) * buckets + 1, 0);
+  vtkSMPTools::For(0, kChunks, 1, [&](vtkIdType first, vtkIdType last) {
+    for (vtkIdType chunk = first; chunk < last; ++chunk)
     {
-      table[i].store(Slot(-1), std::memory_order_relaxed);
+      vtkIdType* count = starts.data() + chunk * buckets;
+      for (vtkIdType i = chunk * chunkSize, end = std::min(n, (chunk + 1) * chunkSize); i < end;
+           ++i)
+      {
+        ++count[bucketOf(PointHash(x + 3 * i))];
+      }
     }
   });
-  auto find = [&table, mask, x](const double* p, std::size_t slot, Slot s) {
-    // the slot of p's coordinates, probing from `slot`, which holds `s`; -1 when none yet
-    for (;; slot = (slot + 1) & mask, s = table[slot].load())
+  // Bucket-major order: bucket b holds chunk 0's points, then chunk 1's, ...
+  std::vector<vtkIdType> bucketStart(buckets + 1, 0);
+  vtkIdType at = 0;
+  for (std::size_t b = 0; b < buckets; ++b)
+  {
+    bucketStart[b] = at;
+    for (vtkIdType chunk = 0; chunk < kChunks; ++chunk)
     {
-      if (s < 0)
+      vtkIdType& slot = starts[chunk * buckets + b];
+      const vtkIdType count = slot;
+      slot = at;
+      at += count;
+    }
+  }
+  bucketStart[buckets] = at;
+  std::vector<HashedPoint<Id>> sorted(static_cast<std::size_t>(n));
+  vtkSMPTools::For(0, kChunks, 1, [&](vtkIdType first, vtkIdType last) {
+    for (vtkIdType chunk = first; chunk < last; ++chunk)
+    {
+      vtkIdType* next = starts.data() + chunk * buckets;
+      for (vtkIdType i = chunk * chunkSize, end = std::min(n, (chunk + 1) * chunkSize); i < end;
+           ++i)
       {
-        return std::make_pair(slot, s);
-      }
-      const double* q = x + 3 * static_cast<vtkIdType>(s);
-      if (p[0] == q[0] && p[1] == q[1] && p[2] == q[2])
-      {
-        return std::make_pair(slot, s);
+        const std::uint64_t h = PointHash(x + 3 * i);
+        sorted[next[bucketOf(h)]++] = HashedPoint<Id>{ h, static_cast<Id>(i) };
       }
     }
-  };
-  vtkSMPThreadLocal<vtkIdType> distinct(0);
-  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
-    vtkIdType& count = distinct.Local();
-    for (vtkIdType i = begin; i < end; ++i)
+  });
+  starts = std::vector<vtkIdType>();
+  vtkSMPThreadLocal<vtkIdType> duplicates(0);
+  vtkSMPThreadLocal<std::vector<Id>> tables; // per thread: indices into the bucket, -1 empty
+  vtkSMPTools::For(0, static_cast<vtkIdType>(buckets), 1, [&](vtkIdType first, vtkIdType last) {
+    vtkIdType& found = duplicates.Local();
+    std::vector<Id>& table = tables.Local();
+    for (vtkIdType b = first; b < last; ++b)
     {
-      const double* p = x + 3 * i;
-      std::size_t slot = PointHash(p) & mask;
-      Slot s = table[slot].load();
-      for (;;)
+      const HashedPoint<Id>* bucket = sorted.data() + bucketStart[b];
+      const vtkIdType size = bucketStart[b + 1] - bucketStart[b];
+      std::size_t slots = 16;
+      while (slots < 2 * static_cast<std::size_t>(size))
       {
-        const auto at = find(p, slot, s);
-        slot = at.first;
-        s = at.second;
-        if (s < 0)
+        slots <<= 1;
+      }
+      const std::size_t mask = slots - 1;
+      table.assign(slots, Id(-1));
+      for (vtkIdType k = 0; k < size; ++k)
+      {
+        const HashedPoint<Id>& e = bucket[k];
+        const double* p = x + 3 * static_cast<vtkIdType>(e.Point);
+        std::size_t slot = static_cast<std::size_t>(e.Hash) & mask;
+        for (;; slot = (slot + 1) & mask)
         {
-          if (table[slot].compare_exchange_strong(s, static_cast<Slot>(i)))
+          const Id other = table[slot];
+          if (other < 0)
           {
-            ++count; // first of its coordinates to arrive
+            table[slot] = static_cast<Id>(k); // the first (lowest id) of its coordinates
+            if (canon)
+            {
+              canon[e.Point] = e.Point;
+            }
             break;
           }
-          continue; // another thread took the slot: s now holds its id, look again
+          const HashedPoint<Id>& o = bucket[other];
+          const double* q = x + 3 * static_cast<vtkIdType>(o.Point);
+          if (o.Hash == e.Hash && p[0] == q[0] && p[1] == q[1] && p[2] == q[2])
+          {
+            ++found;
+            if (canon)
+            {
+              canon[e.Point] = o.Point;
+            }
+            break;
+          }
         }
-        while (static_cast<Slot>(i) < s && !table[slot].compare_exchange_weak(s, static_cast<Slot>(i)))
-        {
-        }
-        break;
       }
     }
   });
-  vtkIdType unique = 0;
-  for (vtkIdType count : distinct)
+  vtkIdType total = 0;
+  for (vtkIdType count : duplicates)
   {
-    unique += count;
+    total += count;
   }
-  if (canon)
-  {
-    vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
-      for (vtkIdType i = begin; i < end; ++i)
-      {
-        const double* p = x + 3 * i;
-        const std::size_t slot = PointHash(p) & mask;
-        canon[i] = find(p, slot, table[slot].load()).second;
-      }
-    });
-  }
-  return n - unique;
+  return total;
 }
 }
 
@@ -135,7 +181,7 @@ inline vtkIdType CountDuplicatePoints(const double* x, vtkIdType n, vtkIdType* c
   {
     return 0;
   }
-  // 32-bit slots while the ids fit: half the table's memory and cache misses.
+  // 32-bit ids while they fit: less memory for the grouped points.
   return n < std::numeric_limits<std::int32_t>::max() / 2
     ? detail::CountDuplicatePoints<std::int32_t>(x, n, canon)
     : detail::CountDuplicatePoints<std::int64_t>(x, n, canon);
