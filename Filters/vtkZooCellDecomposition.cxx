@@ -773,6 +773,10 @@ struct SplitResult
   bool Made = true;              // false: dropped (the tetrahedralizer failed)
   bool CentreValid = true;       // false: coned from a centre that does not see every face
   bool Tetrahedralized = false;
+  // How a fixed-type cell was coned, enough to cone it again without any test: the apex's local
+  // corner (-1: the centre) and the faces kept whole (bit f).
+  int Apex = -1;
+  unsigned WholeFaces = 0;
 
   void Clear()
   {
@@ -783,6 +787,8 @@ struct SplitResult
     this->AddedWeights.clear();
     this->Made = this->CentreValid = true;
     this->Tetrahedralized = false;
+    this->Apex = -1;
+    this->WholeFaces = 0;
   }
   void AddPoint(const double* p, const vtkIdType* from, vtkIdType count, const double* w)
   {
@@ -838,6 +844,32 @@ struct CellSplitter
     this->Cone(c, *zoo::FaceTableOf(type), false, r, s);
   }
 
+  // Splits a fixed-type cell again as Split did, from what it recorded (r.Apex, r.WholeFaces):
+  // the same children and added point without the tests (no quad lookups, no volumes).
+  void Recone(vtkIdType c, int apex, unsigned wholeFaces, SplitResult& r, Scratch& s) const
+  {
+    r.Clear();
+    const MeshArrays& m = this->M;
+    const zoo::CellFaceTable& table = *zoo::FaceTableOf(m.Types[c]);
+    const vtkIdType* ids = m.Ids(c);
+    s.Whole.assign(table.NumberOfFaces, 0);
+    for (int f = 0; f < table.NumberOfFaces; ++f)
+    {
+      s.Whole[f] = (wholeFaces >> f) & 1u;
+    }
+    r.Apex = apex;
+    r.WholeFaces = wholeFaces;
+    if (apex >= 0)
+    {
+      ConeChildren(ids, table, s.Whole, apex, ids[apex], r.Children);
+      return;
+    }
+    double p[3];
+    vtkIdList* weightIds = this->Centre(c, false, s, p);
+    r.AddPoint(p, weightIds->GetPointer(0), weightIds->GetNumberOfIds(), s.Weights.data());
+    ConeChildren(ids, table, s.Whole, -1, -1, r.Children);
+  }
+
   // Coned from the lowest-id corner that gives valid children, else from a Steiner point at the
   // centre (point data from the cell's own interpolation functions: the corners' mean for a
   // hexahedron, the point found when it was classified for a polyhedron, with its mean value
@@ -853,6 +885,7 @@ struct CellSplitter
     {
       s.Whole[f] =
         table.FaceSize[f] == 4 && this->KeptQuads.Contains(QuadSet::Of(ids, table.Faces[f]));
+      r.WholeFaces |= s.Whole[f] && f < 32 ? 1u << f : 0u;
     }
     m.Corners(ids, n, s.X);
     const double size = CellSize(s.X.data(), n);
@@ -869,6 +902,7 @@ struct CellSplitter
       if (ConeChildren(ids, table, s.Whole, corner.second, corner.first, r.Children) &&
         ChildrenValid(r.Children, P, minVolume))
       {
+        r.Apex = corner.second;
         return;
       }
     }
@@ -1518,14 +1552,17 @@ int vtkZooCellDecomposition::RequestData(
 
   // Splitting, in two passes so that no split cell's children are held: the first splits every
   // split cell (in parallel blocks; polyhedra on this thread) and keeps only how many children,
-  // ids and added points it makes; the output arrays are then sized, and the second pass splits
-  // again (the same computation, so the same result) and writes the children in place. Only the
-  // polyhedra keep their results (few, and a tetrahedralizer is not called twice).
+  // ids and added points it makes and how it coned the cell (apex, faces kept whole); the output
+  // arrays are then sized, and the second pass cones each cell again from those choices, without
+  // the tests, and writes the children in place. Only the polyhedra keep their results (few, and
+  // a tetrahedralizer is not called twice).
   struct SplitCount
   {
     std::uint32_t Children = 0;
     std::uint32_t Ids = 0;
     std::uint32_t Added = 0;
+    std::int8_t Apex = -1;        // SplitResult::Apex
+    std::uint8_t WholeFaces = 0;  // SplitResult::WholeFaces (fixed types: at most 8 faces)
   };
   std::vector<SplitCount> splitCounts(splitCells.size());
   std::unordered_map<std::size_t, SplitResult> polyhedronResults; // by index into splitCells
@@ -1552,6 +1589,8 @@ int vtkZooCellDecomposition::RequestData(
       statistics.Pyramids += child.Type == VTK_PYRAMID ? 1 : 0;
     }
     count.Added = static_cast<std::uint32_t>(r.AddedFrom.size() - 1);
+    count.Apex = static_cast<std::int8_t>(r.Apex);
+    count.WholeFaces = static_cast<std::uint8_t>(r.WholeFaces);
     statistics.InvalidCentres += r.CentreValid ? 0 : 1;
   };
   const std::size_t splitBlock = 16384;
@@ -1756,10 +1795,10 @@ int vtkZooCellDecomposition::RequestData(
           }
           else
           {
-            splitter.Split(c, again, local);
+            splitter.Recone(c, splitCounts[k].Apex, splitCounts[k].WholeFaces, again, local);
           }
           // The arrays were sized from the first split: a second one that differs must not
-          // write past its share (it cannot, the computation being the same; checked anyway).
+          // write past its share (it cannot, the choices being the same; checked anyway).
           std::uint32_t ids = 0;
           for (const Child& child : r->Children)
           {
