@@ -6,6 +6,7 @@
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkFloatArray.h"
 #include "vtkGenericCell.h"
 #include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
@@ -1167,12 +1168,22 @@ int vtkZooCellDecomposition::RequestData(
     m.XCopy.resize(3 * static_cast<std::size_t>(numPts));
     vtkDataArray* from = inPoints->GetData();
     double* to = m.XCopy.data();
-    vtkSMPTools::For(0, numPts, [from, to](vtkIdType begin, vtkIdType end) {
-      for (vtkIdType i = begin; i < end; ++i)
-      {
-        from->GetTuple(i, to + 3 * i);
-      }
-    });
+    if (auto* floats = vtkArrayDownCast<vtkFloatArray>(from))
+    {
+      const float* f = floats->GetPointer(0); // the common case: converted without virtual calls
+      vtkSMPTools::For(0, 3 * numPts, [f, to](vtkIdType begin, vtkIdType end) {
+        std::copy(f + begin, f + end, to + begin);
+      });
+    }
+    else
+    {
+      vtkSMPTools::For(0, numPts, [from, to](vtkIdType begin, vtkIdType end) {
+        for (vtkIdType i = begin; i < end; ++i)
+        {
+          from->GetTuple(i, to + 3 * i);
+        }
+      });
+    }
     m.X = m.XCopy.data();
   }
   {
@@ -1252,11 +1263,12 @@ int vtkZooCellDecomposition::RequestData(
     }
   }
 
-  // Classification, in parallel, in about 5% steps for progress and abort.
+  // Classification, in parallel, in about 5% steps for progress and abort (steps of at least
+  // 32768 cells: on small meshes each parallel loop's start would cost more than its work).
   vtkDataArray* scalars = input->GetPointData()->GetScalars();
   Classifier classifier(m, this->PlanarityTolerance, this->DegenerateVolumeTolerance,
     this->SplitAllCells, this->SplitValues, scalars);
-  const vtkIdType step = numCells / 20 + 1;
+  const vtkIdType step = std::max<vtkIdType>(numCells / 20 + 1, 32768);
   bool abort = false;
   for (vtkIdType begin = 0; begin < numCells && !abort; begin += step)
   {
