@@ -15,6 +15,7 @@ set(private_headers
   zooCellProjection.h
   zooCellRasterizer.h
   zooFanCompositor.h
+  zooPsiTable.h
   zooSegmentIntegral.h)
 
 vtk_module_add_module(ZooVolume::Rendering

@@ -651,6 +651,7 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     frame.OpaqueDepth = view.OpaqueDepth;
     frame.TransferFunction = &in.TransferFunction;
     frame.TransferFunctionVersion = in.TransferFunctionVersion;
+    frame.FragmentColors = this->FragmentColors;
   }
   if (hardware && (!glWindow || !in.Compositor.Begin(glWindow, width, height, frame, problem)))
   {
@@ -666,6 +667,7 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   this->LastProjectionMode = hardware ? PROJECTION_HARDWARE : PROJECTION_SOFTWARE;
   if (hardware)
   {
+    fanSettings.VertexColors = !in.Compositor.GetFragmentColors();
     const zoo::FanStatistics total =
       in.ProjectHardware(this, ren, mesh, view, this->NumberOfThreads, fanSettings);
     this->NumberOfCellsDrawn = total.CellsDrawn;
@@ -743,6 +745,7 @@ void vtkZooProjectedCellMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SortMode: " << sortNames[this->SortMode] << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "UseDepthBuffer: " << (this->UseDepthBuffer ? "On" : "Off") << "\n";
+  os << indent << "FragmentColors: " << (this->FragmentColors ? "On" : "Off") << "\n";
   os << indent << "OverlapSortAndProjection: " << (this->OverlapSortAndProjection ? "On" : "Off")
      << "\n";
   os << indent << "NumberOfCellsDrawn: " << this->NumberOfCellsDrawn << "\n";

@@ -149,6 +149,19 @@ public:
   vtkBooleanMacro(UseDepthBuffer, bool);
   ///@}
 
+  ///@{
+  /**
+   * Hardware projection: each fragment integrates its own colour, splitting its segment at the
+   * transfer function's nodes as the software projection does (default on; up to 64 nodes, else
+   * the vertex colours are used). Off: the colour integrated at the fan vertices is interpolated
+   * between them and only the opacity is exact per fragment, which is faster on a software
+   * OpenGL but less accurate in large cells (BENCHMARKS.md, "Accuracy of the mapper").
+   */
+  vtkSetMacro(FragmentColors, bool);
+  vtkGetMacro(FragmentColors, bool);
+  vtkBooleanMacro(FragmentColors, bool);
+  ///@}
+
   /**
    * The decomposition filter run on the input (to set its options, or read its statistics).
    */
@@ -201,6 +214,7 @@ protected:
   int NumberOfThreads = 1;
   bool UseDepthBuffer = true;
   bool OverlapSortAndProjection = true;
+  bool FragmentColors = true;
   vtkIdType NumberOfCellsDrawn = 0;
   vtkIdType NumberOfCellsTraced = 0;
   vtkIdType NumberOfTransparentCells = 0;

@@ -476,7 +476,12 @@ private:
     FanVertex out;
     const double thickness = tb - tf;
     double rgb[3], extinction;
-    if (!(thickness > 1e-14 * (std::fabs(tf) + std::fabs(tb))))
+    if (!this->Settings.VertexColors)
+    {
+      rgb[0] = rgb[1] = rgb[2] = 0.0; // the fragments integrate
+      this->Stats.Integrations += thickness > 1e-14 * (std::fabs(tf) + std::fabs(tb)) ? 1 : 0;
+    }
+    else if (!(thickness > 1e-14 * (std::fabs(tf) + std::fabs(tb))))
     {
       this->TF.Evaluate(sf, rgb, extinction);
     }

@@ -31,7 +31,7 @@ struct LinearTransferFunction;
 struct FanVertex
 {
   float Clip[4];        // clip coordinates of the point on the front face
-  float Color[3];       // mean colour of the segment there (not premultiplied)
+  float Color[3];       // mean colour of the segment there (not premultiplied), if integrated
   float FrontPlane[4];  // the polygon's front triangle
   float BackPlane[4];   // and back triangle
   float FrontScalar[4]; // the scalar on each
@@ -46,7 +46,7 @@ struct FanStatistics
   vtkIdType CellsCulled = 0;       // wholly before the near plane, or no area on the screen
   vtkIdType CellsUndrawable = 0;   // a type without a face table
   vtkIdType Polygons = 0;          // front-over-back polygons made
-  vtkIdType Integrations = 0;      // vertex segments integrated (thickness > 0)
+  vtkIdType Integrations = 0;      // vertex segments of thickness > 0 (integrated, if so set)
 
   void Add(const FanStatistics& o)
   {
@@ -64,6 +64,9 @@ struct FanSettings
 {
   // The origin of the planes and scalar functions (the mesh's centre keeps them accurate in float).
   double Origin[3] = { 0, 0, 0 };
+  // Integrate each fan vertex's segment for FanVertex::Color. Off when the fragments integrate
+  // the colour themselves (FanCompositor::Frame::FragmentColors): Color is then left black.
+  bool VertexColors = true;
 };
 
 // Appends to `out` the triangles (three vertices each) of the cells order[begin, end), in that

@@ -1,4 +1,5 @@
 #include "zooFanCompositor.h"
+#include "zooPsiTable.h"
 
 #include "zooSegmentIntegral.h"
 
@@ -67,6 +68,15 @@ uniform int useOpaqueDepth;
 uniform sampler2D extinctionTable;
 uniform vec4 tableRange; // lo, hi, texels, T(hi)
 uniform vec2 tableEnds;  // extinction at lo and at hi
+// Fragment colours (fragmentColors == 1): the transfer function's nodes (value; colour and
+// extinction) and the Psi table of zooPsiTable.h.
+const int MAX_NODES = 64; // FanCompositor::MaxFragmentNodes
+uniform int fragmentColors;
+uniform int nodeCount;
+uniform float nodeValue[MAX_NODES];
+uniform vec4 nodeColorTau[MAX_NODES];
+uniform sampler2D psiTable;
+uniform float psiTexels;
 
 vec2 lookUp(float s)
 {
@@ -88,6 +98,64 @@ float meanExtinction(float sf, float sb)
   float width = (tableRange.y - tableRange.x) / (tableRange.z - 1.0);
   if (abs(sb - sf) < width) return 0.5 * (lookUp(sf).y + lookUp(sb).y);
   return (antiderivative(sb) - antiderivative(sf)) / (sb - sf);
+}
+
+// Colour and extinction at scalar s: linear between nodes, constant beyond the ends.
+vec4 evaluate(float s)
+{
+  if (!(s > nodeValue[0])) return nodeColorTau[0];
+  for (int i = 1; i < nodeCount; ++i)
+  {
+    if (s < nodeValue[i])
+    {
+      float t = (s - nodeValue[i - 1]) / (nodeValue[i] - nodeValue[i - 1]);
+      return mix(nodeColorTau[i - 1], nodeColorTau[i], t);
+    }
+  }
+  return nodeColorTau[nodeCount - 1];
+}
+
+// Psi for end optical depths a, c: the table at p = 1/sqrt(1+a), q = 1/sqrt(1+c), interpolated
+// by hand (texture filtering may round its weights).
+float psi(float a, float c)
+{
+  vec2 at = inversesqrt(1.0 + vec2(a, c)) * (psiTexels - 1.0);
+  vec2 base = min(floor(at), vec2(psiTexels - 2.0));
+  vec2 f = at - base;
+  ivec2 i = ivec2(base);
+  float p00 = texelFetch(psiTable, i, 0).r;
+  float p10 = texelFetch(psiTable, i + ivec2(1, 0), 0).r;
+  float p01 = texelFetch(psiTable, i + ivec2(0, 1), 0).r;
+  float p11 = texelFetch(psiTable, i + ivec2(1, 1), 0).r;
+  return mix(mix(p00, p10, f.x), mix(p01, p11, f.x), f.y);
+}
+
+// One piece of the segment, from front values f to back values b (colour, extinction) over
+// `len`, behind transmittance T: premultiplied colour C_f Front + C_b Back (zooSegmentIntegral.h),
+// the series for thin pieces.
+void addPiece(vec4 f, vec4 b, float len, inout vec3 color, inout float T, inout float depth)
+{
+  float a = max(f.a, 0.0) * len;
+  float c = max(b.a, 0.0) * len;
+  float m = 0.5 * (a + c);
+  float front, back, zeta;
+  if (a + c < 0.02)
+  {
+    front = a / 3.0 + c / 6.0 - a * a / 15.0 - 0.075 * a * c - 0.025 * c * c;
+    float opacity = m * (1.0 - m * (0.5 - m / 6.0));
+    back = opacity - front;
+    zeta = 1.0 - opacity;
+  }
+  else
+  {
+    float p = psi(a, c);
+    zeta = exp(-m);
+    front = 1.0 - p;
+    back = max(p - zeta, 0.0);
+  }
+  color += T * (f.rgb * front + b.rgb * back);
+  T *= zeta;
+  depth += m;
 }
 
 void main()
@@ -115,7 +183,50 @@ void main()
       }
     }
   }
-  float depth = max(tb - tf, 0.0) * length(dir) * max(meanExtinction(sf, sb), 0.0);
+  float len = max(tb - tf, 0.0) * length(dir);
+  if (fragmentColors == 1)
+  {
+    // The segment split at every node strictly between sf and sb, the pieces composited front
+    // to back (as zoo::IntegrateLinearSegment does).
+    vec3 color = vec3(0.0);
+    float T = 1.0;
+    float total = 0.0;
+    vec4 f = evaluate(sf);
+    float span = sb - sf;
+    float at = sf;
+    if (len > 0.0 && span > 0.0)
+    {
+      for (int i = 0; i < nodeCount; ++i)
+      {
+        float v = nodeValue[i];
+        if (v <= sf) continue;
+        if (v >= sb) break;
+        addPiece(f, nodeColorTau[i], (v - at) / span * len, color, T, total);
+        f = nodeColorTau[i];
+        at = v;
+      }
+    }
+    else if (len > 0.0 && span < 0.0)
+    {
+      for (int i = nodeCount - 1; i >= 0; --i)
+      {
+        float v = nodeValue[i];
+        if (v >= sf) continue;
+        if (v <= sb) break;
+        addPiece(f, nodeColorTau[i], (v - at) / span * len, color, T, total);
+        f = nodeColorTau[i];
+        at = v;
+      }
+    }
+    if (len > 0.0)
+    {
+      addPiece(f, evaluate(sb), span != 0.0 ? (sb - at) / span * len : len, color, T, total);
+    }
+    float alpha = total < 1e-3 ? total * (1.0 - total * (0.5 - total / 6.0)) : 1.0 - exp(-total);
+    gl_FragData[0] = vec4(color, alpha);
+    return;
+  }
+  float depth = len * max(meanExtinction(sf, sb), 0.0);
   float alpha = depth < 1e-3 ? depth * (1.0 - depth * (0.5 - depth / 6.0)) : 1.0 - exp(-depth);
   gl_FragData[0] = vec4(meanColor * alpha, alpha);
 }
@@ -126,6 +237,11 @@ constexpr int TableSize = 2048;
 }
 
 FanCompositor::FanCompositor() = default;
+
+bool FanCompositor::CanIntegrateInFragments(const LinearTransferFunction& tf)
+{
+  return !tf.Values.empty() && tf.Values.size() <= static_cast<std::size_t>(MaxFragmentNodes);
+}
 FanCompositor::~FanCompositor() = default;
 
 bool FanCompositor::Begin(vtkOpenGLRenderWindow* window, int width, int height,
@@ -194,6 +310,42 @@ bool FanCompositor::Begin(vtkOpenGLRenderWindow* window, int width, int height,
   this->Program->SetUniformi("extinctionTable", this->ExtinctionTable->GetTextureUnit());
   this->Program->SetUniform4f("tableRange", this->TableRange);
   this->Program->SetUniform2f("tableEnds", this->TableEnds);
+  this->FragmentColors = frame.FragmentColors && CanIntegrateInFragments(*frame.TransferFunction);
+  this->Program->SetUniformi("fragmentColors", this->FragmentColors ? 1 : 0);
+  if (this->FragmentColors)
+  {
+    // The Psi table: the same for every transfer function, made once per context.
+    if (this->PsiContext != window || this->PsiTable->GetHandle() == 0)
+    {
+      static const std::vector<float> psi = BuildPsiTable(PsiTableSize);
+      this->PsiTable->SetContext(window);
+      this->PsiTable->SetMinificationFilter(vtkTextureObject::Nearest);
+      this->PsiTable->SetMagnificationFilter(vtkTextureObject::Nearest);
+      this->PsiTable->SetWrapS(vtkTextureObject::ClampToEdge);
+      this->PsiTable->SetWrapT(vtkTextureObject::ClampToEdge);
+      this->PsiTable->Create2DFromRaw(
+        PsiTableSize, PsiTableSize, 1, VTK_FLOAT, const_cast<float*>(psi.data()));
+      this->PsiContext = window;
+    }
+    this->PsiTable->Activate();
+    this->Program->SetUniformi("psiTable", this->PsiTable->GetTextureUnit());
+    this->Program->SetUniformf("psiTexels", static_cast<float>(PsiTableSize));
+    const LinearTransferFunction& tf = *frame.TransferFunction;
+    const int nodes = static_cast<int>(tf.Values.size());
+    std::vector<float> values(MaxFragmentNodes, 0.0f), colorTau(4 * MaxFragmentNodes, 0.0f);
+    for (int i = 0; i < nodes; ++i)
+    {
+      values[i] = static_cast<float>(tf.Values[i]);
+      colorTau[4 * i] = static_cast<float>(tf.Red[i]);
+      colorTau[4 * i + 1] = static_cast<float>(tf.Green[i]);
+      colorTau[4 * i + 2] = static_cast<float>(tf.Blue[i]);
+      colorTau[4 * i + 3] = static_cast<float>(std::max(tf.Extinction[i], 0.0));
+    }
+    this->Program->SetUniformi("nodeCount", nodes);
+    this->Program->SetUniform1fv("nodeValue", MaxFragmentNodes, values.data());
+    this->Program->SetUniform4fv(
+      "nodeColorTau", MaxFragmentNodes, reinterpret_cast<const float(*)[4]>(colorTau.data()));
+  }
   float matrix[16];
   for (int r = 0; r < 4; ++r)
   {
@@ -356,6 +508,10 @@ void FanCompositor::End(std::vector<double>& rgba)
   rgba.assign(pixels.begin(), pixels.end());
   this->Array->Release();
   this->ExtinctionTable->Deactivate();
+  if (this->FragmentColors)
+  {
+    this->PsiTable->Deactivate();
+  }
   if (this->HaveDepth)
   {
     this->Depth->Deactivate();
@@ -371,7 +527,9 @@ void FanCompositor::ReleaseGraphicsResources(vtkWindow* window)
   this->Array->ReleaseGraphicsResources();
   this->Depth->ReleaseGraphicsResources(window);
   this->ExtinctionTable->ReleaseGraphicsResources(window);
+  this->PsiTable->ReleaseGraphicsResources(window);
   this->TableContext = nullptr;
+  this->PsiContext = nullptr;
   this->Program = nullptr;
   this->Populated = false;
 }

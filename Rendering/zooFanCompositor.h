@@ -3,10 +3,13 @@
 // premultiplied blending (dst = src + (1 - src alpha) dst). Each fragment intersects its own ray
 // with its polygon's front and back planes (exact thickness, perspective or parallel, clipped at
 // the near plane and at opaque geometry already in the window, whose depth comes as a texture),
-// evaluates the scalar's linear function on each, and takes the optical depth of the extinction
-// between them from a 2,048-texel table of the extinction and its antiderivative over the
-// transfer function's node range: alpha = 1 - exp(-depth), colour K alpha with K the
-// interpolated mean colour. The result is read back for the mapper's float image.
+// evaluates the scalar's linear function on each, and integrates the segment between them: by
+// default (Frame::FragmentColors) split at the transfer function's nodes, each piece's front and
+// back colours weighed with Psi from a table sampled from the one integrator (zooPsiTable.h), as
+// zoo::IntegrateLinearSegment does on the CPU; else the optical depth from a 2,048-texel table
+// of the extinction and its antiderivative, alpha = 1 - exp(-depth), colour K alpha with K the
+// mean colour integrated at the fan vertices and interpolated. The result is read back for the
+// mapper's float image.
 #ifndef zooFanCompositor_h
 #define zooFanCompositor_h
 
@@ -42,7 +45,17 @@ public:
     double NdcToWorld[16];              // row-major: NDC -> world minus FanSettings::Origin
     const LinearTransferFunction* TransferFunction = nullptr;
     unsigned long TransferFunctionVersion = 0; // changes whenever the transfer function does
+    // Each fragment integrates its colour (the segment split at the transfer function's nodes,
+    // every piece weighed with Psi from zooPsiTable.h), instead of taking the colour
+    // interpolated between the fan vertices; honoured when CanIntegrateInFragments().
+    bool FragmentColors = false;
   };
+
+  // The most transfer-function nodes the fragments integrate over (the shader's arrays).
+  static constexpr int MaxFragmentNodes = 64;
+  static bool CanIntegrateInFragments(const LinearTransferFunction& tf);
+  // Whether the last Begin() set the fragments to integrate their colours.
+  bool GetFragmentColors() const { return this->FragmentColors; }
 
   // Binds a cleared float framebuffer of width x height in `window`'s context (made current)
   // and readies the program. False, with the reason in `error`, when the context cannot do it.
@@ -68,6 +81,9 @@ private:
   vtkNew<vtkOpenGLVertexArrayObject> Array;
   vtkNew<vtkTextureObject> Depth;
   vtkNew<vtkTextureObject> ExtinctionTable;
+  vtkNew<vtkTextureObject> PsiTable;
+  vtkOpenGLRenderWindow* PsiContext = nullptr;
+  bool FragmentColors = false;
   unsigned long TableVersion = 0;
   vtkOpenGLRenderWindow* TableContext = nullptr;
   float TableRange[4] = { 0, 1, 1, 0 }; // lo, hi, texels, antiderivative at hi

@@ -246,6 +246,7 @@ void RecordZooFrame(const ZooRenderView& view, ZooRenderFrames& frames)
     : "software";
   m["threads"] = zoo->GetNumberOfThreads();
   m["overlap"] = zoo->GetOverlapSortAndProjection();
+  m["fragment_colors"] = zoo->GetFragmentColors();
   m["cells_drawn"] = static_cast<Json::Int64>(zoo->GetNumberOfCellsDrawn());
   m["cells_traced"] = static_cast<Json::Int64>(zoo->GetNumberOfCellsTraced());
   m["cells_transparent"] = static_cast<Json::Int64>(zoo->GetNumberOfTransparentCells());
@@ -480,6 +481,7 @@ void UseVisibilitySort(const ZooRenderOptions& options, const ZooRenderVolume& v
         ? vtkZooProjectedCellMapper::PROJECTION_SOFTWARE
         : vtkZooProjectedCellMapper::PROJECTION_HARDWARE);
     zoo->SetOverlapSortAndProjection(options.Overlap);
+    zoo->SetFragmentColors(options.FragmentColors);
     if (options.PlanarityGiven)
     {
       zoo->GetDecomposition()->SetPlanarityTolerance(options.Planarity);
@@ -527,6 +529,10 @@ int main(int argc, char* argv[])
   if (options.OverlapGiven && options.Mapper != "zoo")
   {
     Fail("--overlap applies to zoo");
+  }
+  if (options.FragmentColorsGiven && options.Mapper != "zoo")
+  {
+    Fail("--fragment-colors applies to zoo");
   }
   if (options.PlanarityGiven && options.Mapper != "zoo")
   {

@@ -117,6 +117,9 @@ std::string ZooRenderUsage()
        "  --threads N         zoo's projection threads (default: the hardware's concurrency)\n"
        "  --overlap on|off    zoo in hardware: the exact sort on its own thread, each block\n"
        "                      projected as soon as it is sorted (default on)\n"
+       "  --fragment-colors on|off  zoo in hardware: each fragment integrates its colour over\n"
+       "                      the transfer function's nodes (default on); off: the colour is\n"
+       "                      interpolated between the fan vertices (faster on llvmpipe)\n"
        "  --planarity T       zoo's decomposition: a quad face is non-planar (its cell split)\n"
        "                      when its diagonals pass farther apart than T x the longer one,\n"
        "                      0 <= T <= 1 (default 1e-3, vtkZooCellDecomposition's)\n"
@@ -156,7 +159,7 @@ bool ZooParseRenderOptions(int argc, char* argv[], ZooRenderOptions& o, std::str
       arg == "--elevation" || arg == "--zoom" || arg == "--dolly" || arg == "--background" ||
       arg == "--tf" || arg == "--output" || arg == "--exr" || arg == "--stats" ||
       arg == "--window" || arg == "--sort" || arg == "--projection" || arg == "--threads" ||
-      arg == "--overlap" || arg == "--planarity")
+      arg == "--overlap" || arg == "--fragment-colors" || arg == "--planarity")
     {
       if (!value(v))
       {
@@ -306,6 +309,16 @@ bool ZooParseRenderOptions(int argc, char* argv[], ZooRenderOptions& o, std::str
           return false;
         }
         o.PlanarityGiven = true;
+      }
+      else if (arg == "--fragment-colors")
+      {
+        if (v != "on" && v != "off")
+        {
+          error = "bad --fragment-colors '" + v + "': expected on or off";
+          return false;
+        }
+        o.FragmentColors = v == "on";
+        o.FragmentColorsGiven = true;
       }
       else if (arg == "--overlap")
       {

@@ -30,6 +30,8 @@ struct ZooRenderOptions
   bool ProjectionGiven = false;
   bool Overlap = true; // --overlap on|off (zoo only): the sort on its own thread
   bool OverlapGiven = false;
+  bool FragmentColors = true; // --fragment-colors on|off (zoo only, hardware)
+  bool FragmentColorsGiven = false;
   double Planarity = 1e-3; // --planarity T (zoo only): the decomposition's planarity tolerance
   bool PlanarityGiven = false;
   int Threads = 0;                // --threads N (zoo only; 0: the hardware's concurrency)

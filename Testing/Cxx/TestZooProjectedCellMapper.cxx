@@ -150,20 +150,39 @@ int TestZooProjectedCellMapper(int argc, char* argv[])
   ZOO_CHECK(mapper->GetLastProjectionMode() == vtkZooProjectedCellMapper::PROJECTION_HARDWARE,
     "the hardware projection is available through OSMesa");
   const std::vector<float> alone = Pixels(mapper->GetFloatImage());
-  {
-    // Measured (2026-12-15): RMSE 0.0016, max 0.032 between the two; the bounds are a little
-    // above. The hardware projection interpolates colour between the fan vertices.
-    double sum = 0.0, largest = 0.0;
-    for (std::size_t i = 0; i < alone.size() && i < software.size(); ++i)
+  auto compare = [](const std::vector<float>& a, const std::vector<float>& b, double& largest) {
+    double sum = 0.0;
+    largest = a.size() == b.size() ? 0.0 : 1.0;
+    for (std::size_t i = 0; i < a.size() && i < b.size(); ++i)
     {
-      const double d = std::fabs(static_cast<double>(alone[i]) - software[i]);
+      const double d = std::fabs(static_cast<double>(a[i]) - b[i]);
       sum += d * d;
       largest = std::max(largest, d);
     }
-    const double rmse = std::sqrt(sum / std::max<std::size_t>(1, alone.size()));
+    return std::sqrt(sum / std::max<std::size_t>(1, a.size()));
+  };
+  {
+    // Each fragment integrates its colour as the software projection integrates each pixel's
+    // segments: the same image up to float rounding. Measured (2026-12-15): RMSE 7.3e-7, max
+    // 9.0e-5; the bounds are a little above.
+    ZOO_CHECK(mapper->GetFragmentColors(), "fragment colours by default");
+    double largest = 0.0;
+    const double rmse = compare(alone, software, largest);
     std::cout << "hardware against software: RMSE " << rmse << ", max " << largest << "\n";
-    ZOO_CHECK(software.size() == alone.size() && rmse < 0.002 && largest < 0.05,
+    ZOO_CHECK(software.size() == alone.size() && rmse < 5e-6 && largest < 5e-4,
       "hardware and software projections agree");
+    // Colours integrated at the fan vertices and interpolated: farther from the software image.
+    // Measured (2026-12-15): RMSE 0.0016, max 0.032.
+    mapper->FragmentColorsOff();
+    window->Render();
+    const double vertexRmse = compare(Pixels(mapper->GetFloatImage()), software, largest);
+    std::cout << "vertex colours against software: RMSE " << vertexRmse << ", max " << largest
+              << "\n";
+    ZOO_CHECK(vertexRmse > 10 * rmse && vertexRmse < 0.002 && largest < 0.05,
+      "vertex colours: close to the software projection, not as close");
+    mapper->FragmentColorsOn();
+    window->Render();
+    ZOO_CHECK(Pixels(mapper->GetFloatImage()) == alone, "fragment colours again: the same image");
   }
   ZOO_CHECK(alone.size() == 300u * 300u * 4u, "a float image of the viewport's size");
   const double aloneAlpha = TotalAlpha(alone);

@@ -7,6 +7,7 @@
 // - IntegrateLinearSegment against brute-force quadrature of the emission-absorption integral;
 // - Erfcx and Dawson against quadrature of their integral definitions.
 // The measured maximum relative errors are printed (Documents/segment-integral.md quotes them).
+#include "zooPsiTable.h"
 #include "zooSegmentIntegral.h"
 #include "zooTestSupport.h"
 
@@ -643,8 +644,56 @@ void TestSpecialFunctions()
 }
 }
 
+// --- The hardware projection's Psi table ---
+// What a fragment reads (zooPsiTable.h; the shader interpolates the same texels in float) against
+// the integrator it was sampled from, over optical depths 0 .. 1e5 at both ends: at most 1e-4
+// absolute (a colour error of at most 1e-4 times the two ends' colour difference per piece).
+void TestPsiTable()
+{
+  const int n = zoo::PsiTableSize;
+  const std::vector<float> table = zoo::BuildPsiTable(n);
+  double worst = 0, worstA = 0, worstC = 0;
+  auto check = [&](double a, double c) {
+    const double exact = 1 - zoo::LinearSegmentWeights<double>(a, c).Front;
+    const double err = std::fabs(zoo::PsiFromTable(table, n, a, c) - exact);
+    if (err > worst)
+    {
+      worst = err;
+      worstA = a;
+      worstC = c;
+    }
+  };
+  std::vector<double> depths = { 0.0 };
+  for (int e = -80; e <= 50; ++e)
+  {
+    depths.push_back(std::pow(10.0, e / 10.0));
+  }
+  for (double a : depths)
+  {
+    for (double c : depths)
+    {
+      check(a, c);
+      check(a, a * (1 + 1e-3)); // nearly equal ends
+    }
+  }
+  unsigned state = 4242;
+  auto uniform = [&state]() {
+    state = state * 1664525u + 1013904223u;
+    return (state >> 8) / 16777216.0;
+  };
+  for (int k = 0; k < 200000; ++k)
+  {
+    check(std::pow(10.0, -8 + 13 * uniform()), std::pow(10.0, -8 + 13 * uniform()));
+  }
+  std::cout << "Psi table (" << n << "^2): largest error " << Sci(worst) << " at a = " << worstA
+            << ", c = " << worstC << "\n";
+  ZOO_CHECK(worst <= 1e-4);
+  ZOO_CHECK(std::fabs(zoo::PsiFromTable(table, n, 0, 0) - 1) < 1e-7);
+}
+
 int TestZooSegmentIntegral(int, char*[])
 {
+  TestPsiTable();
   TestSpecialFunctions();
   TestWeights();
   TestIntegrateLinearSegment();

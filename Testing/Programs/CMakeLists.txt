@@ -319,6 +319,10 @@ zoo_render_test(BadOverlap EXPECT failure ARGS --mapper zoo --overlap maybe
   CHECKS "-DEXPECT_STDERR=${_e}bad --overlap 'maybe': expected on or off")
 zoo_render_test(OverlapNeedsZoo EXPECT failure ARGS --mapper vtk-pt --overlap off
   CHECKS "-DEXPECT_STDERR=${_e}--overlap applies to zoo")
+zoo_render_test(BadFragmentColors EXPECT failure ARGS --mapper zoo --fragment-colors yes
+  CHECKS "-DEXPECT_STDERR=${_e}bad --fragment-colors 'yes': expected on or off")
+zoo_render_test(FragmentColorsNeedZoo EXPECT failure ARGS --mapper vtk-bunyk --fragment-colors off
+  CHECKS "-DEXPECT_STDERR=${_e}--fragment-colors applies to zoo")
 # --planarity: 1 keeps every cell of disk_out_ref whole, 0 splits more than the default 1e-3.
 zoo_render_test(DiskHex-zoo-planarity-1 EXPECT success
   ARGS --input "${_zoo_data}/disk_out_ref_hex.vtu" --mapper zoo --projection software

@@ -109,6 +109,32 @@ class ProjectedCellMapperTest(unittest.TestCase):
                            0.2, "the window image is blank")
         self.check_against(shown, "test_projected_cell_mapper.png", 1.0 / 255 + 1e-9)
 
+    def test_hardware_fragment_colors_match_software(self):
+        # The hardware projection's fragments integrate their colours as the software projection
+        # integrates each pixel: the same float image up to float rounding; with the colour
+        # interpolated between fan vertices instead (FragmentColorsOff) it is visibly farther.
+        mapper, window = self.render()
+        software = vtk.vtkImageData()
+        software.DeepCopy(mapper.GetFloatImage())
+        mapper.SetProjectionModeToHardware()
+        self.assertTrue(mapper.GetFragmentColors())
+        window.Render()
+        self.assertEqual(mapper.GetLastProjectionMode(), mapper.PROJECTION_HARDWARE)
+        fragment = compare(mapper.GetFloatImage(), software)
+        self.assertTrue(fragment.GetValid())
+        self.assertGreater(
+            zoovolume.vtkZooRenderCapture.NonBackgroundFraction(mapper.GetFloatImage(), 1e-4), 0.2,
+            "the hardware image is blank")
+        mapper.FragmentColorsOff()
+        window.Render()
+        vertex = compare(mapper.GetFloatImage(), software)
+        print("hardware against software: RMSE %g (fragment colours), %g (vertex colours)"
+              % (fragment.GetRMSE(), vertex.GetRMSE()))
+        # Measured (2026-12-15): RMSE 2.7e-6 with fragment colours, 8.5e-4 with vertex colours.
+        self.assertLess(fragment.GetRMSE(), 1e-5, "fragment colours: RMSE %g" % fragment.GetRMSE())
+        self.assertGreater(vertex.GetRMSE(), 10 * fragment.GetRMSE(),
+                           "vertex colours: RMSE %g" % vertex.GetRMSE())
+
 
 if __name__ == "__main__":
     unittest.main()

@@ -109,12 +109,36 @@ zoo_reference_test(ZooSoftwareCameraInside
   CHECKS -DSTATS=ref.json -DEXR=ref.exr -DMIN_PIXELS_HIT=4000 -DMIN_BEHIND_EYE=1 -DPEER=zoo
     -DMAX_RMSE=6e-4 -DMAX_ABS=1.3e-3)
 
-# Hardware projection (the default) on vtk_post_tet.vtu at 256x256, the default view: colour is
-# integrated at the fan vertices and interpolated, opacity exact per fragment. The target is a
-# fifth of vtk-pt's RMSE on the same scene (0.00733, see AgreesWithBunyk above), 0.00147.
-# Measured (2026-12-15): RMSE 0.00086, max 0.044.
+# Hardware projection (the default), each fragment integrating its colour over the transfer
+# function's nodes (FragmentColors, on by default): the scenes above, where the model is exact.
+# Measured (llvmpipe, 2026-12-15): RMSE 1e-7 to 5e-7 and max 1e-6 to 2.6e-5 on the single cells
+# and the slab (float arithmetic in the fragments), RMSE 2.5e-6 and max 5.4e-4 on vtk_post_tet at
+# 256x256 (where neighbouring fans meet); the bounds are a little above.
+foreach (_case IN ITEMS
+    "SingleTet|single_tet.vtu|--tf;${_zoo_single_tf}"
+    "SingleTetParallel|single_tet.vtu|--tf;${_zoo_single_tf};--parallel"
+    "SingleHex|single_hex.vtu|--tf;${_zoo_single_tf}"
+    "Slab|slab_hex.vtu|")
+  string(REPLACE "|" ";" _parts "${_case}")
+  list(GET _parts 0 _name)
+  list(GET _parts 1 _mesh)
+  list(SUBLIST _parts 2 -1 _extra)
+  zoo_reference_test(ZooHardware${_name}
+    ARGS --input "${_zoo_ref_data}/${_mesh}" --size 64x64 ${_extra} --exr ref.exr --stats ref.json
+    PEER_ARGS --projection hardware
+    CHECKS -DSTATS=ref.json -DEXR=ref.exr -DMIN_PIXELS_HIT=200 -DPEER=zoo
+      -DMAX_RMSE=2e-6 -DMAX_ABS=1e-4)
+endforeach ()
 zoo_reference_test(ZooHardwareTetMesh
   ARGS --input "${_zoo_ref_data}/vtk_post_tet.vtu" --size 256x256 --exr ref.exr --stats ref.json
   PEER_ARGS --projection hardware
+  CHECKS -DSTATS=ref.json -DEXR=ref.exr -DMIN_PIXELS_HIT=20000 -DPEER=zoo
+    -DMAX_RMSE=1e-5 -DMAX_ABS=2e-3)
+# The same with --fragment-colors off: colour integrated at the fan vertices and interpolated,
+# opacity exact per fragment. Its target is a fifth of vtk-pt's RMSE on the same scene (0.00733,
+# see AgreesWithBunyk above), 0.00147. Measured (2026-12-15): RMSE 0.00086, max 0.044.
+zoo_reference_test(ZooHardwareVertexColorsTetMesh
+  ARGS --input "${_zoo_ref_data}/vtk_post_tet.vtu" --size 256x256 --exr ref.exr --stats ref.json
+  PEER_ARGS --projection hardware --fragment-colors off
   CHECKS -DSTATS=ref.json -DEXR=ref.exr -DMIN_PIXELS_HIT=20000 -DPEER=zoo
     -DMAX_RMSE=0.00147 -DMAX_ABS=0.06)
