@@ -692,7 +692,7 @@ void vtkZooVisibilitySort::vtkInternals::Sort(
     ++count[t];
   }
   vtkIdType* order = this->Order->GetPointer(0);
-  constexpr vtkIdType publishEvery = 4096;
+  constexpr vtkIdType publishEvery = vtkZooVisibilitySort::BACKGROUND_BLOCK_CELLS;
   vtkIdType nextPublish = publishEvery;
   vtkIdType emittedCount = 0;
   std::vector<char> emitted(static_cast<std::size_t>(numCells), 0);

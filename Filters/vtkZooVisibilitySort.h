@@ -102,6 +102,15 @@ public:
    */
   bool BuildAdjacency();
 
+  /**
+   * A background sort makes its order final in steps of this many cells: asking for blocks of
+   * this size (SetMaxCellsReturned) hands each out as soon as it is final.
+   */
+  enum
+  {
+    BACKGROUND_BLOCK_CELLS = 4096
+  };
+
   ///@{
   /**
    * Run the queue of the sort on a thread of its own, handing out blocks as they become final

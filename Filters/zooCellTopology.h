@@ -219,46 +219,13 @@ inline int LowestCorner(const vtkIdType* global, const int* face, int n)
   return best;
 }
 
-/// Non-planarity of a quadrilateral (p0, p1, p2, p3) relative to its size: the distance between
-/// the lines of its two diagonals divided by the longer diagonal (0 for a planar quad). When the
-/// diagonals are parallel (a degenerate quad), the distance of p3 from the plane of p0, p1, p2.
-/// This form takes the diagonals d0 = p2 - p0, d1 = p3 - p1 and n = d0 x d1 (the quad's Newell
-/// normal) from a caller that has them. (Squared lengths throughout and one square root at the
-/// end: it runs for every quad face.)
-inline double QuadNonPlanarity(const double* p0, const double* p1, const double* p2,
-  const double* p3, const double* d0, const double* d1, const double* n)
+namespace detail
 {
-  const double scale2 = std::max(Dot(d0, d0), Dot(d1, d1));
-  if (scale2 <= 0.0)
-  {
-    return 0.0;
-  }
-  double w[3];
-  double nn2 = Dot(n, n);
-  if (nn2 <= 1e-24 * scale2 * scale2)
-  {
-    double e0[3], e1[3], m[3];
-    Sub(p1, p0, e0);
-    Sub(p2, p0, e1);
-    Cross(e0, e1, m);
-    nn2 = Dot(m, m);
-    if (nn2 <= 0.0)
-    {
-      return 0.0;
-    }
-    Sub(p3, p0, w);
-    const double h = Dot(w, m);
-    return std::sqrt(h * h / (nn2 * scale2));
-  }
-  Sub(p1, p0, w);
-  const double h = Dot(w, n);
-  return std::sqrt(h * h / (nn2 * scale2));
-}
-
-/// Whether QuadNonPlanarity(p0, p1, p2, p3, d0, d1, n) > tolerance (tolerance >= 0), compared
-/// squared: no square root or division, for the decomposition's per-face test.
-inline bool QuadBeyondPlanarity(const double* p0, const double* p1, const double* p2,
-  const double* p3, const double* d0, const double* d1, const double* n, double tolerance)
+// QuadNonPlanarity squared as a fraction: sets h2 and denominator (> 0) so that the
+// non-planarity is sqrt(h2 / denominator); false where it is 0 (a degenerate quad).
+inline bool QuadNonPlanarityTerms(const double* p0, const double* p1, const double* p2,
+  const double* p3, const double* d0, const double* d1, const double* n, double& h2,
+  double& denominator)
 {
   const double scale2 = std::max(Dot(d0, d0), Dot(d1, d1));
   if (scale2 <= 0.0)
@@ -267,6 +234,7 @@ inline bool QuadBeyondPlanarity(const double* p0, const double* p1, const double
   }
   double w[3];
   double nn2 = Dot(n, n);
+  double h;
   if (nn2 <= 1e-24 * scale2 * scale2)
   {
     double e0[3], e1[3], m[3];
@@ -279,12 +247,42 @@ inline bool QuadBeyondPlanarity(const double* p0, const double* p1, const double
       return false;
     }
     Sub(p3, p0, w);
-    const double h = Dot(w, m);
-    return h * h > tolerance * tolerance * nn2 * scale2;
+    h = Dot(w, m);
   }
-  Sub(p1, p0, w);
-  const double h = Dot(w, n);
-  return h * h > tolerance * tolerance * nn2 * scale2;
+  else
+  {
+    Sub(p1, p0, w);
+    h = Dot(w, n);
+  }
+  h2 = h * h;
+  denominator = nn2 * scale2;
+  return true;
+}
+}
+
+/// Non-planarity of a quadrilateral (p0, p1, p2, p3) relative to its size: the distance between
+/// the lines of its two diagonals divided by the longer diagonal (0 for a planar quad). When the
+/// diagonals are parallel (a degenerate quad), the distance of p3 from the plane of p0, p1, p2.
+/// This form takes the diagonals d0 = p2 - p0, d1 = p3 - p1 and n = d0 x d1 (the quad's Newell
+/// normal) from a caller that has them. (Squared lengths throughout and one square root at the
+/// end: it runs for every quad face.)
+inline double QuadNonPlanarity(const double* p0, const double* p1, const double* p2,
+  const double* p3, const double* d0, const double* d1, const double* n)
+{
+  double h2, denominator;
+  return detail::QuadNonPlanarityTerms(p0, p1, p2, p3, d0, d1, n, h2, denominator)
+    ? std::sqrt(h2 / denominator)
+    : 0.0;
+}
+
+/// Whether QuadNonPlanarity(p0, p1, p2, p3, d0, d1, n) > tolerance (tolerance >= 0), compared
+/// squared: no square root or division, for the decomposition's per-face test.
+inline bool QuadBeyondPlanarity(const double* p0, const double* p1, const double* p2,
+  const double* p3, const double* d0, const double* d1, const double* n, double tolerance)
+{
+  double h2, denominator;
+  return detail::QuadNonPlanarityTerms(p0, p1, p2, p3, d0, d1, n, h2, denominator) &&
+    h2 > tolerance * tolerance * denominator;
 }
 
 /// Non-planarity of a quadrilateral (see above).

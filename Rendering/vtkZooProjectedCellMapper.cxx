@@ -164,7 +164,9 @@ zoo::FanStatistics vtkZooProjectedCellMapper::vtkInternals::ProjectHardware(
   vtkInternals& in = *this;
   std::vector<zoo::ProjectedPoint> projected;
   zoo::ProjectPoints(mesh, view, threads, projected);
-  const vtkIdType blockCells = 4096;
+  // A block per thread and round; as large as the background sort's steps, so that each round
+  // can start as soon as the sort has made one more step final.
+  const vtkIdType blockCells = vtkZooVisibilitySort::BACKGROUND_BLOCK_CELLS;
   // The whole order, or (a sort in the background) the cells it will hand out.
   const vtkIdType n = in.PendingSort ? mesh.NumberOfCells : static_cast<vtkIdType>(in.Order.size());
   std::vector<std::vector<zoo::FanVertex>> blocks(threads);
@@ -590,7 +592,7 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     const bool overlap = this->OverlapSortAndProjection && sort == in.Sort.GetPointer() &&
       this->ProjectionMode == PROJECTION_HARDWARE;
     in.Sort->SetSortInBackground(overlap);
-    sort->SetMaxCellsReturned(overlap ? 4096 : 1 << 16);
+    sort->SetMaxCellsReturned(overlap ? vtkZooVisibilitySort::BACKGROUND_BLOCK_CELLS : 1 << 16);
     sort->InitTraversal();
     in.PendingSort = overlap ? in.Sort.GetPointer() : nullptr;
     in.WaitedSeconds = 0.0;

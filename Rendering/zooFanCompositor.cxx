@@ -100,19 +100,14 @@ float meanExtinction(float sf, float sb)
   return (antiderivative(sb) - antiderivative(sf)) / (sb - sf);
 }
 
-// Colour and extinction at scalar s: linear between nodes, constant beyond the ends.
-vec4 evaluate(float s)
+// Colour and extinction at scalar s, given i, the first node above s (nodeCount if none; a node
+// equal to s may stand either side): linear between nodes, constant beyond the ends.
+vec4 valueAt(int i, float s)
 {
-  if (!(s > nodeValue[0])) return nodeColorTau[0];
-  for (int i = 1; i < nodeCount; ++i)
-  {
-    if (s < nodeValue[i])
-    {
-      float t = (s - nodeValue[i - 1]) / (nodeValue[i] - nodeValue[i - 1]);
-      return mix(nodeColorTau[i - 1], nodeColorTau[i], t);
-    }
-  }
-  return nodeColorTau[nodeCount - 1];
+  if (i <= 0) return nodeColorTau[0];
+  if (i >= nodeCount) return nodeColorTau[nodeCount - 1];
+  float t = (s - nodeValue[i - 1]) / (nodeValue[i] - nodeValue[i - 1]);
+  return mix(nodeColorTau[i - 1], nodeColorTau[i], t);
 }
 
 // Psi for end optical depths a, c: the table at p = 1/sqrt(1+a), q = 1/sqrt(1+c), interpolated
@@ -188,39 +183,43 @@ void main()
   {
     // The segment split at every node strictly between sf and sb, the pieces composited front
     // to back (as zoo::IntegrateLinearSegment does).
+    // One walk over the nodes: i is kept as the node just beyond the current scalar.
     vec3 color = vec3(0.0);
     float T = 1.0;
     float total = 0.0;
-    vec4 f = evaluate(sf);
     float span = sb - sf;
     float at = sf;
-    if (len > 0.0 && span > 0.0)
+    vec4 f;
+    vec4 b;
+    if (span >= 0.0)
     {
-      for (int i = 0; i < nodeCount; ++i)
+      int i = 0;
+      while (i < nodeCount && nodeValue[i] <= sf) ++i;
+      f = valueAt(i, sf);
+      for (; len > 0.0 && i < nodeCount && nodeValue[i] < sb; ++i)
       {
-        float v = nodeValue[i];
-        if (v <= sf) continue;
-        if (v >= sb) break;
-        addPiece(f, nodeColorTau[i], (v - at) / span * len, color, T, total);
+        addPiece(f, nodeColorTau[i], (nodeValue[i] - at) / span * len, color, T, total);
         f = nodeColorTau[i];
-        at = v;
+        at = nodeValue[i];
       }
+      b = span > 0.0 ? valueAt(i, sb) : f;
     }
-    else if (len > 0.0 && span < 0.0)
+    else
     {
-      for (int i = nodeCount - 1; i >= 0; --i)
+      int i = nodeCount - 1;
+      while (i >= 0 && nodeValue[i] >= sf) --i;
+      f = valueAt(i + 1, sf);
+      for (; len > 0.0 && i >= 0 && nodeValue[i] > sb; --i)
       {
-        float v = nodeValue[i];
-        if (v >= sf) continue;
-        if (v <= sb) break;
-        addPiece(f, nodeColorTau[i], (v - at) / span * len, color, T, total);
+        addPiece(f, nodeColorTau[i], (nodeValue[i] - at) / span * len, color, T, total);
         f = nodeColorTau[i];
-        at = v;
+        at = nodeValue[i];
       }
+      b = valueAt(i + 1, sb);
     }
     if (len > 0.0)
     {
-      addPiece(f, evaluate(sb), span != 0.0 ? (sb - at) / span * len : len, color, T, total);
+      addPiece(f, b, span != 0.0 ? (sb - at) / span * len : len, color, T, total);
     }
     float alpha = total < 1e-3 ? total * (1.0 - total * (0.5 - total / 6.0)) : 1.0 - exp(-total);
     gl_FragData[0] = vec4(color, alpha);

@@ -468,18 +468,15 @@ int vtkZooTetGenMesher::RequestData(
   const double bounds[6] = { input->GetBounds()[0], input->GetBounds()[1], input->GetBounds()[2],
     input->GetBounds()[3], input->GetBounds()[4], input->GetBounds()[5] };
 
-  // Intersecting faces first, with TetGen's detection switch d: it reports them in trifacelist
-  // and returns. (A failing meshing run of TetGen 1.5 frees its memory twice while the exception
-  // unwinds, so a self-intersection must not reach it.)
+  // Intersecting faces first (zoo::DetectSelfIntersections says why).
   {
-    char detect[] = "pdQz";
-    tetgenio intersections;
-    std::string failure =
-      zoo::RunTetGen(detect, &in, &intersections, "out of memory while checking the surface");
-    if (failure.empty() && intersections.numberoftrifaces > 0)
+    int intersecting = 0;
+    std::string failure = zoo::DetectSelfIntersections(
+      &in, "out of memory while checking the surface", intersecting);
+    if (failure.empty() && intersecting > 0)
     {
-      failure = "the surface intersects itself: " +
-        std::to_string(intersections.numberoftrifaces) + " faces intersect others";
+      failure = "the surface intersects itself: " + std::to_string(intersecting) +
+        " faces intersect others";
     }
     if (!failure.empty())
     {

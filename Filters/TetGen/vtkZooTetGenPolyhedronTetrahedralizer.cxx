@@ -71,19 +71,12 @@ bool vtkZooTetGenPolyhedronTetrahedralizer::Tetrahedralize(
     zoo::SetPolygonFacet(&in.facetlist[f], tri, static_cast<int>(tn));
   }
 
-  // Intersecting faces first, with TetGen's detection switch d (a failing meshing run of TetGen
-  // 1.5 frees its memory twice while its exception unwinds, so a self-intersecting polyhedron
-  // must not reach it).
-  std::string failure;
+  // Intersecting faces first (zoo::DetectSelfIntersections says why).
+  int intersecting = 0;
+  std::string failure = zoo::DetectSelfIntersections(&in, "out of memory", intersecting);
+  if (failure.empty() && intersecting > 0)
   {
-    char detect[] = "pdQz";
-    tetgenio intersections;
-    failure = zoo::RunTetGen(detect, &in, &intersections, "out of memory");
-    if (failure.empty() && intersections.numberoftrifaces > 0)
-    {
-      failure = "its faces intersect each other (" +
-        std::to_string(intersections.numberoftrifaces) + " faces)";
-    }
+    failure = "its faces intersect each other (" + std::to_string(intersecting) + " faces)";
   }
   tetgenio out;
   char switches[] = "pYQz";

@@ -70,6 +70,23 @@ inline std::string RunTetGen(char* switches, tetgenio* in, tetgenio* out, const 
   }
   return std::string();
 }
+
+/// Runs TetGen's self-intersection detection (switches "pdQz": it reports intersecting faces in
+/// trifacelist and returns without meshing) on `in`. Returns "" or what went wrong; `faces` gets
+/// the number of faces that intersect others. Why first: a failing meshing run of TetGen 1.5
+/// frees its memory twice while its exception unwinds, so a self-intersection must not reach it.
+inline std::string DetectSelfIntersections(tetgenio* in, const char* outOfMemory, int& faces)
+{
+  char detect[] = "pdQz";
+  tetgenio intersections;
+  faces = 0;
+  const std::string failure = RunTetGen(detect, in, &intersections, outOfMemory);
+  if (failure.empty())
+  {
+    faces = intersections.numberoftrifaces;
+  }
+  return failure;
+}
 }
 
 #endif

@@ -25,6 +25,18 @@ bool ParseDouble(const std::string& text, double& value)
   return true;
 }
 
+// "on" or "off" for option `name` into value, else false with the error.
+bool ParseOnOff(const std::string& name, const std::string& text, bool& value, std::string& error)
+{
+  if (text != "on" && text != "off")
+  {
+    error = "bad " + name + " '" + text + "': expected on or off";
+    return false;
+  }
+  value = text == "on";
+  return true;
+}
+
 bool ParseInt(const std::string& text, long minimum, long maximum, int& value)
 {
   if (text.empty())
@@ -312,22 +324,18 @@ bool ZooParseRenderOptions(int argc, char* argv[], ZooRenderOptions& o, std::str
       }
       else if (arg == "--fragment-colors")
       {
-        if (v != "on" && v != "off")
+        if (!ParseOnOff(arg, v, o.FragmentColors, error))
         {
-          error = "bad --fragment-colors '" + v + "': expected on or off";
           return false;
         }
-        o.FragmentColors = v == "on";
         o.FragmentColorsGiven = true;
       }
       else if (arg == "--overlap")
       {
-        if (v != "on" && v != "off")
+        if (!ParseOnOff(arg, v, o.Overlap, error))
         {
-          error = "bad --overlap '" + v + "': expected on or off";
           return false;
         }
-        o.Overlap = v == "on";
         o.OverlapGiven = true;
       }
       else if (arg == "--threads")

@@ -21,7 +21,7 @@ import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from peers import DATASETS, MAPPERS, mapper_args  # noqa: E402  (one list of datasets and peers)
+from peers import DATASETS, MAPPERS, mapper_args, mapper_list  # noqa: E402  (one list of each)
 
 VIEWS = {
     "A": ["--start-azimuth", "30", "--elevation", "25"],
@@ -42,7 +42,10 @@ def main():
     parser.add_argument("--bin", default=os.path.join(ROOT, "build", "bin"))
     parser.add_argument("--out", default=os.path.join(ROOT, "build", "benchmarks", "accuracy"))
     parser.add_argument("--only", help="comma-separated dataset file names")
+    parser.add_argument("--mappers", default=",".join(MAPPERS),
+                        help="comma-separated columns (default: %(default)s)")
     args = parser.parse_args()
+    mappers = mapper_list(args.mappers)
     os.makedirs(args.out, exist_ok=True)
     chosen = [d for d in DATASETS if not args.only or d[0] in args.only.split(",")]
     results = []
@@ -63,7 +66,7 @@ def main():
                 continue
             with open(stem + "-reference.json") as f:
                 ref_stats = json.load(f)
-            for mapper in MAPPERS:
+            for mapper in mappers:
                 exr = "%s-%s.exr" % (stem, mapper)
                 peer = run([os.path.join(args.bin, "zoo-render")] + common +
                            mapper_args(mapper) + ["--exr", exr, "--output", exr[:-4] + ".png",
@@ -91,16 +94,18 @@ def main():
         json.dump({"machine": platform.node(), "cpus": os.cpu_count(),
                    "date": time.strftime("%Y-%m-%d"), "size": args.size, "views": VIEWS,
                    "results": results}, f, indent=1)
-    print_table(results)
+    print_table(results, mappers)
 
 
-def print_table(results):
+def print_table(results, mappers=None):
+    if mappers is None:  # the columns the results have, in their order
+        mappers = list(dict.fromkeys(r["mapper"] for r in results if r["mapper"] != "reference"))
     datasets = list(dict.fromkeys(r["dataset"] for r in results))
-    print("| dataset | " + " | ".join(MAPPERS) + " |")
-    print("|---|" + "---|" * len(MAPPERS))
+    print("| dataset | " + " | ".join(mappers) + " |")
+    print("|---|" + "---|" * len(mappers))
     for name in datasets:
         cells = []
-        for mapper in MAPPERS:
+        for mapper in mappers:
             rows = [r for r in results if r["dataset"] == name and r["mapper"] == mapper]
             good = [r["compare"] for r in rows if "compare" in r]
             if not good:
@@ -110,7 +115,9 @@ def print_table(results):
             worst = max(c["max_abs"] for c in good)
             off = sum(c["pixels_off"] / c["pixels"] for c in good) / len(good)
             note = "" if len(good) == len(rows) else " (%d of %d views)" % (len(good), len(rows))
-            cells.append("%.4f / %.3f / %.1f%%%s" % (rmse, worst, 100 * off, note))
+            # Four decimals, or two significant digits below 1e-3 (float-rounding-level errors).
+            shown = "%.4f" % rmse if rmse == 0 or rmse >= 1e-3 else "%.2g" % rmse
+            cells.append("%s / %.3f / %.1f%%%s" % (shown, worst, 100 * off, note))
         print("| %s | %s |" % (name, " | ".join(cells)))
     print()
     print("Each cell: mean RMSE over the views / largest max abs error / mean share of pixels off "

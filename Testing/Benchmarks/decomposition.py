@@ -156,7 +156,10 @@ def print_tables(results):
                       "%.2f" % (v["output_cells"] / s["output_cells"]) if v else ""))
         print()
 
-    print("| input | speed-up (vtk/zoo time) >= 3 | fewer cells (vtk/zoo out) >= 4 (hex) "
+    # The speed and cell-count targets are both "on hexahedral meshes" (an all-tetrahedra
+    # input passes through vtkDataSetTriangleFilter untouched, unexamined); memory is for every
+    # input.
+    print("| input | speed-up (vtk/zoo time) >= 3 (hex) | fewer cells (vtk/zoo out) >= 4 (hex) "
           "| zoo filter peak / input size < 2 |")
     print("|---|---|---|---|")
     for name in inputs:
@@ -167,7 +170,7 @@ def print_tables(results):
         fewer = vtk["output_cells"] / zoo["output_cells"]
         mem = zoo["filter_extra_peak_mb"] / zoo["input_size_mb"]
         print("| %s | %.2f %s | %.2f %s | %.2f %s |" % (
-            name, speed, "met" if speed >= 3 else "NOT met",
+            name, speed, ("met" if speed >= 3 else "NOT met") if is_hex(name) else "(not hex)",
             fewer, ("met" if fewer >= 4 else "NOT met") if is_hex(name) else "(not hex)",
             mem, "met" if mem < 2 else "NOT met"))
     print()

@@ -35,7 +35,20 @@ MAPPERS = ["zoo", "zoo-software", "vtk-pt", "vtk-bunyk", "vtk-bunyk-ppi", "vtk-z
 MAPPER_ARGS = {
     "zoo": ["--mapper", "zoo", "--projection", "hardware"],
     "zoo-software": ["--mapper", "zoo", "--projection", "software"],
+    # Not a default column: the hardware projection with the colour interpolated between the fan
+    # vertices (vtkZooProjectedCellMapper::FragmentColorsOff), for --mappers.
+    "zoo-vertex-colors": ["--mapper", "zoo", "--projection", "hardware", "--fragment-colors", "off"],
 }
+
+
+def mapper_list(text):
+    """The --mappers option's columns (comma-separated), checked."""
+    chosen = [m for m in text.split(",") if m]
+    known = MAPPERS + [m for m in MAPPER_ARGS if m not in MAPPERS]
+    for m in chosen:
+        if m not in known:
+            sys.exit("error: unknown mapper '%s' (known: %s)" % (m, ", ".join(known)))
+    return chosen
 
 
 def mapper_args(mapper):
@@ -49,7 +62,10 @@ def main():
     parser.add_argument("--size", default="512x512")
     parser.add_argument("--out", default=os.path.join(ROOT, "build", "benchmarks", "peers"))
     parser.add_argument("--only", help="comma-separated dataset file names")
+    parser.add_argument("--mappers", default=",".join(MAPPERS),
+                        help="comma-separated columns (default: %(default)s)")
     args = parser.parse_args()
+    mappers = mapper_list(args.mappers)
     render = os.path.join(ROOT, "build", "bin", "zoo-render")
     os.makedirs(args.out, exist_ok=True)
     chosen = [d for d in DATASETS if not args.only or d[0] in args.only.split(",")]
@@ -59,7 +75,7 @@ def main():
         path = os.path.join(args.data, name)
         if not os.path.exists(path):
             sys.exit("peers.py: error: %s not found (use --data)" % path)
-        for mapper in MAPPERS:
+        for mapper in mappers:
             stem = "%s-%s" % (os.path.splitext(name)[0], mapper)
             stats = os.path.join(args.out, stem + ".json")
             command = [render, "--input", path, "--array", array] + mapper_args(mapper) + [
@@ -88,20 +104,22 @@ def main():
                    time.strftime("%Y-%m-%d"), "size": args.size, "frames": args.frames,
                    "results": results}, f, indent=1)
 
-    print_tables(results)
+    print_tables(results, mappers)
 
 
-def print_tables(results):
+def print_tables(results, mappers=None):
     """Markdown: one row per dataset, one column per peer (median frame s / peak RSS MB)."""
+    if mappers is None:  # the columns the results have, in their order
+        mappers = list(dict.fromkeys(r["mapper"] for r in results if r["mapper"] != "reference"))
     by_cell = {(r["dataset"], r["mapper"]): r for r in results}
     datasets = list(dict.fromkeys(r["dataset"] for r in results))
-    print("| dataset | cells | " + " | ".join(MAPPERS) + " |")
-    print("|---|---|" + "---|" * len(MAPPERS))
+    print("| dataset | cells | " + " | ".join(mappers) + " |")
+    print("|---|---|" + "---|" * len(mappers))
     notes = []
     for name in datasets:
         cells = ""
         row = []
-        for mapper in MAPPERS:
+        for mapper in mappers:
             r = by_cell.get((name, mapper))
             if r is None:
                 row.append("")

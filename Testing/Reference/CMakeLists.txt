@@ -72,23 +72,32 @@ zoo_reference_test(AgreesWithBunyk
 # 2026-12-15): the float EXRs are bit-identical (RMSE 0) in all six; the bounds leave room for
 # rounding only.
 set(_zoo_single_tf "${_zoo_ref_data}/single_cells_tf.json")
-foreach (_case IN ITEMS
-    "SingleTet|single_tet.vtu|--tf;${_zoo_single_tf}"
-    "SingleTetParallel|single_tet.vtu|--tf;${_zoo_single_tf};--parallel"
-    "SingleHex|single_hex.vtu|--tf;${_zoo_single_tf}"
-    "Slab|slab_hex.vtu|"
-    "TetMesh|vtk_post_tet.vtu|--size;128x128"
-    "TetMeshParallel|vtk_post_tet.vtu|--size;128x128;--parallel;--elevation;60")
-  string(REPLACE "|" ";" _parts "${_case}")
-  list(GET _parts 0 _name)
-  list(GET _parts 1 _mesh)
-  list(SUBLIST _parts 2 -1 _extra)
-  zoo_reference_test(ZooSoftware${_name}
-    ARGS --input "${_zoo_ref_data}/${_mesh}" --size 64x64 ${_extra} --exr ref.exr --stats ref.json
-    PEER_ARGS --projection software
-    CHECKS -DSTATS=ref.json -DEXR=ref.exr -DMIN_PIXELS_HIT=200 -DPEER=zoo
-      -DMAX_RMSE=1e-6 -DMAX_ABS=1e-5)
-endforeach ()
+set(_zoo_exact_scenes
+  "SingleTet|single_tet.vtu|--tf,${_zoo_single_tf}"
+  "SingleTetParallel|single_tet.vtu|--tf,${_zoo_single_tf},--parallel"
+  "SingleHex|single_hex.vtu|--tf,${_zoo_single_tf}"
+  "Slab|slab_hex.vtu|")
+# zoo_mapper_scene_tests(<Projection> <max RMSE> <max abs> <name|mesh|extra,args> ...): one test
+# ZooVolume::Reference-Zoo<Projection><name> per scene, 64x64 unless the extra args say otherwise.
+function (zoo_mapper_scene_tests projection max_rmse max_abs)
+  string(TOLOWER "${projection}" _mode)
+  foreach (_case IN LISTS ARGN)
+    string(REPLACE "|" ";" _parts "${_case}")
+    string(REPLACE "," ";" _parts "${_parts}")
+    list(GET _parts 0 _name)
+    list(GET _parts 1 _mesh)
+    list(SUBLIST _parts 2 -1 _extra)
+    zoo_reference_test(Zoo${projection}${_name}
+      ARGS --input "${_zoo_ref_data}/${_mesh}" --size 64x64 ${_extra} --exr ref.exr
+        --stats ref.json
+      PEER_ARGS --projection ${_mode}
+      CHECKS -DSTATS=ref.json -DEXR=ref.exr -DMIN_PIXELS_HIT=200 -DPEER=zoo
+        -DMAX_RMSE=${max_rmse} -DMAX_ABS=${max_abs})
+  endforeach ()
+endfunction ()
+zoo_mapper_scene_tests(Software 1e-6 1e-5 ${_zoo_exact_scenes}
+  "TetMesh|vtk_post_tet.vtu|--size,128x128"
+  "TetMeshParallel|vtk_post_tet.vtu|--size,128x128,--parallel,--elevation,60")
 # General polyhedra: 4x4x4 unit cubes, every other one a VTK_POLYHEDRON (the rest hexahedra),
 # rendered by zoo in software against zoo-reference on the same cubes all written as hexahedra
 # (zoo-reference does not integrate polyhedra). Measured (2026-12-15): bit-identical (RMSE 0).
@@ -114,21 +123,7 @@ zoo_reference_test(ZooSoftwareCameraInside
 # Measured (llvmpipe, 2026-12-15): RMSE 1e-7 to 5e-7 and max 1e-6 to 2.6e-5 on the single cells
 # and the slab (float arithmetic in the fragments), RMSE 2.5e-6 and max 5.4e-4 on vtk_post_tet at
 # 256x256 (where neighbouring fans meet); the bounds are a little above.
-foreach (_case IN ITEMS
-    "SingleTet|single_tet.vtu|--tf;${_zoo_single_tf}"
-    "SingleTetParallel|single_tet.vtu|--tf;${_zoo_single_tf};--parallel"
-    "SingleHex|single_hex.vtu|--tf;${_zoo_single_tf}"
-    "Slab|slab_hex.vtu|")
-  string(REPLACE "|" ";" _parts "${_case}")
-  list(GET _parts 0 _name)
-  list(GET _parts 1 _mesh)
-  list(SUBLIST _parts 2 -1 _extra)
-  zoo_reference_test(ZooHardware${_name}
-    ARGS --input "${_zoo_ref_data}/${_mesh}" --size 64x64 ${_extra} --exr ref.exr --stats ref.json
-    PEER_ARGS --projection hardware
-    CHECKS -DSTATS=ref.json -DEXR=ref.exr -DMIN_PIXELS_HIT=200 -DPEER=zoo
-      -DMAX_RMSE=2e-6 -DMAX_ABS=1e-4)
-endforeach ()
+zoo_mapper_scene_tests(Hardware 2e-6 1e-4 ${_zoo_exact_scenes})
 zoo_reference_test(ZooHardwareTetMesh
   ARGS --input "${_zoo_ref_data}/vtk_post_tet.vtu" --size 256x256 --exr ref.exr --stats ref.json
   PEER_ARGS --projection hardware
