@@ -18,6 +18,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <exception>
 #include <functional>
 #include <queue>
 #include <unordered_map>
@@ -25,6 +26,8 @@
 #include <atomic>
 #include <condition_variable>
 #include <mutex>
+#include <string>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -106,6 +109,19 @@ struct vtkZooVisibilitySort::vtkInternals
   // Order[i] for i < Produced (acquire).
   std::thread Worker;
   std::atomic<vtkIdType> Produced{ 0 };
+  // A background sort that threw (an allocation failing): what it said, written before Failed is
+  // set (release), read after it is seen (acquire) or the thread joined.
+  std::atomic<bool> Failed{ false };
+  std::string Failure;
+  void Fail(const char* what)
+  {
+    this->Failure = what;
+    {
+      std::lock_guard<std::mutex> lock(this->ProgressMutex);
+      this->Failed.store(true, std::memory_order_release);
+    }
+    this->ProgressChanged.notify_all();
+  }
   std::mutex ProgressMutex;
   std::condition_variable ProgressChanged;
   void Publish(vtkIdType count)
@@ -126,7 +142,8 @@ struct vtkZooVisibilitySort::vtkInternals
     }
     std::unique_lock<std::mutex> lock(this->ProgressMutex);
     this->ProgressChanged.wait(lock, [&] {
-      return this->Produced.load(std::memory_order_acquire) >= count;
+      return this->Produced.load(std::memory_order_acquire) >= count ||
+        this->Failed.load(std::memory_order_acquire);
     });
     return this->Produced.load(std::memory_order_acquire);
   }
@@ -992,11 +1009,38 @@ void vtkZooVisibilitySort::InitTraversal()
     internals.StatisticsPending = true;
     internals.Publish(numCells);
   };
+  in.Failed.store(false, std::memory_order_release);
+  bool started = false;
   if (this->SortInBackground && !reverse)
   {
-    in.Worker = std::thread(run);
+    // The thread must not let an exception escape (that would end the process): the readers
+    // waiting for its blocks are woken and told (GetNextCells).
+    vtkInternals* internals = this->Internals.get();
+    auto guarded = [internals, run] {
+      try
+      {
+        run();
+      }
+      catch (const std::exception& e)
+      {
+        internals->Fail(e.what());
+      }
+      catch (...)
+      {
+        internals->Fail("an unknown exception");
+      }
+    };
+    try
+    {
+      in.Worker = std::thread(guarded);
+      started = true;
+    }
+    catch (const std::system_error&)
+    {
+      // No thread to be had: sort here instead.
+    }
   }
-  else
+  if (!started)
   {
     run();
     this->JoinSort();
@@ -1015,6 +1059,16 @@ vtkIdTypeArray* vtkZooVisibilitySort::GetNextCells()
   }
   // In the background: as soon as a full block (or the rest) is final.
   const vtkIdType ready = in.WaitFor(std::min(total, in.Position + this->MaxCellsReturned));
+  if (in.Failed.load(std::memory_order_acquire))
+  {
+    this->JoinSort();
+    vtkErrorMacro(<< "The background sort failed (" << in.Failure << "); the traversal ends after "
+                  << in.Position << " of " << total << " cells.");
+    in.Failed.store(false, std::memory_order_release);
+    in.Position = total;
+    in.SortedInput = nullptr; // the order is incomplete: the next traversal sorts again
+    return nullptr;
+  }
   const vtkIdType n = std::min<vtkIdType>(this->MaxCellsReturned, ready - in.Position);
   in.Block->SetNumberOfComponents(1);
   in.Block->SetNumberOfTuples(n);
