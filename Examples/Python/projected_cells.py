@@ -2,7 +2,11 @@
 """Example: ZooVolume's projected-cell mapper from Python, headless: any linear zoo mesh as it
 is, exact visibility order, the float image of the volume written as EXR.
 
-    /usr/bin/python3 projected_cells.py MESH.vtu OUTPUT.exr [hardware|software]
+    /usr/bin/python3 projected_cells.py MESH.vtu OUTPUT.exr [hardware|software|vertex-colors]
+
+hardware (the default): triangle fans composited by OpenGL, each fragment integrating its own
+colour; software: per pixel, exact; vertex-colors: hardware with the colour integrated at the fan
+vertices and interpolated (mapper.FragmentColorsOff(): faster on a software OpenGL, less exact).
 """
 import sys
 
@@ -30,6 +34,8 @@ def main(mesh, output, projection="hardware"):
     mapper.SetInputConnection(reader.GetOutputPort())
     if projection == "software":
         mapper.SetProjectionModeToSoftware()
+    elif projection == "vertex-colors":
+        mapper.FragmentColorsOff()
     volume = vtk.vtkVolume()
     volume.SetMapper(mapper)
     volume.SetProperty(prop)
@@ -53,7 +59,8 @@ def main(mesh, output, projection="hardware"):
     decomposition = mapper.GetDecomposition()
     print("%s projection: %d cells in, %d after the decomposition, %d drawn; sort %.3f s, "
           "projection %.3f s; %.0f%% of the image covered" % (
-              "hardware" if mapper.GetLastProjectionMode() == mapper.PROJECTION_HARDWARE
+              ("hardware (%s colours)" % ("fragment" if mapper.GetFragmentColors() else "vertex"))
+              if mapper.GetLastProjectionMode() == mapper.PROJECTION_HARDWARE
               else "software", decomposition.GetNumberOfInputCells(),
               decomposition.GetNumberOfOutputCells(), mapper.GetNumberOfCellsDrawn(),
               mapper.GetSortSeconds(), mapper.GetProjectionSeconds(), 100 * covered))
@@ -67,6 +74,7 @@ def main(mesh, output, projection="hardware"):
 
 if __name__ == "__main__":
     if len(sys.argv) not in (3, 4) or (len(sys.argv) == 4 and
-                                       sys.argv[3] not in ("hardware", "software")):
+                                       sys.argv[3] not in ("hardware", "software",
+                                                           "vertex-colors")):
         sys.exit(__doc__)
     sys.exit(main(*sys.argv[1:]))

@@ -28,7 +28,7 @@ run(env -u DISPLAY "${examples}/ProjectedCells" "${ZOO_WORK_DIR}/cxx-projected")
 run(env -u DISPLAY "PYTHONPATH=${prefix}/${ZOO_SITE}" "${ZOO_PYTHON}"
   "${ZOO_SOURCE_DIR}/Examples/Python/headless_volume.py" "${ZOO_MESH}"
   "${ZOO_WORK_DIR}/python-example.exr")
-foreach (projection hardware software)
+foreach (projection hardware software vertex-colors)
   run(env -u DISPLAY "PYTHONPATH=${prefix}/${ZOO_SITE}" "${ZOO_PYTHON}"
     "${ZOO_SOURCE_DIR}/Examples/Python/projected_cells.py" "${ZOO_MESH}"
     "${ZOO_WORK_DIR}/python-projected-${projection}.exr" ${projection})
