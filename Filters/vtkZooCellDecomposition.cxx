@@ -1273,7 +1273,7 @@ int vtkZooCellDecomposition::RequestData(
   for (vtkIdType begin = 0; begin < numCells && !abort; begin += step)
   {
     vtkSMPTools::For(begin, std::min(numCells, begin + step), classifier);
-    this->UpdateProgress(0.4 * static_cast<double>(begin + step) / numCells);
+    this->UpdateProgress(0.4 * static_cast<double>(std::min(numCells, begin + step)) / numCells);
     abort = this->GetAbortExecute() != 0;
   }
   if (abort)

@@ -18,6 +18,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <exception>
 #include <functional>
 #include <queue>
@@ -110,12 +111,13 @@ struct vtkZooVisibilitySort::vtkInternals
   std::thread Worker;
   std::atomic<vtkIdType> Produced{ 0 };
   // A background sort that threw (an allocation failing): what it said, written before Failed is
-  // set (release), read after it is seen (acquire) or the thread joined.
+  // set (release), read after it is seen (acquire) or the thread joined. A fixed buffer: the
+  // handler must not allocate (a throw from it would end the process).
   std::atomic<bool> Failed{ false };
-  std::string Failure;
+  char Failure[256] = {};
   void Fail(const char* what)
   {
-    this->Failure = what;
+    std::strncpy(this->Failure, what, sizeof(this->Failure) - 1);
     {
       std::lock_guard<std::mutex> lock(this->ProgressMutex);
       this->Failed.store(true, std::memory_order_release);
@@ -801,6 +803,13 @@ void vtkZooVisibilitySort::InitTraversal()
 {
   vtkInternals& in = *this->Internals;
   this->JoinSort(); // a background sort still running belongs to the previous traversal
+  if (in.Failed.load(std::memory_order_acquire))
+  {
+    // The previous traversal's sort failed and no one asked for its cells: say so, sort again.
+    vtkErrorMacro(<< "The previous background sort failed (" << in.Failure << ").");
+    in.Failed.store(false, std::memory_order_release);
+    in.SortedInput = nullptr;
+  }
   in.Position = 0;
   if (!this->Input)
   {

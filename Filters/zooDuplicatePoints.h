@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
 namespace zoo
@@ -56,7 +57,10 @@ constexpr vtkIdType kChunks = 64;
 template <class Id>
 struct HashedPoint
 {
-  std::uint64_t Hash;
+  // As many hash bits as the id has (the low ones: the slot in a bucket's table and a filter
+  // before the coordinates are compared), so that a 32-bit entry takes 8 bytes.
+  using HashBits = typename std::conditional<sizeof(Id) == 4, std::uint32_t, std::uint64_t>::type;
+  HashBits Hash;
   Id Point;
 };
 
@@ -110,7 +114,8 @@ vtkIdType CountDuplicatePoints(const double* x, vtkIdType n, vtkIdType* canon)
            ++i)
       {
         const std::uint64_t h = PointHash(x + 3 * i);
-        sorted[next[bucketOf(h)]++] = HashedPoint<Id>{ h, static_cast<Id>(i) };
+        sorted[next[bucketOf(h)]++] = HashedPoint<Id>{
+          static_cast<typename HashedPoint<Id>::HashBits>(h), static_cast<Id>(i) };
       }
     }
   });
@@ -181,7 +186,7 @@ inline vtkIdType CountDuplicatePoints(const double* x, vtkIdType n, vtkIdType* c
   {
     return 0;
   }
-  // 32-bit ids while they fit: less memory for the grouped points.
+  // 32-bit ids while they fit: 8 bytes a grouped point instead of 16.
   return n < std::numeric_limits<std::int32_t>::max() / 2
     ? detail::CountDuplicatePoints<std::int32_t>(x, n, canon)
     : detail::CountDuplicatePoints<std::int64_t>(x, n, canon);

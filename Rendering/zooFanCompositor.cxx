@@ -289,6 +289,11 @@ bool FanCompositor::Begin(vtkOpenGLRenderWindow* window, int width, int height,
   this->HaveDepth = opaqueDepth != nullptr;
   if (this->HaveDepth)
   {
+    vtkOpenGLRenderWindow* old = this->Depth->GetContext();
+    if (old && old != window)
+    {
+      this->Depth->ReleaseGraphicsResources(old); // its texture name belongs to that context
+    }
     this->Depth->SetContext(window);
     this->Depth->SetMinificationFilter(vtkTextureObject::Nearest);
     this->Depth->SetMagnificationFilter(vtkTextureObject::Nearest);
@@ -317,6 +322,11 @@ bool FanCompositor::Begin(vtkOpenGLRenderWindow* window, int width, int height,
     if (this->PsiContext != window || this->PsiTable->GetHandle() == 0)
     {
       static const std::vector<float> psi = BuildPsiTable(PsiTableSize);
+      vtkOpenGLRenderWindow* old = this->PsiTable->GetContext();
+      if (old && old != window)
+      {
+        this->PsiTable->ReleaseGraphicsResources(old); // its texture name belongs to that context
+      }
       this->PsiTable->SetContext(window);
       this->PsiTable->SetMinificationFilter(vtkTextureObject::Nearest);
       this->PsiTable->SetMagnificationFilter(vtkTextureObject::Nearest);
@@ -455,6 +465,11 @@ void FanCompositor::BuildExtinctionTable(
   this->TableRange[3] = static_cast<float>(integral);
   this->TableEnds[0] = static_cast<float>(first);
   this->TableEnds[1] = static_cast<float>(last);
+  vtkOpenGLRenderWindow* old = this->ExtinctionTable->GetContext();
+  if (old && old != window)
+  {
+    this->ExtinctionTable->ReleaseGraphicsResources(old); // its texture name belongs there
+  }
   this->ExtinctionTable->SetContext(window);
   this->ExtinctionTable->SetMinificationFilter(vtkTextureObject::Linear);
   this->ExtinctionTable->SetMagnificationFilter(vtkTextureObject::Linear);

@@ -409,6 +409,67 @@ void TestDuplicatePointHash()
   ZOO_CHECK(zoo::CountDuplicatePoints(x.data(), 0) == 0, "duplicate hash: no points");
 }
 
+// Progress events: fractions in [0, 1], never going back, ending at 1, on grids smaller and
+// larger than one classification step (32768 cells), with some cells split.
+class ProgressRecorder : public vtkCommand
+{
+public:
+  static ProgressRecorder* New() { return new ProgressRecorder; }
+  void Execute(vtkObject*, unsigned long, void* data) override
+  {
+    this->Values.push_back(*static_cast<double*>(data));
+  }
+  std::vector<double> Values;
+};
+
+void TestProgress()
+{
+  for (int n : { 10, 40 })
+  {
+    std::vector<double> xyz;
+    for (int k = 0; k <= n; ++k)
+    {
+      for (int j = 0; j <= n; ++j)
+      {
+        for (int i = 0; i <= n; ++i)
+        {
+          // A fold in every seventh interior point: some faces non-planar, their cells split.
+          const bool fold = i > 0 && i < n && j > 0 && j < n && k > 0 && k < n && (i + j + k) % 7 == 0;
+          xyz.insert(xyz.end(), { double(i), double(j), k + (fold ? 0.2 : 0.0) });
+        }
+      }
+    }
+    vtkNew<vtkUnstructuredGrid> g = MakeGrid(xyz);
+    auto at = [n](int i, int j, int k) { return vtkIdType(i + (n + 1) * (j + (n + 1) * k)); };
+    for (int k = 0; k < n; ++k)
+    {
+      for (int j = 0; j < n; ++j)
+      {
+        for (int i = 0; i < n; ++i)
+        {
+          AddCell(g, VTK_HEXAHEDRON,
+            { at(i, j, k), at(i + 1, j, k), at(i + 1, j + 1, k), at(i, j + 1, k), at(i, j, k + 1),
+              at(i + 1, j, k + 1), at(i + 1, j + 1, k + 1), at(i, j + 1, k + 1) });
+        }
+      }
+    }
+    Run run;
+    vtkNew<ProgressRecorder> progress;
+    run.Filter->AddObserver(vtkCommand::ProgressEvent, progress);
+    run.Execute(g);
+    const std::vector<double>& v = progress->Values;
+    bool ordered = !v.empty();
+    for (std::size_t i = 0; i < v.size(); ++i)
+    {
+      ordered = ordered && v[i] >= 0.0 && v[i] <= 1.0 && (i == 0 || v[i] >= v[i - 1]);
+    }
+    const std::string what = "progress (" + std::to_string(n * n * n) + " cells)";
+    ZOO_CHECK(run.Filter->GetNumberOfCellsSplit() > 0, what + ": some cells split");
+    ZOO_CHECK(ordered, what + ": fractions in [0, 1], never decreasing");
+    ZOO_CHECK(!v.empty() && v.back() == 1.0, what + ": ends at 1");
+  }
+}
+
 // The decomposition's squared planarity test agrees with zoo::QuadNonPlanarity against the
 // tolerance, on quads from flat to strongly folded and on ones whose diagonals are parallel
 // (the other branch).
@@ -672,6 +733,7 @@ int TestZooCellDecomposition(int, char*[])
   TestBadInput();
   TestDuplicatePointHash();
   TestQuadPlanarityTest();
+  TestProgress();
   TestSharing();
   if (zootest::Failures())
   {

@@ -73,17 +73,16 @@ zoo_reference_test(AgreesWithBunyk
 # rounding only.
 set(_zoo_single_tf "${_zoo_ref_data}/single_cells_tf.json")
 set(_zoo_exact_scenes
-  "SingleTet|single_tet.vtu|--tf,${_zoo_single_tf}"
-  "SingleTetParallel|single_tet.vtu|--tf,${_zoo_single_tf},--parallel"
-  "SingleHex|single_hex.vtu|--tf,${_zoo_single_tf}"
+  "SingleTet|single_tet.vtu|--tf|${_zoo_single_tf}"
+  "SingleTetParallel|single_tet.vtu|--tf|${_zoo_single_tf}|--parallel"
+  "SingleHex|single_hex.vtu|--tf|${_zoo_single_tf}"
   "Slab|slab_hex.vtu|")
-# zoo_mapper_scene_tests(<Projection> <max RMSE> <max abs> <name|mesh|extra,args> ...): one test
+# zoo_mapper_scene_tests(<Projection> <max RMSE> <max abs> <name|mesh|extra|args> ...): one test
 # ZooVolume::Reference-Zoo<Projection><name> per scene, 64x64 unless the extra args say otherwise.
 function (zoo_mapper_scene_tests projection max_rmse max_abs)
   string(TOLOWER "${projection}" _mode)
   foreach (_case IN LISTS ARGN)
     string(REPLACE "|" ";" _parts "${_case}")
-    string(REPLACE "," ";" _parts "${_parts}")
     list(GET _parts 0 _name)
     list(GET _parts 1 _mesh)
     list(SUBLIST _parts 2 -1 _extra)
@@ -96,8 +95,8 @@ function (zoo_mapper_scene_tests projection max_rmse max_abs)
   endforeach ()
 endfunction ()
 zoo_mapper_scene_tests(Software 1e-6 1e-5 ${_zoo_exact_scenes}
-  "TetMesh|vtk_post_tet.vtu|--size,128x128"
-  "TetMeshParallel|vtk_post_tet.vtu|--size,128x128,--parallel,--elevation,60")
+  "TetMesh|vtk_post_tet.vtu|--size|128x128"
+  "TetMeshParallel|vtk_post_tet.vtu|--size|128x128|--parallel|--elevation|60")
 # General polyhedra: 4x4x4 unit cubes, every other one a VTK_POLYHEDRON (the rest hexahedra),
 # rendered by zoo in software against zoo-reference on the same cubes all written as hexahedra
 # (zoo-reference does not integrate polyhedra). Measured (2026-12-15): bit-identical (RMSE 0).
