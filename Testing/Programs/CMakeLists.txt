@@ -319,6 +319,14 @@ zoo_render_test(BadOverlap EXPECT failure ARGS --mapper zoo --overlap maybe
   CHECKS "-DEXPECT_STDERR=${_e}bad --overlap 'maybe': expected on or off")
 zoo_render_test(OverlapNeedsZoo EXPECT failure ARGS --mapper vtk-pt --overlap off
   CHECKS "-DEXPECT_STDERR=${_e}--overlap applies to zoo")
+# --fragment-colors reaches the mapper: on by default, off when asked (both draw the mesh).
+zoo_render_test(PostTet-zoo-fragment-colors-default EXPECT success
+  ARGS --input "${_zoo_data}/vtk_post_tet.vtu" --mapper zoo --size 128x128 ${_stats}
+  CHECKS ${_files} -DMIN_FRACTION=0.2 -DFRAGMENT_COLORS=ON)
+zoo_render_test(PostTet-zoo-fragment-colors-off EXPECT success
+  ARGS --input "${_zoo_data}/vtk_post_tet.vtu" --mapper zoo --fragment-colors off --size 128x128
+    ${_stats}
+  CHECKS ${_files} -DMIN_FRACTION=0.2 -DFRAGMENT_COLORS=OFF)
 zoo_render_test(BadFragmentColors EXPECT failure ARGS --mapper zoo --fragment-colors yes
   CHECKS "-DEXPECT_STDERR=${_e}bad --fragment-colors 'yes': expected on or off")
 zoo_render_test(FragmentColorsNeedZoo EXPECT failure ARGS --mapper vtk-bunyk --fragment-colors off

@@ -14,6 +14,15 @@
 #     -DMIN_CELLS_SPLIT=<n>      "zoo"."cells_split" > n
 #     -DPLANARITY=<x>            "zoo"."planarity_tolerance" equals x (as printed)
 #     -DCELLS_DROPPED=<n>        "zoo"."cells_dropped" equals n
+#     -DFRAGMENT_COLORS=ON|OFF   "zoo"."fragment_colors" is true / false
+
+# Fails unless "zoo"."<key>" in _json compares <how> (EQUAL or STREQUAL) to <expected>.
+macro (_zoo_expect_zoo_stat key expected how)
+  string(JSON _zv ERROR_VARIABLE _ze GET "${_json}" zoo ${key})
+  if (_ze OR NOT _zv ${how} "${expected}")
+    _zoo_fail("stats: zoo.${key} is '${_zv}', expected ${expected}")
+  endif ()
+endmacro ()
 
 if (DEFINED STATS)
   if (NOT EXISTS "${WORKDIR}/${STATS}")
@@ -105,16 +114,13 @@ if (DEFINED STATS)
       endif ()
     endif ()
     if (DEFINED CELLS_DROPPED)
-      string(JSON _v ERROR_VARIABLE _e GET "${_json}" zoo cells_dropped)
-      if (_e OR NOT _v EQUAL CELLS_DROPPED)
-        _zoo_fail("stats: zoo.cells_dropped is '${_v}', expected ${CELLS_DROPPED}")
-      endif ()
+      _zoo_expect_zoo_stat(cells_dropped "${CELLS_DROPPED}" EQUAL)
     endif ()
     if (DEFINED PLANARITY)
-      string(JSON _v ERROR_VARIABLE _e GET "${_json}" zoo planarity_tolerance)
-      if (_e OR NOT _v STREQUAL PLANARITY)
-        _zoo_fail("stats: zoo.planarity_tolerance is '${_v}', expected ${PLANARITY}")
-      endif ()
+      _zoo_expect_zoo_stat(planarity_tolerance "${PLANARITY}" STREQUAL)
+    endif ()
+    if (DEFINED FRAGMENT_COLORS)
+      _zoo_expect_zoo_stat(fragment_colors "${FRAGMENT_COLORS}" STREQUAL)
     endif ()
     if (DEFINED NON_FINITE)
       string(JSON _v ERROR_VARIABLE _e GET "${_json}" non_finite_scalars)
