@@ -475,13 +475,14 @@ private:
   {
     FanVertex out;
     const double thickness = tb - tf;
+    const bool thick = thickness > 1e-14 * (std::fabs(tf) + std::fabs(tb));
     double rgb[3], extinction;
     if (!this->Settings.VertexColors)
     {
       rgb[0] = rgb[1] = rgb[2] = 0.0; // the fragments integrate
-      this->Stats.Integrations += thickness > 1e-14 * (std::fabs(tf) + std::fabs(tb)) ? 1 : 0;
+      this->Stats.Integrations += thick ? 1 : 0;
     }
-    else if (!(thickness > 1e-14 * (std::fabs(tf) + std::fabs(tb))))
+    else if (!thick)
     {
       this->TF.Evaluate(sf, rgb, extinction);
     }

@@ -233,6 +233,22 @@ void main()
 
 // Texels of the extinction table.
 constexpr int TableSize = 2048;
+
+// Readies `texture` for `window`'s context, sampled with `filter` and clamped at its edges: a
+// texture name made in another context is freed there first (it means nothing in this one).
+void PrepareTexture(vtkTextureObject* texture, vtkOpenGLRenderWindow* window, int filter)
+{
+  vtkOpenGLRenderWindow* old = texture->GetContext();
+  if (old && old != window)
+  {
+    texture->ReleaseGraphicsResources(old);
+  }
+  texture->SetContext(window);
+  texture->SetMinificationFilter(filter);
+  texture->SetMagnificationFilter(filter);
+  texture->SetWrapS(vtkTextureObject::ClampToEdge);
+  texture->SetWrapT(vtkTextureObject::ClampToEdge);
+}
 }
 
 FanCompositor::FanCompositor() = default;
@@ -289,26 +305,18 @@ bool FanCompositor::Begin(vtkOpenGLRenderWindow* window, int width, int height,
   this->HaveDepth = opaqueDepth != nullptr;
   if (this->HaveDepth)
   {
-    vtkOpenGLRenderWindow* old = this->Depth->GetContext();
-    if (old && old != window)
-    {
-      this->Depth->ReleaseGraphicsResources(old); // its texture name belongs to that context
-    }
-    this->Depth->SetContext(window);
-    this->Depth->SetMinificationFilter(vtkTextureObject::Nearest);
-    this->Depth->SetMagnificationFilter(vtkTextureObject::Nearest);
+    PrepareTexture(this->Depth, window, vtkTextureObject::Nearest);
     this->Depth->Create2DFromRaw(width, height, 1, VTK_FLOAT, const_cast<float*>(opaqueDepth));
     this->Depth->Activate();
     this->Program->SetUniformi("opaqueDepth", this->Depth->GetTextureUnit());
   }
   this->Program->SetUniformi("useOpaqueDepth", this->HaveDepth ? 1 : 0);
   // The extinction table, rebuilt only when the transfer function or the context changed.
-  if (this->TableVersion != frame.TransferFunctionVersion || this->TableContext != window ||
-    this->ExtinctionTable->GetHandle() == 0)
+  if (this->TableVersion != frame.TransferFunctionVersion ||
+    this->ExtinctionTable->GetContext() != window || this->ExtinctionTable->GetHandle() == 0)
   {
     this->BuildExtinctionTable(window, *frame.TransferFunction);
     this->TableVersion = frame.TransferFunctionVersion;
-    this->TableContext = window;
   }
   this->ExtinctionTable->Activate();
   this->Program->SetUniformi("extinctionTable", this->ExtinctionTable->GetTextureUnit());
@@ -319,22 +327,12 @@ bool FanCompositor::Begin(vtkOpenGLRenderWindow* window, int width, int height,
   if (this->FragmentColors)
   {
     // The Psi table: the same for every transfer function, made once per context.
-    if (this->PsiContext != window || this->PsiTable->GetHandle() == 0)
+    if (this->PsiTable->GetContext() != window || this->PsiTable->GetHandle() == 0)
     {
       static const std::vector<float> psi = BuildPsiTable(PsiTableSize);
-      vtkOpenGLRenderWindow* old = this->PsiTable->GetContext();
-      if (old && old != window)
-      {
-        this->PsiTable->ReleaseGraphicsResources(old); // its texture name belongs to that context
-      }
-      this->PsiTable->SetContext(window);
-      this->PsiTable->SetMinificationFilter(vtkTextureObject::Nearest);
-      this->PsiTable->SetMagnificationFilter(vtkTextureObject::Nearest);
-      this->PsiTable->SetWrapS(vtkTextureObject::ClampToEdge);
-      this->PsiTable->SetWrapT(vtkTextureObject::ClampToEdge);
+      PrepareTexture(this->PsiTable, window, vtkTextureObject::Nearest);
       this->PsiTable->Create2DFromRaw(
         PsiTableSize, PsiTableSize, 1, VTK_FLOAT, const_cast<float*>(psi.data()));
-      this->PsiContext = window;
     }
     this->PsiTable->Activate();
     this->Program->SetUniformi("psiTable", this->PsiTable->GetTextureUnit());
@@ -465,16 +463,7 @@ void FanCompositor::BuildExtinctionTable(
   this->TableRange[3] = static_cast<float>(integral);
   this->TableEnds[0] = static_cast<float>(first);
   this->TableEnds[1] = static_cast<float>(last);
-  vtkOpenGLRenderWindow* old = this->ExtinctionTable->GetContext();
-  if (old && old != window)
-  {
-    this->ExtinctionTable->ReleaseGraphicsResources(old); // its texture name belongs there
-  }
-  this->ExtinctionTable->SetContext(window);
-  this->ExtinctionTable->SetMinificationFilter(vtkTextureObject::Linear);
-  this->ExtinctionTable->SetMagnificationFilter(vtkTextureObject::Linear);
-  this->ExtinctionTable->SetWrapS(vtkTextureObject::ClampToEdge);
-  this->ExtinctionTable->SetWrapT(vtkTextureObject::ClampToEdge);
+  PrepareTexture(this->ExtinctionTable, window, vtkTextureObject::Linear);
   this->ExtinctionTable->Create2DFromRaw(TableSize, 1, 2, VTK_FLOAT, table.data());
 }
 
@@ -542,8 +531,6 @@ void FanCompositor::ReleaseGraphicsResources(vtkWindow* window)
   this->Depth->ReleaseGraphicsResources(window);
   this->ExtinctionTable->ReleaseGraphicsResources(window);
   this->PsiTable->ReleaseGraphicsResources(window);
-  this->TableContext = nullptr;
-  this->PsiContext = nullptr;
   this->Program = nullptr;
   this->Populated = false;
 }

@@ -82,10 +82,8 @@ private:
   vtkNew<vtkTextureObject> Depth;
   vtkNew<vtkTextureObject> ExtinctionTable;
   vtkNew<vtkTextureObject> PsiTable;
-  vtkOpenGLRenderWindow* PsiContext = nullptr;
   bool FragmentColors = false;
   unsigned long TableVersion = 0;
-  vtkOpenGLRenderWindow* TableContext = nullptr;
   float TableRange[4] = { 0, 1, 1, 0 }; // lo, hi, texels, antiderivative at hi
   float TableEnds[2] = { 0, 0 };         // extinction at lo and at hi
   vtkShaderProgram* Program = nullptr;

@@ -35,6 +35,28 @@ def run(command):
     return subprocess.run(command, capture_output=True, text=True, env=env)
 
 
+def error_line(result):
+    """The last line of a failed program's stderr that says "error" (else its exit code)."""
+    lines = [l for l in result.stderr.splitlines() if "error" in l]
+    return lines[-1] if lines else "exit %d" % result.returncode
+
+
+def render_reference(bindir, common, stem):
+    """zoo-reference with the zoo-render options `common` into STEM-reference.exr and .json."""
+    return run([os.path.join(bindir, "zoo-reference")] + common +
+               ["--exr", stem + "-reference.exr", "--stats", stem + "-reference.json"])
+
+
+def compare_images(bindir, test, reference, out_json, diff=None):
+    """zoo-compare TEST REFERENCE: (its JSON as a dict, None), or (None, what went wrong)."""
+    command = [os.path.join(bindir, "zoo-compare"), test, reference, "--json", out_json]
+    result = run(command + (["--diff", diff] if diff else []))
+    if result.returncode != 0:
+        return None, result.stderr.strip()
+    with open(out_json) as f:
+        return json.load(f), None
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--data", default=os.path.join(ROOT, "..", "shared", "data"))
@@ -56,8 +78,7 @@ def main():
         for view, camera in VIEWS.items():
             stem = os.path.join(args.out, "%s-%s" % (os.path.splitext(name)[0], view))
             common = ["--input", path, "--array", array, "--size", args.size] + camera
-            ref = run([os.path.join(args.bin, "zoo-reference")] + common +
-                      ["--exr", stem + "-reference.exr", "--stats", stem + "-reference.json"])
+            ref = render_reference(args.bin, common, stem)
             if ref.returncode != 0:
                 print("%s %s: reference failed: %s" % (name, view, ref.stderr.strip()),
                       file=sys.stderr)
@@ -75,17 +96,14 @@ def main():
                        "reference_s": ref_stats.get("render_s"),
                        "convergence_estimate": ref_stats.get("convergence_estimate")}
                 if peer.returncode != 0:
-                    lines = [l for l in peer.stderr.splitlines() if "error" in l]
-                    row["error"] = lines[-1] if lines else "exit %d" % peer.returncode
+                    row["error"] = error_line(peer)
                 else:
-                    compare = run([os.path.join(args.bin, "zoo-compare"), exr,
-                                   stem + "-reference.exr", "--json", exr[:-4] + "-cmp.json",
-                                   "--diff", exr[:-4] + "-diff.exr"])
-                    if compare.returncode != 0:
-                        row["error"] = compare.stderr.strip()
+                    compared, error = compare_images(args.bin, exr, stem + "-reference.exr",
+                                                     exr[:-4] + "-cmp.json", exr[:-4] + "-diff.exr")
+                    if error:
+                        row["error"] = error
                     else:
-                        with open(exr[:-4] + "-cmp.json") as f:
-                            row["compare"] = json.load(f)
+                        row["compare"] = compared
                 results.append(row)
                 print("%-32s %s %-14s %s" % (name, view, mapper, "error: " + row["error"]
                       if "error" in row else "rmse %.4g max %.4g" % (

@@ -19,13 +19,12 @@ import argparse
 import json
 import os
 import platform
-import subprocess
 import sys
 import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from accuracy import VIEWS, run  # noqa: E402  (one set of views)
+from accuracy import VIEWS, compare_images, render_reference, run  # noqa: E402  (one set of views)
 from peers import DATASETS  # noqa: E402
 
 # The shared datasets with quad faces (the others have nothing for the tolerance to decide).
@@ -34,11 +33,10 @@ QUAD_DATASETS = ["bluntfin_hex.vtu", "comb_hex.vtu", "disk_out_ref_hex.vtu",
 
 
 def compare(bindir, test, reference, out_json):
-    result = run([os.path.join(bindir, "zoo-compare"), test, reference, "--json", out_json])
-    if result.returncode != 0:
-        raise RuntimeError(result.stderr.strip())
-    with open(out_json) as f:
-        return json.load(f)
+    compared, error = compare_images(bindir, test, reference, out_json)
+    if error:
+        raise RuntimeError(error)
+    return compared
 
 
 def main():
@@ -70,8 +68,7 @@ def main():
             stem = os.path.join(args.out, "%s-%s" % (os.path.splitext(name)[0], view))
             common = ["--input", path, "--array", arrays[name], "--size", args.size] + camera
             reference = stem + "-reference.exr"
-            ref = run([os.path.join(args.bin, "zoo-reference")] + common +
-                      ["--exr", reference, "--stats", stem + "-reference.json"])
+            ref = render_reference(args.bin, common, stem)
             if ref.returncode != 0:
                 sys.exit("planarity.py: error: zoo-reference on %s: %s" % (name, ref.stderr))
             baseline = None

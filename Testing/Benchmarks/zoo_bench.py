@@ -19,7 +19,6 @@ import json
 import math
 import os
 import platform
-import subprocess
 import sys
 import time
 
@@ -27,7 +26,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, HERE)
 from peers import DATASETS, MAPPERS, mapper_args  # noqa: E402  (one list of datasets and mappers)
-from accuracy import VIEWS  # noqa: E402  (the same three views)
+from accuracy import VIEWS, compare_images, error_line, render_reference, run  # noqa: E402
 
 QUICK_DATASETS = ["vtk_post_tet.vtu", "disk_out_ref_hex.vtu", "su2_knowles_beam_mixed.vtu",
                   "bluntfin_tet5.vtu"]
@@ -36,16 +35,6 @@ NO_REFERENCE = {"Quadratic_CylinderQuadratic.vtk"}
 COLORS = {"zoo": (0.84, 0.15, 0.16), "zoo-software": (0.58, 0.0, 0.83),
           "vtk-pt": (0.12, 0.47, 0.71), "vtk-bunyk": (0.17, 0.63, 0.17),
           "vtk-bunyk-ppi": (1.0, 0.5, 0.05), "vtk-zsweep": (0.55, 0.34, 0.29)}
-
-
-def run(command):
-    env = {k: v for k, v in os.environ.items() if k != "DISPLAY"}
-    return subprocess.run(command, capture_output=True, text=True, env=env)
-
-
-def error_line(result):
-    lines = [l for l in result.stderr.splitlines() if "error" in l]
-    return lines[-1] if lines else "exit %d" % result.returncode
 
 
 def measure(args):
@@ -65,8 +54,7 @@ def measure(args):
         for view, camera in views.items():
             stem = os.path.join(args.out, "%s-%s" % (os.path.splitext(name)[0], view))
             common = ["--input", path, "--array", arrays[name], "--size", args.size] + camera
-            ref = run([os.path.join(binaries, "zoo-reference")] + common +
-                      ["--exr", stem + "-reference.exr", "--stats", stem + "-reference.json"])
+            ref = render_reference(binaries, common, stem)
             if ref.returncode != 0:
                 print("%s %s: zoo-reference failed: %s" % (name, view, error_line(ref)),
                       file=sys.stderr)
@@ -87,13 +75,11 @@ def measure(args):
                                 "peak_rss_mb": stats["peak_rss_mb"],
                                 "input_cells": stats["input_cells"],
                                 "tetrahedralized": stats.get("tetrahedralized", False)})
-                    compare = run([os.path.join(binaries, "zoo-compare"), exr,
-                                   stem + "-reference.exr", "--json", exr[:-4] + "-cmp.json"])
-                    if compare.returncode != 0:
-                        row["error"] = compare.stderr.strip()
+                    cmp, error = compare_images(binaries, exr, stem + "-reference.exr",
+                                                exr[:-4] + "-cmp.json")
+                    if error:
+                        row["error"] = error
                     else:
-                        with open(exr[:-4] + "-cmp.json") as f:
-                            cmp = json.load(f)
                         row.update({"rmse": cmp["rmse"], "max_abs": cmp["max_abs"]})
                 results.append(row)
                 print("%-32s %s %-13s %s" % (name, view, mapper, "error: " + row["error"]
