@@ -1419,7 +1419,10 @@ int vtkZooCellDecomposition::RequestData(
     });
     for (vtkIdType c = 0; c < numCells; ++c)
     {
-      m.Status[c] = forced[c] ? StatusSplit : m.Status[c];
+      if (forced[c])
+      {
+        m.Status[c] = StatusSplit;
+      }
     }
   }
   if (notStarShaped > 0)
