@@ -456,7 +456,41 @@ private:
     {
       this->SetUpFlat(B);
     }
-    for (FanVertex* v : { &a, &b, &c })
+    // Window positions of the corners, from the clip coordinates OpenGL gets: a corner two
+    // triangles share gives both the same numbers.
+    FanVertex* corners[3] = { &a, &b, &c };
+    double x[3], y[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      const float* clip = corners[k]->Clip;
+      x[k] = (static_cast<double>(clip[0]) / clip[3] + 1.0) * 0.5 * this->View.Width;
+      y[k] = (static_cast<double>(clip[1]) / clip[3] + 1.0) * 0.5 * this->View.Height;
+    }
+    const double area = (x[1] - x[0]) * (y[2] - y[0]) - (y[1] - y[0]) * (x[2] - x[0]);
+    if (!(area != 0.0 && std::isfinite(area)))
+    {
+      return; // covers no pixel centre
+    }
+    float edges[3][3];
+    for (int k = 0; k < 3; ++k)
+    {
+      // Edge k from corner p to corner q, counter-clockwise; computed from the lexicographically
+      // first of its ends, so that the triangle on its other side gets exactly the negation.
+      int p = (k + 1) % 3, q = (k + 2) % 3;
+      double sign = area > 0.0 ? 1.0 : -1.0;
+      if (x[q] < x[p] || (x[q] == x[p] && y[q] < y[p]))
+      {
+        std::swap(p, q);
+        sign = -sign;
+      }
+      const double ea = y[p] - y[q], eb = x[q] - x[p];
+      const double length = std::sqrt(ea * ea + eb * eb);
+      const double ec = -(ea * x[p] + eb * y[p]);
+      edges[k][0] = static_cast<float>(sign * ea / length);
+      edges[k][1] = static_cast<float>(sign * eb / length);
+      edges[k][2] = static_cast<float>(sign * ec / length);
+    }
+    for (FanVertex* v : corners)
     {
       for (int k = 0; k < 4; ++k)
       {
@@ -465,6 +499,7 @@ private:
         v->BackPlane[k] = B.Plane[k];
         v->BackScalar[k] = B.Scalar[k];
       }
+      std::copy(&edges[0][0], &edges[0][0] + 9, &v->Edges[0][0]);
       this->Out.push_back(*v);
     }
   }

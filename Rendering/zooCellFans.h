@@ -25,9 +25,17 @@ namespace zoo
 {
 struct LinearTransferFunction;
 
-// One vertex of the triangles handed to OpenGL (23 floats). Planes and scalar functions are in
+// One vertex of the triangles handed to OpenGL (32 floats). Planes and scalar functions are in
 // world coordinates relative to FanSettings::Origin: a plane (n, d) holds the points x with
 // n . x = d, a scalar function (g, h) is s(x) = g . x + h.
+//
+// Edges decides which pixel centres the triangle covers, instead of the rasterizer: a GPU snaps
+// vertices to a subpixel grid (1/256 pixel), and where rays graze a face the segment's length
+// changes by the cell's size within such a step, so a pixel centre counted in the neighbouring
+// polygon of a cell gets a far longer segment. The vertex shader widens the triangle a little,
+// the fragment shader keeps only the pixel centres inside these three edges. Each edge function
+// is computed the same way (then negated) for both triangles sharing the edge, with a tie rule,
+// so the triangles of a cell cover every pixel centre once.
 struct FanVertex
 {
   float Clip[4];        // clip coordinates of the point on the front face
@@ -36,7 +44,27 @@ struct FanVertex
   float BackPlane[4];   // and back triangle
   float FrontScalar[4]; // the scalar on each
   float BackScalar[4];
+  // The triangle's edge k (from vertex k + 1 to vertex k + 2) as a x + b y + c on window pixel
+  // positions, (a, b) of unit length, positive inside; the same at all three vertices.
+  float Edges[3][3];
 };
+
+// Whether window position (x, y) lies in the triangle with `edges` (FanVertex::Edges): inside
+// all three, a pixel centre on an edge counted on the side where (a, b) points right or up (so
+// on exactly one of two triangles sharing the edge). What the fragment shader computes.
+inline bool CoversPixel(const float edges[3][3], float x, float y)
+{
+  for (int k = 0; k < 3; ++k)
+  {
+    const float* e = edges[k];
+    const float value = e[0] * x + e[1] * y + e[2];
+    if (value < 0.0f || (value == 0.0f && !(e[0] > 0.0f || (e[0] == 0.0f && e[1] > 0.0f))))
+    {
+      return false;
+    }
+  }
+  return true;
+}
 
 struct FanStatistics
 {

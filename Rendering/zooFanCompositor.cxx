@@ -27,11 +27,22 @@ in vec4 frontPlaneIn;
 in vec4 backPlaneIn;
 in vec4 frontScalarIn;
 in vec4 backScalarIn;
+in vec3 edge0In;
+in vec3 edge1In;
+in vec3 edge2In;
+uniform vec2 viewportSize;
 out vec3 meanColor;
 flat out vec4 frontPlane;
 flat out vec4 backPlane;
 flat out vec4 frontScalar;
 flat out vec4 backScalar;
+flat out vec3 edge0;
+flat out vec3 edge1;
+flat out vec3 edge2;
+// How far (pixels) each edge moves out, so that the rasterizer's snapped triangle still holds
+// every pixel centre the exact edges hold, and the most a corner moves (at a needle's tip).
+const float WIDEN = 1.0 / 64.0;
+const float WIDEN_LIMIT = 2.0;
 void main()
 {
   meanColor = colorIn;
@@ -39,7 +50,27 @@ void main()
   backPlane = backPlaneIn;
   frontScalar = frontScalarIn;
   backScalar = backScalarIn;
+  edge0 = edge0In;
+  edge1 = edge1In;
+  edge2 = edge2In;
+  // The triangle widened: corner k (three vertices per triangle, in order) moves to where the
+  // two edges through it (not edge k), each moved out by WIDEN, meet.
+  int corner = gl_VertexID % 3;
+  vec3 ei = corner == 0 ? edge1In : edge0In;
+  vec3 ej = corner == 2 ? edge1In : edge2In;
+  float det = ei.x * ej.y - ei.y * ej.x;
+  vec2 shift = vec2(0.0);
+  if (det != 0.0)
+  {
+    shift = WIDEN * vec2(ei.y - ej.y, ej.x - ei.x) / det;
+    float reach = length(shift);
+    if (reach > WIDEN_LIMIT)
+    {
+      shift *= WIDEN_LIMIT / reach;
+    }
+  }
   gl_Position = vertexClip;
+  gl_Position.xy += shift * (2.0 / viewportSize) * vertexClip.w;
 }
 )";
 
@@ -53,6 +84,9 @@ flat in vec4 frontPlane;
 flat in vec4 backPlane;
 flat in vec4 frontScalar;
 flat in vec4 backScalar;
+flat in vec3 edge0;
+flat in vec3 edge1;
+flat in vec3 edge2;
 uniform mat4 ndcToWorld;
 uniform vec2 viewportSize;
 // The points of the near and far planes seen at a window position are affine in it:
@@ -153,8 +187,20 @@ void addPiece(vec4 f, vec4 b, float len, inout vec3 color, inout float T, inout 
   depth += m;
 }
 
+// Whether the pixel centre lies inside edge e (zoo::CoversPixel).
+bool inside(vec3 e, vec2 at)
+{
+  float value = e.x * at.x + e.y * at.y + e.z;
+  return value > 0.0 || (value == 0.0 && (e.x > 0.0 || (e.x == 0.0 && e.y > 0.0)));
+}
+
 void main()
 {
+  if (!inside(edge0, gl_FragCoord.xy) || !inside(edge1, gl_FragCoord.xy) ||
+    !inside(edge2, gl_FragCoord.xy))
+  {
+    discard;
+  }
   vec2 ndc = 2.0 * gl_FragCoord.xy / viewportSize - 1.0;
   vec3 origin = nearAt0 + ndc.x * nearPerX + ndc.y * nearPerY;
   vec3 dir = farAt0 + ndc.x * farPerX + ndc.y * farPerY - origin;
@@ -416,6 +462,13 @@ bool FanCompositor::Begin(vtkOpenGLRenderWindow* window, int width, int height,
     static_cast<int>(offsetof(FanVertex, FrontScalar)), stride, VTK_FLOAT, 4, false);
   this->Array->AddAttributeArray(this->Program, this->Buffer, "backScalarIn",
     static_cast<int>(offsetof(FanVertex, BackScalar)), stride, VTK_FLOAT, 4, false);
+  const char* const edgeNames[3] = { "edge0In", "edge1In", "edge2In" };
+  for (int k = 0; k < 3; ++k)
+  {
+    this->Array->AddAttributeArray(this->Program, this->Buffer, edgeNames[k],
+      static_cast<int>(offsetof(FanVertex, Edges) + 3 * k * sizeof(float)), stride, VTK_FLOAT, 3,
+      false);
+  }
   return true;
 }
 

@@ -1,9 +1,12 @@
 // The OpenGL half of vtkZooProjectedCellMapper's hardware projection: composites the triangle
 // fans of zooCellFans.h, back to front as they come, into a float (RGBA32F) framebuffer with
-// premultiplied blending (dst = src + (1 - src alpha) dst). Each fragment intersects its own ray
-// with its polygon's front and back planes (exact thickness, perspective or parallel, clipped at
-// the near plane and at opaque geometry already in the window, whose depth comes as a texture),
-// evaluates the scalar's linear function on each, and integrates the segment between them: by
+// premultiplied blending (dst = src + (1 - src alpha) dst). The vertex shader widens each triangle
+// by a fraction of a pixel and the fragment shader keeps the pixel centres inside its exact edges
+// (FanVertex::Edges), so coverage does not depend on the rasterizer's snapping. Each fragment
+// intersects its own ray with its polygon's front and back planes (exact thickness, perspective
+// or parallel, clipped at the near plane and at opaque geometry already in the window, whose
+// depth comes as a texture), evaluates the scalar's linear function on each, and integrates the
+// segment between them: by
 // default (Frame::FragmentColors) split at the transfer function's nodes, each piece's front and
 // back colours weighed with Psi from a table sampled from the one integrator (zooPsiTable.h), as
 // zoo::IntegrateLinearSegment does on the CPU; else the optical depth from a 2,048-texel table

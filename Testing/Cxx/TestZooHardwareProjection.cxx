@@ -57,13 +57,13 @@ int TestZooHardwareProjection(int, char*[])
     bool Inside;
     double Tolerance; // on |alpha - (1 - exp(-tau L))| away from the silhouette
   };
-  // Measured (2026-12-15, llvmpipe), hexahedra / tetrahedra: parallel 6.1e-7 / 8.3e-5,
-  // perspective 5.6e-5 / 9.7e-5, inside 3.5e-7 / 4.4e-5. The few pixels above float rounding
-  // (three of 3262 for the tetrahedra in parallel) gain a little opacity: a pixel centre on a
-  // T-junction between neighbouring cells' fans (one splits an edge at a crossing point the other
-  // does not have) is covered twice, by a sliver whose thickness there is nearly 0.
-  const View views[] = { { "parallel", true, false, 2e-4 }, { "perspective", false, false, 2e-4 },
-    { "inside", false, true, 2e-4 } };
+  // Measured (2026-12-15, llvmpipe), hexahedra / tetrahedra: parallel 6.1e-7 / 1.0e-6,
+  // perspective 6.7e-7 / 1.0e-6, inside 3.5e-7 / 8.0e-7: float rounding. Before the fragments
+  // decided coverage by the triangles' exact edges (FanVertex::Edges), a few pixel centres next to
+  // a fan vertex (three of 3262 for the tetrahedra in parallel) were covered by the wrong polygon
+  // of a cell after the rasterizer's snapping and gained up to 9.7e-5.
+  const View views[] = { { "parallel", true, false, 5e-6 }, { "perspective", false, false, 5e-6 },
+    { "inside", false, true, 5e-6 } };
   for (bool tets : { false, true })
   {
     const zootest::BoxMesh box = zootest::MakeBox(5, 4, 3, tets, 0.25);
