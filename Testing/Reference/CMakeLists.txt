@@ -119,15 +119,16 @@ zoo_reference_test(ZooSoftwareCameraInside
 
 # Hardware projection (the default), each fragment integrating its colour over the transfer
 # function's nodes (FragmentColors, on by default): the scenes above, where the model is exact.
-# Measured (llvmpipe, 2026-12-15): RMSE 1e-7 to 5e-7 and max 1e-6 to 2.6e-5 on the single cells
-# and the slab (float arithmetic in the fragments), RMSE 2.5e-6 and max 5.4e-4 on vtk_post_tet at
-# 256x256 (where neighbouring fans meet); the bounds are a little above.
-zoo_mapper_scene_tests(Hardware 2e-6 1e-4 ${_zoo_exact_scenes})
+# Measured (llvmpipe, 2026-12-15, the fragments deciding coverage by exact edges): RMSE 1e-7 to
+# 5e-7 and max 1e-6 to 3.6e-6 on the single cells and the slab (float arithmetic in the
+# fragments), RMSE 2.2e-7 and max 8.5e-6 on vtk_post_tet at 256x256 (with the rasterizer
+# deciding coverage: 2.5e-6 and 5.4e-4); the bounds are a little above.
+zoo_mapper_scene_tests(Hardware 1e-6 1e-5 ${_zoo_exact_scenes})
 zoo_reference_test(ZooHardwareTetMesh
   ARGS --input "${_zoo_ref_data}/vtk_post_tet.vtu" --size 256x256 --exr ref.exr --stats ref.json
   PEER_ARGS --projection hardware
   CHECKS -DSTATS=ref.json -DEXR=ref.exr -DMIN_PIXELS_HIT=20000 -DPEER=zoo
-    -DMAX_RMSE=1e-5 -DMAX_ABS=2e-3)
+    -DMAX_RMSE=1e-6 -DMAX_ABS=5e-5)
 # The same with --fragment-colors off: colour integrated at the fan vertices and interpolated,
 # opacity exact per fragment. Its target is a fifth of vtk-pt's RMSE on the same scene (0.00733,
 # see AgreesWithBunyk above), 0.00147. Measured (2026-12-15): RMSE 0.00086, max 0.044.
