@@ -29,6 +29,7 @@
 #include "zooFaceAdjacency.h"
 #include "zooPolyhedron.h"
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <cmath>
@@ -1440,6 +1441,7 @@ int vtkZooCellDecomposition::RequestData(
   }
 
   std::map<int, vtkIdType> unsupported;
+  vtkIdType firstDegenerate = -1, repeatedIds = 0;
   bool hasPrisms = false;
   for (vtkIdType c = 0; c < numCells; ++c)
   {
@@ -1450,13 +1452,32 @@ int vtkZooCellDecomposition::RequestData(
     }
     else if (status == StatusDegenerate)
     {
-      ++this->NumberOfDegenerateCellsDropped;
+      if (this->NumberOfDegenerateCellsDropped++ == 0)
+      {
+        firstDegenerate = c;
+      }
+      const vtkIdType* ids = m.Ids(c);
+      const int n = m.Size(c);
+      bool repeated = false;
+      for (int i = 0; i < n && !repeated; ++i)
+      {
+        repeated = std::find(ids + i + 1, ids + n, ids[i]) != ids + n;
+      }
+      repeatedIds += repeated ? 1 : 0;
     }
     else
     {
       this->NumberOfInvertedCellsRepaired += m.Inverted[c];
     }
     hasPrisms = hasPrisms || m.Types[c] == VTK_PENTAGONAL_PRISM || m.Types[c] == VTK_HEXAGONAL_PRISM;
+  }
+  if (this->NumberOfDegenerateCellsDropped > 0)
+  {
+    vtkWarningMacro("Dropped " << this->NumberOfDegenerateCellsDropped << " degenerate cells ("
+                               << repeatedIds << " with a repeated point id, "
+                               << this->NumberOfDegenerateCellsDropped - repeatedIds
+                               << " of a volume below DegenerateVolumeTolerance; first: cell "
+                               << firstDegenerate << ").");
   }
   if (!unsupported.empty())
   {

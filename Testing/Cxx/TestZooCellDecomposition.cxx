@@ -648,6 +648,12 @@ void TestBadInput()
     Run run;
     vtkUnstructuredGrid* out = run.Execute(g);
     ZOO_CHECK(run.Filter->GetNumberOfDegenerateCellsDropped() == 3, "degenerate: three dropped");
+    ZOO_CHECK(run.Messages->Warnings == 1 &&
+        run.Messages->Last.find("Dropped 3 degenerate cells (2 with a repeated point id, 1 of a "
+                                "volume below DegenerateVolumeTolerance; first: cell 0)") !=
+          std::string::npos,
+      "degenerate: one warning with the count, the causes and the first cell (" +
+        run.Messages->Last + ")");
     ZOO_CHECK(out->GetNumberOfCells() == 1, "degenerate: one cell left");
     auto* orig = vtkIdTypeArray::SafeDownCast(out->GetCellData()->GetArray("vtkOriginalCellIds"));
     ZOO_CHECK(orig && orig->GetValue(0) == 3, "degenerate: the survivor is input cell 3");
