@@ -6,7 +6,9 @@
 // a fan of triangles whose vertices carry: clip coordinates of the front point (so depth and
 // interpolation are the front surface's), the segment's mean colour K = C_seg / alpha (exact at
 // the vertex, interpolated between), and, the same at every vertex of the polygon, the planes of
-// its front and back triangles and the scalar's linear function on each. From those the fragment
+// its front and back triangles and the scalar's linear function on each; and, the same at the
+// three vertices of a triangle, its edge functions on the window (which pixel centres it covers,
+// see FanVertex). From those the fragment
 // shader (zooFanCompositor) intersects its own ray with both planes, gets the exact thickness and
 // the exact scalars at entry and exit, and the optical depth of the extinction between them from
 // a fine table of its antiderivative: opacity is exact per pixel (up to float and the table), in
