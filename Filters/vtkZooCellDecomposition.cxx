@@ -156,11 +156,18 @@ struct MeshArrays
   std::vector<unsigned char> Types;
   std::vector<unsigned char> Status;
   std::vector<unsigned char> Inverted;
-  std::vector<unsigned char> Edited; // the cell's ids are in EditedIds
+  // 1: the cell's ids are in EditedIds; 2: also its size in CollapsedSizes (a collapsed cell's
+  // distinct corners)
+  std::vector<unsigned char> Edited;
   std::unordered_map<vtkIdType, std::array<vtkIdType, 12>> EditedIds;
+  std::unordered_map<vtkIdType, int> CollapsedSizes;
 
   const double* P(vtkIdType id) const { return this->X + 3 * id; } // an input point's
-  int Size(vtkIdType c) const { return static_cast<int>(this->Offsets[c + 1] - this->Offsets[c]); }
+  int Size(vtkIdType c) const
+  {
+    return this->Edited[c] == 2 ? this->CollapsedSizes.find(c)->second
+                                : static_cast<int>(this->Offsets[c + 1] - this->Offsets[c]);
+  }
   const vtkIdType* Ids(vtkIdType c) const
   {
     return this->Edited[c] ? this->EditedIds.find(c)->second.data()
@@ -404,6 +411,40 @@ enum class PolyhedronShape
   Invalid // `why` says what is wrong with its faces
 };
 
+// The face stream of a collapsed cell of fixed type `type` (corner ids `ids`, some repeated):
+// each face of its table with repeated neighbours merged, the faces left with fewer than three
+// points dropped. Returns the number of faces.
+vtkIdType CollapsedFaceStream(int type, const vtkIdType* ids, std::vector<vtkIdType>& stream)
+{
+  stream.clear();
+  const zoo::CellFaceTable* table = zoo::FaceTableOf(type);
+  vtkIdType faces = 0;
+  for (int f = 0; table && f < table->NumberOfFaces; ++f)
+  {
+    vtkIdType face[6];
+    int k = 0;
+    for (int i = 0; i < table->FaceSize[f]; ++i)
+    {
+      const vtkIdType id = ids[table->Faces[f][i]];
+      if (k == 0 || face[k - 1] != id)
+      {
+        face[k++] = id;
+      }
+    }
+    while (k > 1 && face[k - 1] == face[0])
+    {
+      --k;
+    }
+    if (k >= 3)
+    {
+      stream.push_back(k);
+      stream.insert(stream.end(), face, face + k);
+      ++faces;
+    }
+  }
+  return faces;
+}
+
 PolyhedronShape ClassifyPolyhedron(const double* const* x, const vtkIdType* ids, int n,
   vtkIdType nfaces, const vtkIdType* stream, const std::vector<vtkIdType>* canon,
   double planarity, double degenerate, zoo::PolyhedronFaceTable& t, bool& inverted,
@@ -530,6 +571,7 @@ struct ClassifyCounts
   vtkIdType Problem = 0;
   vtkIdType NonConvex = 0;
   std::vector<std::pair<vtkIdType, std::array<vtkIdType, 12>>> Edits; // cells given a new order
+  std::vector<std::pair<vtkIdType, int>> Collapsed; // and how many distinct corners, if collapsed
 };
 
 // Per-cell classification (parallel): normalizes, orients, and decides keep/split/drop. Reads
@@ -597,15 +639,29 @@ struct Classifier
       edited = true;
     }
     m.Status[c] = StatusDegenerate;
+    vtkIdType distinct[12];
+    int k = 0;
     for (int i = 0; i < n; ++i)
     {
-      for (int j = i + 1; j < n; ++j)
+      if (std::find(distinct, distinct + k, ids[i]) == distinct + k)
       {
-        if (ids[i] == ids[j])
-        {
-          return;
-        }
+        distinct[k++] = ids[i];
       }
+    }
+    if (k < n)
+    {
+      // A collapsed cell (corners merged: a hexahedron with an edge collapsed into a wedge, a
+      // prism with a face collapsed into a point): the polyhedron its distinct corners and the
+      // faces left make, classified and split like one (or dropped as degenerate there).
+      if (k >= 4 && !voxel && !quadratic)
+      {
+        counts.Edits.emplace_back(c, std::array<vtkIdType, 12>());
+        std::copy(distinct, distinct + k, counts.Edits.back().second.begin());
+        counts.Collapsed.emplace_back(c, k);
+        m.Status[c] = StatusPolyhedron;
+        m.Types[c] = VTK_POLYHEDRON;
+      }
+      return;
     }
     const int corners = t.NumberOfPoints;
     const double* x[12];
@@ -1127,6 +1183,7 @@ void vtkZooCellDecomposition::ResetStatistics()
   this->NumberOfPointsAdded = 0;
   this->NumberOfInvertedCellsRepaired = 0;
   this->NumberOfDegenerateCellsDropped = 0;
+  this->NumberOfCollapsedCells = 0;
   this->NumberOfUnsupportedCellsDropped = 0;
   this->NumberOfDuplicatePoints = 0;
   this->NumberOfQuadraticCellsPassed = 0;
@@ -1293,6 +1350,11 @@ int vtkZooCellDecomposition::RequestData(
       m.EditedIds.emplace(edit.first, edit.second);
       m.Edited[edit.first] = 1;
     }
+    for (const auto& collapsed : c.Collapsed)
+    {
+      m.CollapsedSizes.emplace(collapsed.first, collapsed.second);
+      m.Edited[collapsed.first] = 2;
+    }
     c.Edits.clear();
     c.Edits.shrink_to_fit();
   }
@@ -1306,6 +1368,7 @@ int vtkZooCellDecomposition::RequestData(
   vtkIdType notStarShaped = 0;
   std::string firstInvalid;
   std::vector<const double*> x;
+  std::vector<vtkIdType> collapsedStream;
   for (vtkIdType c = 0; c < numCells; ++c)
   {
     if (m.Status[c] != StatusPolyhedron)
@@ -1314,7 +1377,17 @@ int vtkZooCellDecomposition::RequestData(
     }
     vtkIdType nfaces = 0;
     const vtkIdType* stream = nullptr;
-    input->GetFaceStream(c, nfaces, stream);
+    const int inputType = input->GetCellType(c);
+    const bool collapsed = inputType != VTK_POLYHEDRON;
+    if (collapsed)
+    {
+      nfaces = CollapsedFaceStream(inputType, m.Conn + m.Offsets[c], collapsedStream);
+      stream = collapsedStream.data();
+    }
+    else
+    {
+      input->GetFaceStream(c, nfaces, stream);
+    }
     const int n = m.Size(c);
     const vtkIdType* ids = m.Ids(c);
     m.Corners(ids, n, x);
@@ -1324,6 +1397,11 @@ int vtkZooCellDecomposition::RequestData(
     const PolyhedronShape shape = ClassifyPolyhedron(x.data(), ids, n, nfaces, stream,
       this->MergeDuplicatePoints ? &canon : nullptr, this->PlanarityTolerance,
       this->DegenerateVolumeTolerance, table, inverted, why);
+    if (shape == PolyhedronShape::Invalid && collapsed)
+    {
+      m.Status[c] = StatusDegenerate; // its faces left enclose nothing
+      continue;
+    }
     if (shape == PolyhedronShape::Invalid)
     {
       m.Status[c] = StatusInvalidPolyhedron;
@@ -1341,9 +1419,10 @@ int vtkZooCellDecomposition::RequestData(
     }
     m.Inverted[c] = inverted ? 1 : 0;
     m.Status[c] = StatusSplit;
+    this->NumberOfCollapsedCells += collapsed ? 1 : 0;
     if (shape == PolyhedronShape::NonConvex)
     {
-      ++this->NumberOfNonConvexPolyhedra;
+      this->NumberOfNonConvexPolyhedra += collapsed ? 0 : 1;
       ++this->NumberOfProblemCells;
       ++this->NumberOfNonConvexCells;
       const double size = CellSize(x.data(), n);
@@ -1474,9 +1553,10 @@ int vtkZooCellDecomposition::RequestData(
   if (this->NumberOfDegenerateCellsDropped > 0)
   {
     vtkWarningMacro("Dropped " << this->NumberOfDegenerateCellsDropped << " degenerate cells ("
-                               << repeatedIds << " with a repeated point id, "
+                               << repeatedIds << " with fewer than four distinct corners, "
                                << this->NumberOfDegenerateCellsDropped - repeatedIds
-                               << " of a volume below DegenerateVolumeTolerance; first: cell "
+                               << " enclosing no volume (below DegenerateVolumeTolerance); "
+                                  "first: cell "
                                << firstDegenerate << ").");
   }
   if (!unsupported.empty())
@@ -2002,6 +2082,7 @@ int vtkZooCellDecomposition::RequestData(
   AddStatistic(fd, "NumberOfPointsAdded", this->NumberOfPointsAdded);
   AddStatistic(fd, "NumberOfInvertedCellsRepaired", this->NumberOfInvertedCellsRepaired);
   AddStatistic(fd, "NumberOfDegenerateCellsDropped", this->NumberOfDegenerateCellsDropped);
+  AddStatistic(fd, "NumberOfCollapsedCells", this->NumberOfCollapsedCells);
   AddStatistic(fd, "NumberOfUnsupportedCellsDropped", this->NumberOfUnsupportedCellsDropped);
   AddStatistic(fd, "NumberOfDuplicatePoints", this->NumberOfDuplicatePoints);
   AddStatistic(fd, "NumberOfQuadraticCellsPassed", this->NumberOfQuadraticCellsPassed);
@@ -2064,6 +2145,7 @@ void vtkZooCellDecomposition::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfCellsSplit: " << this->NumberOfCellsSplit << "\n";
   os << indent << "NumberOfPointsAdded: " << this->NumberOfPointsAdded << "\n";
   os << indent << "NumberOfInvertedCellsRepaired: " << this->NumberOfInvertedCellsRepaired << "\n";
+  os << indent << "NumberOfCollapsedCells: " << this->NumberOfCollapsedCells << "\n";
   os << indent << "NumberOfDegenerateCellsDropped: " << this->NumberOfDegenerateCellsDropped
      << "\n";
   os << indent << "NumberOfUnsupportedCellsDropped: " << this->NumberOfUnsupportedCellsDropped

@@ -26,8 +26,14 @@
  *   the optional TetGen module) with their faces triangulated by the lowest-id rule, or, when
  *   none is set, dropped and counted with a warning. Kept neighbours sharing a quad with a
  *   polyhedron going to the tetrahedralizer are split so that both sides have the same triangles.
- * - Dropped: degenerate cells (a repeated point id, or |volume| below
- *   DegenerateVolumeTolerance x (bounding-box diagonal)^3), and every other cell type (vertices,
+ * - Collapsed cells (a fixed type with a repeated point id, e.g. a hexahedron with an edge
+ *   collapsed into a wedge, a prism with a face collapsed into a point) are split as the
+ *   polyhedron their distinct corners and remaining faces make (each face with its repeated
+ *   neighbours merged, faces of fewer than three points gone), counted in
+ *   GetNumberOfCollapsedCells().
+ * - Dropped: degenerate cells (fewer than four distinct corners, or |volume| below
+ *   DegenerateVolumeTolerance x (bounding-box diagonal)^3), with one warning giving the count of
+ *   each and the first such cell, and every other cell type (vertices,
  *   lines, 2D cells, higher-order cells other than the quadratic tetrahedron). A run
  *   that drops unsupported cells issues one warning naming the types and counts: this filter feeds
  *   a volume renderer, for which such cells have no volume (2D, 1D) or no exact linear model.
@@ -178,6 +184,7 @@ public:
   vtkGetMacro(NumberOfPointsAdded, vtkIdType);
   vtkGetMacro(NumberOfInvertedCellsRepaired, vtkIdType);
   vtkGetMacro(NumberOfDegenerateCellsDropped, vtkIdType);
+  vtkGetMacro(NumberOfCollapsedCells, vtkIdType);
   vtkGetMacro(NumberOfUnsupportedCellsDropped, vtkIdType);
   vtkGetMacro(NumberOfDuplicatePoints, vtkIdType);
   vtkGetMacro(NumberOfQuadraticCellsPassed, vtkIdType);
@@ -215,6 +222,7 @@ protected:
   vtkIdType NumberOfPointsAdded = 0;
   vtkIdType NumberOfInvertedCellsRepaired = 0;
   vtkIdType NumberOfDegenerateCellsDropped = 0;
+  vtkIdType NumberOfCollapsedCells = 0;
   vtkIdType NumberOfUnsupportedCellsDropped = 0;
   vtkIdType NumberOfDuplicatePoints = 0;
   vtkIdType NumberOfQuadraticCellsPassed = 0;

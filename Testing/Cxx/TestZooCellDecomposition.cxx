@@ -649,14 +649,43 @@ void TestBadInput()
     vtkUnstructuredGrid* out = run.Execute(g);
     ZOO_CHECK(run.Filter->GetNumberOfDegenerateCellsDropped() == 3, "degenerate: three dropped");
     ZOO_CHECK(run.Messages->Warnings == 1 &&
-        run.Messages->Last.find("Dropped 3 degenerate cells (2 with a repeated point id, 1 of a "
-                                "volume below DegenerateVolumeTolerance; first: cell 0)") !=
+        run.Messages->Last.find("Dropped 3 degenerate cells (1 with fewer than four distinct "
+                                "corners, 2 enclosing no volume (below "
+                                "DegenerateVolumeTolerance); first: cell 0)") !=
           std::string::npos,
       "degenerate: one warning with the count, the causes and the first cell (" +
         run.Messages->Last + ")");
     ZOO_CHECK(out->GetNumberOfCells() == 1, "degenerate: one cell left");
     auto* orig = vtkIdTypeArray::SafeDownCast(out->GetCellData()->GetArray("vtkOriginalCellIds"));
     ZOO_CHECK(orig && orig->GetValue(0) == 3, "degenerate: the survivor is input cell 3");
+  }
+  // Collapsed: a hexahedron with two top corners merged into the others (a wedge, volume 1/2)
+  // and one with its whole top merged into one point (a pyramid, volume 1/3) are decomposed as
+  // the polyhedra they are, not dropped.
+  {
+    vtkNew<vtkUnstructuredGrid> g = MakeGrid(TwoCubes(0.0));
+    AddCell(g, VTK_HEXAHEDRON, { 0, 1, 2, 3, 4, 4, 7, 7 });
+    AddCell(g, VTK_HEXAHEDRON, { 4, 5, 6, 7, 8, 8, 8, 8 });
+    Run run;
+    vtkUnstructuredGrid* out = run.Execute(g);
+    ZOO_CHECK(run.Filter->GetNumberOfCollapsedCells() == 2 &&
+        run.Filter->GetNumberOfDegenerateCellsDropped() == 0 && run.Messages->Warnings == 0,
+      "collapsed: two decomposed, none dropped, no warning");
+    double minVolume = 0.0;
+    const double volume = zoo::GridVolume(out, &minVolume);
+    ZOO_CHECK(std::fabs(volume - (0.5 + 1.0 / 3.0)) < 1e-12 && minVolume > 0.0,
+      "collapsed: the children fill the wedge and the pyramid (volume " + std::to_string(volume) +
+        ")");
+    Conforming(out, "collapsed");
+    auto* orig = vtkIdTypeArray::SafeDownCast(out->GetCellData()->GetArray("vtkOriginalCellIds"));
+    bool both = orig && orig->GetNumberOfTuples() == out->GetNumberOfCells();
+    vtkIdType fromFirst = 0;
+    for (vtkIdType c = 0; both && c < out->GetNumberOfCells(); ++c)
+    {
+      fromFirst += orig->GetValue(c) == 0 ? 1 : 0;
+    }
+    ZOO_CHECK(both && fromFirst > 0 && fromFirst < out->GetNumberOfCells(),
+      "collapsed: children of both cells");
   }
   // NaN: an error naming the point, empty output.
   {

@@ -51,6 +51,36 @@ class CellDecompositionTest(unittest.TestCase):
         self.assertEqual(out.GetNumberOfCells(), f.GetNumberOfOutputCellsOfType(vtk.VTK_TETRA))
         self.assertEqual(f.GetNumberOfCellsSplit(), grid.GetNumberOfCells())
 
+    def test_collapsed_and_degenerate_cells(self):
+        # A unit cube's corners; a hexahedron with its top collapsed into one corner (a pyramid)
+        # is decomposed, one with only three distinct corners is dropped with one warning.
+        points = vtk.vtkPoints()
+        for p in [(0, 0, 0), (1, 0, 0), (1, 1, 0), (0, 1, 0), (0, 0, 1)]:
+            points.InsertNextPoint(p)
+        grid = vtk.vtkUnstructuredGrid()
+        grid.SetPoints(points)
+        for ids in ([0, 1, 2, 3, 4, 4, 4, 4], [0, 1, 1, 1, 4, 4, 4, 4]):
+            grid.InsertNextCell(vtk.VTK_HEXAHEDRON, len(ids), ids)
+        warnings = []
+        f = zoovolume.vtkZooCellDecomposition()
+        f.AddObserver("WarningEvent", lambda obj, event: warnings.append(event))
+        f.SetInputData(grid)
+        f.Update()
+        out = f.GetOutput()
+        self.assertEqual(f.GetNumberOfCollapsedCells(), 1)
+        self.assertEqual(self.stat(out, "NumberOfCollapsedCells"), 1)
+        self.assertEqual(f.GetNumberOfDegenerateCellsDropped(), 1)
+        self.assertEqual(len(warnings), 1)
+        volume = 0.0
+        for c in range(out.GetNumberOfCells()):
+            tets = vtk.vtkIdList()
+            tet_points = vtk.vtkPoints()
+            out.GetCell(c).Triangulate(0, tets, tet_points)
+            for t in range(0, tet_points.GetNumberOfPoints(), 4):
+                corners = [tet_points.GetPoint(t + k) for k in range(4)]
+                volume += abs(vtk.vtkTetra.ComputeVolume(*corners))
+        self.assertAlmostEqual(volume, 1.0 / 3.0, places=12)
+
     def test_duplicates_reported(self):
         observer_hits = []
         reader = vtk.vtkXMLUnstructuredGridReader()
