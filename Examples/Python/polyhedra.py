@@ -2,7 +2,8 @@
 """Example: a polyhedral mesh (VTK_POLYHEDRON cells, e.g. from vtkOpenFOAMReader with
 DecomposePolyhedraOff, or a .vtu) through vtkZooCellDecomposition: convex polyhedra coned, the
 non-convex ones split from a centre point, the rest tetrahedralized by TetGen when the optional
-TetGen module is built, and the statistics printed.
+TetGen module is built, and the statistics printed. Collapsed cells of the fixed types (a repeated
+point id: a hexahedron with an edge collapsed into a wedge) take the same path as polyhedra.
 
     /usr/bin/python3 polyhedra.py MESH.vtu [OUTPUT.vtu]
 
@@ -30,11 +31,12 @@ def main(mesh, output=None):
     decomposition.Update()
     d = decomposition
     print("%d cells in (%d polyhedra), %d out; %d non-convex polyhedra, %d tetrahedralized, "
-          "%d dropped; %d points added" % (
+          "%d dropped; %d points added; %d collapsed cells split, %d degenerate dropped" % (
               d.GetNumberOfInputCells(), d.GetNumberOfInputCellsOfType(vtk.VTK_POLYHEDRON),
               d.GetNumberOfOutputCells(), d.GetNumberOfNonConvexPolyhedra(),
               d.GetNumberOfPolyhedraTetrahedralized(), d.GetNumberOfPolyhedraDropped(),
-              d.GetNumberOfPointsAdded()))
+              d.GetNumberOfPointsAdded(), d.GetNumberOfCollapsedCells(),
+              d.GetNumberOfDegenerateCellsDropped()))
     if output:
         writer = vtk.vtkXMLUnstructuredGridWriter()
         writer.SetFileName(output)
