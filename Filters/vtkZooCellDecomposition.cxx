@@ -882,7 +882,37 @@ struct CellSplitter
     std::vector<std::pair<vtkIdType, int>> Corners;
     std::vector<double> Weights;
     std::vector<const double*> X;
+    std::vector<vtkIdType> Faces;
   };
+
+  // Polyhedron c as a vtkPolyhedron (in s.Cell), for its mean value coordinates: the input's
+  // cell, or for a collapsed cell of a fixed type the polyhedron of its distinct corners and
+  // remaining faces (as it was classified).
+  vtkPolyhedron* PolyhedronCell(vtkIdType c, Scratch& s) const
+  {
+    const int type = this->Input->GetCellType(c);
+    if (type == VTK_POLYHEDRON)
+    {
+      this->Input->GetCell(c, s.Cell);
+      return static_cast<vtkPolyhedron*>(s.Cell->GetRepresentativeCell());
+    }
+    const MeshArrays& m = this->M;
+    const int n = m.Size(c);
+    const vtkIdType* ids = m.Ids(c);
+    s.Cell->SetCellTypeToPolyhedron();
+    s.Cell->GetPointIds()->SetNumberOfIds(n);
+    s.Cell->GetPoints()->SetNumberOfPoints(n);
+    for (int i = 0; i < n; ++i)
+    {
+      s.Cell->GetPointIds()->SetId(i, ids[i]);
+      s.Cell->GetPoints()->SetPoint(i, m.P(ids[i]));
+    }
+    const vtkIdType faces = CollapsedFaceStream(type, m.Conn + m.Offsets[c], s.Faces);
+    s.Faces.insert(s.Faces.begin(), faces);
+    s.Cell->SetFaces(s.Faces.data());
+    s.Cell->Initialize();
+    return static_cast<vtkPolyhedron*>(s.Cell->GetRepresentativeCell());
+  }
 
   void Split(vtkIdType c, SplitResult& r, Scratch& s) const
   {
@@ -999,10 +1029,9 @@ struct CellSplitter
     {
       std::copy(found->second.begin(), found->second.end(), p);
     }
-    this->Input->GetCell(c, s.Cell);
+    vtkPolyhedron* poly = this->PolyhedronCell(c, s);
     s.Weights.assign(std::max(16, n), 0.0);
-    static_cast<vtkPolyhedron*>(s.Cell->GetRepresentativeCell())
-      ->InterpolateFunctions(p, s.Weights.data());
+    poly->InterpolateFunctions(p, s.Weights.data());
     return s.Cell->GetPointIds();
   }
 
@@ -1074,8 +1103,7 @@ struct CellSplitter
     {
       return false;
     }
-    this->Input->GetCell(c, s.Cell);
-    auto* poly = static_cast<vtkPolyhedron*>(s.Cell->GetRepresentativeCell());
+    vtkPolyhedron* poly = this->PolyhedronCell(c, s);
     for (vtkIdType a = 0; a < added->GetNumberOfPoints(); ++a)
     {
       double p[3];
@@ -1357,6 +1385,8 @@ int vtkZooCellDecomposition::RequestData(
     }
     c.Edits.clear();
     c.Edits.shrink_to_fit();
+    c.Collapsed.clear();
+    c.Collapsed.shrink_to_fit();
   }
   // Polyhedra: read from their face streams and classified here, serially (they need the input's
   // face arrays), then split like any split cell (always: the sort and the projections take the
@@ -1419,7 +1449,6 @@ int vtkZooCellDecomposition::RequestData(
     }
     m.Inverted[c] = inverted ? 1 : 0;
     m.Status[c] = StatusSplit;
-    this->NumberOfCollapsedCells += collapsed ? 1 : 0;
     if (shape == PolyhedronShape::NonConvex)
     {
       this->NumberOfNonConvexPolyhedra += collapsed ? 0 : 1;
@@ -1555,7 +1584,8 @@ int vtkZooCellDecomposition::RequestData(
     vtkWarningMacro("Dropped " << this->NumberOfDegenerateCellsDropped << " degenerate cells ("
                                << repeatedIds << " with fewer than four distinct corners, "
                                << this->NumberOfDegenerateCellsDropped - repeatedIds
-                               << " enclosing no volume (below DegenerateVolumeTolerance); "
+                               << " enclosing no volume (below DegenerateVolumeTolerance) or no "
+                                  "closed surface; "
                                   "first: cell "
                                << firstDegenerate << ").");
   }
@@ -1743,7 +1773,15 @@ int vtkZooCellDecomposition::RequestData(
         r.Clear();
         continue;
       }
-      this->NumberOfPolyhedraTetrahedralized += r.Tetrahedralized ? 1 : 0;
+      // Collapsed cells of the fixed types take the polyhedron path: counted on their own.
+      if (input->GetCellType(c) == VTK_POLYHEDRON)
+      {
+        this->NumberOfPolyhedraTetrahedralized += r.Tetrahedralized ? 1 : 0;
+      }
+      else
+      {
+        ++this->NumberOfCollapsedCells;
+      }
       record(k, r, splitStatistics.Local());
     }
     this->UpdateProgress(0.5 + 0.2 * static_cast<double>(first + count) / splitCells.size());

@@ -60,9 +60,9 @@ inline bool CoversPixel(const float edges[3][3], float x, float y)
   {
     const float* e = edges[k];
     const float value = e[0] * x + e[1] * y + e[2];
-    if (value < 0.0f || (value == 0.0f && !(e[0] > 0.0f || (e[0] == 0.0f && e[1] > 0.0f))))
+    if (!(value > 0.0f || (value == 0.0f && (e[0] > 0.0f || (e[0] == 0.0f && e[1] > 0.0f)))))
     {
-      return false;
+      return false; // as the shader's inside(): a NaN is outside
     }
   }
   return true;

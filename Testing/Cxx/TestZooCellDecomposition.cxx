@@ -651,7 +651,8 @@ void TestBadInput()
     ZOO_CHECK(run.Messages->Warnings == 1 &&
         run.Messages->Last.find("Dropped 3 degenerate cells (1 with fewer than four distinct "
                                 "corners, 2 enclosing no volume (below "
-                                "DegenerateVolumeTolerance); first: cell 0)") !=
+                                "DegenerateVolumeTolerance) or no closed surface; first: cell "
+                                "0)") !=
           std::string::npos,
       "degenerate: one warning with the count, the causes and the first cell (" +
         run.Messages->Last + ")");

@@ -81,6 +81,36 @@ class CellDecompositionTest(unittest.TestCase):
                 volume += abs(vtk.vtkTetra.ComputeVolume(*corners))
         self.assertAlmostEqual(volume, 1.0 / 3.0, places=12)
 
+    def test_collapsed_cell_centre_interpolates(self):
+        # A non-convex hexahedron (its top corner 7 pulled down inside) with corner 4 merged into
+        # 7, away from the origin and scaled: split from a centre point, whose point data must
+        # come from the collapsed polyhedron's own interpolation (a linear field exactly).
+        corners = [(0, 0, 0), (1, 0, 0), (1, 1, 0), (0, 1, 0), (0, 0, 1), (1, 0, 1), (1, 1, 1),
+                   (0.5, 0.5, 0.3)]
+        points = vtk.vtkPoints()
+        points.SetDataTypeToDouble()
+        for p in corners:
+            points.InsertNextPoint(3.0 + 2.0 * p[0], -1.0 + 2.0 * p[1], 5.0 + 2.0 * p[2])
+        field = lambda x: x[0] + 2.0 * x[1] + 3.0 * x[2]
+        values = vtk.vtkDoubleArray()
+        values.SetName("f")
+        for i in range(points.GetNumberOfPoints()):
+            values.InsertNextValue(field(points.GetPoint(i)))
+        grid = vtk.vtkUnstructuredGrid()
+        grid.SetPoints(points)
+        grid.GetPointData().SetScalars(values)
+        ids = [0, 1, 2, 3, 7, 5, 6, 7]
+        grid.InsertNextCell(vtk.VTK_HEXAHEDRON, len(ids), ids)
+        f = zoovolume.vtkZooCellDecomposition()
+        f.SetInputData(grid)
+        f.Update()
+        out = f.GetOutput()
+        self.assertEqual(f.GetNumberOfCollapsedCells(), 1)
+        self.assertEqual(f.GetNumberOfPointsAdded(), 1)
+        added = out.GetNumberOfPoints() - 1
+        got = out.GetPointData().GetArray("f").GetValue(added)
+        self.assertAlmostEqual(got, field(out.GetPoint(added)), delta=1e-9)
+
     def test_duplicates_reported(self):
         observer_hits = []
         reader = vtk.vtkXMLUnstructuredGridReader()
