@@ -159,6 +159,12 @@ float psi(float a, float c)
   return mix(mix(p00, p10, f.x), mix(p01, p11, f.x), f.y);
 }
 
+// 1 - exp(-depth), by its series where the subtraction would lose digits.
+float opacityOf(float depth)
+{
+  return depth < 1e-3 ? depth * (1.0 - depth * (0.5 - depth / 6.0)) : 1.0 - exp(-depth);
+}
+
 // One piece of the segment, from front values f to back values b (colour, extinction) over
 // `len`, behind transmittance T: premultiplied colour C_f Front + C_b Back (zooSegmentIntegral.h),
 // the series for thin pieces.
@@ -267,12 +273,10 @@ void main()
     {
       addPiece(f, b, span != 0.0 ? (sb - at) / span * len : len, color, T, total);
     }
-    float alpha = total < 1e-3 ? total * (1.0 - total * (0.5 - total / 6.0)) : 1.0 - exp(-total);
-    gl_FragData[0] = vec4(color, alpha);
+    gl_FragData[0] = vec4(color, opacityOf(total));
     return;
   }
-  float depth = len * max(meanExtinction(sf, sb), 0.0);
-  float alpha = depth < 1e-3 ? depth * (1.0 - depth * (0.5 - depth / 6.0)) : 1.0 - exp(-depth);
+  float alpha = opacityOf(len * max(meanExtinction(sf, sb), 0.0));
   gl_FragData[0] = vec4(meanColor * alpha, alpha);
 }
 )";
