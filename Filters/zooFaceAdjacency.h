@@ -56,11 +56,11 @@ inline FaceKey MakeKey(const vtkIdType* ids, int n)
 }
 
 /// The point ids of a 3D linear zoo cell (`type`, `npts` ids `pts`) in the order its face table
-/// uses, into `local`, and that table into `table`: a voxel is taken as the hexahedron with the
-/// same points; other types are copied as they are. False (and nothing usable) when the cell is
-/// not a 3D linear zoo cell.
-inline bool GetCellCorners(int type, vtkIdType npts, const vtkIdType* pts,
-  std::array<vtkIdType, 12>& local, CellFaceTable& table)
+/// uses, into `local`; returns that table (FaceTableOf's, built once per type): a voxel is taken
+/// as the hexahedron with the same points; other types are copied as they are. nullptr (and
+/// nothing usable) when the cell is not a 3D linear zoo cell.
+inline const CellFaceTable* GetCellCorners(
+  int type, vtkIdType npts, const vtkIdType* pts, std::array<vtkIdType, 12>& local)
 {
   if (type == VTK_VOXEL && npts == 8)
   {
@@ -69,14 +69,15 @@ inline bool GetCellCorners(int type, vtkIdType npts, const vtkIdType* pts,
     {
       local[i] = pts[order[i]];
     }
-    return GetCellFaceTable(VTK_HEXAHEDRON, table);
+    return FaceTableOf(VTK_HEXAHEDRON);
   }
-  if (GetCellFaceTable(type, table) && npts >= table.NumberOfPoints && npts <= 12)
+  const CellFaceTable* table = FaceTableOf(type);
+  if (table && npts >= table->NumberOfPoints && npts <= 12)
   {
     std::copy(pts, pts + npts, local.begin());
-    return true;
+    return table;
   }
-  return false;
+  return nullptr;
 }
 
 /// Calls f(cellId, ids, n) for every outward face of every 3D linear zoo cell of `data` (voxels
@@ -93,7 +94,6 @@ vtkIdType ForEachCellFace(vtkDataSet* data, F&& f)
   auto* grid = vtkUnstructuredGrid::SafeDownCast(data);
   vtkCellArray* cells = grid ? grid->GetCells() : nullptr;
   vtkNew<vtkIdList> list;
-  CellFaceTable table;
   const vtkIdType numCells = data->GetNumberOfCells();
   for (vtkIdType c = 0; c < numCells; ++c)
   {
@@ -110,18 +110,19 @@ vtkIdType ForEachCellFace(vtkDataSet* data, F&& f)
       pts = list->GetPointer(0);
     }
     std::array<vtkIdType, 12> local;
-    if (!GetCellCorners(data->GetCellType(c), npts, pts, local, table))
+    const CellFaceTable* table = GetCellCorners(data->GetCellType(c), npts, pts, local);
+    if (!table)
     {
       ++unsupported;
       continue;
     }
-    for (int k = 0; k < table.NumberOfFaces; ++k)
+    for (int k = 0; k < table->NumberOfFaces; ++k)
     {
-      const int n = table.FaceSize[k];
+      const int n = table->FaceSize[k];
       vtkIdType ids[6];
       for (int i = 0; i < n; ++i)
       {
-        ids[i] = local[table.Faces[k][i]];
+        ids[i] = local[table->Faces[k][i]];
       }
       f(c, static_cast<const vtkIdType*>(ids), n);
     }

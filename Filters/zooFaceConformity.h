@@ -170,7 +170,6 @@ inline double GridVolume(
     return 0.0;
   }
   vtkCellArray* cells = grid->GetCells();
-  CellFaceTable table;
   std::array<std::array<double, 3>, 12> x;
   for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c)
   {
@@ -178,10 +177,12 @@ inline double GridVolume(
     const vtkIdType* pts;
     cells->GetCellAtId(c, npts, pts);
     std::array<vtkIdType, 12> local;
-    if (!GetCellCorners(grid->GetCellType(c), npts, pts, local, table))
+    const CellFaceTable* found = GetCellCorners(grid->GetCellType(c), npts, pts, local);
+    if (!found)
     {
       continue;
     }
+    const CellFaceTable& table = *found;
     for (int i = 0; i < table.NumberOfPoints; ++i)
     {
       grid->GetPoint(local[i], x[i].data());

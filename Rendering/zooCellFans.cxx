@@ -57,7 +57,7 @@ public:
 
   void Cell(vtkIdType cell)
   {
-    const CellFaceTable* table = CachedFaceTable(this->Mesh.Types[cell]);
+    const CellFaceTable* table = FaceTableOf(this->Mesh.Types[cell]);
     const vtkIdType* ids = this->Mesh.Connectivity + this->Mesh.Offsets[cell];
     const vtkIdType npts = this->Mesh.Offsets[cell + 1] - this->Mesh.Offsets[cell];
     if (!table || npts < table->NumberOfPoints)

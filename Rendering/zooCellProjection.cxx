@@ -44,30 +44,4 @@ void ProjectPoints(const RasterMesh& mesh, const RasterView& view, int threads,
   };
   ParallelFor(threads, work);
 }
-
-namespace
-{
-struct FaceTables
-{
-  FaceTables()
-  {
-    for (int type = 0; type < VTK_NUMBER_OF_CELL_TYPES; ++type)
-    {
-      Known[type] = GetCellFaceTable(type, Tables[type]);
-    }
-  }
-  bool Known[VTK_NUMBER_OF_CELL_TYPES];
-  CellFaceTable Tables[VTK_NUMBER_OF_CELL_TYPES];
-};
-}
-
-const CellFaceTable* CachedFaceTable(int type)
-{
-  static const FaceTables tables;
-  if (type < 0 || type >= VTK_NUMBER_OF_CELL_TYPES || !tables.Known[type])
-  {
-    return nullptr;
-  }
-  return &tables.Tables[type];
-}
 }

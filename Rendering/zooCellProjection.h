@@ -1,7 +1,6 @@
 // What the two cell projections of vtkZooProjectedCellMapper share (plain C++): the mesh and view
-// they are given, every point projected once per frame, the cached face tables, the affine
-// screen-space functions used for perspective-correct interpolation, and how a pixel measures
-// distance along its ray. zooCellRasterizer.h (software) and zooCellFans.h (hardware) build on it.
+// they are given, every point projected once per frame, the affine screen-space functions used
+// for perspective-correct interpolation, and how a pixel measures distance along its ray. zooCellRasterizer.h (software) and zooCellFans.h (hardware) build on it.
 #ifndef zooCellProjection_h
 #define zooCellProjection_h
 
@@ -57,8 +56,6 @@ struct ProjectedPoint
 void ProjectPoints(const RasterMesh& mesh, const RasterView& view, int threads,
   std::vector<ProjectedPoint>& projected);
 
-// The outward face table of a cell type, or nullptr for a type without one.
-const CellFaceTable* CachedFaceTable(int type);
 
 // An affine function of the pixel position: value = C + X x + Y y.
 struct Plane2

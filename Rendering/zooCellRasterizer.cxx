@@ -153,7 +153,7 @@ private:
         }
       }
       const vtkIdType cell = order[k];
-      const CellFaceTable* found = CachedFaceTable(this->Mesh.Types[cell]);
+      const CellFaceTable* found = FaceTableOf(this->Mesh.Types[cell]);
       if (!found)
       {
         stats.CellsUndrawable += countCells ? 1 : 0;
