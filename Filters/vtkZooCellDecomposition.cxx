@@ -168,6 +168,8 @@ struct MeshArrays
     return this->Edited[c] == 2 ? this->CollapsedSizes.find(c)->second
                                 : static_cast<int>(this->Offsets[c + 1] - this->Offsets[c]);
   }
+  // A cell of a fixed type with repeated corners, taken as the polyhedron of its distinct ones.
+  bool Collapsed(vtkIdType c) const { return this->Edited[c] == 2; }
   const vtkIdType* Ids(vtkIdType c) const
   {
     return this->Edited[c] ? this->EditedIds.find(c)->second.data()
@@ -411,13 +413,14 @@ enum class PolyhedronShape
   Invalid // `why` says what is wrong with its faces
 };
 
-// The face stream of a collapsed cell of fixed type `type` (corner ids `ids`, some repeated):
-// each face of its table with repeated neighbours merged, the faces left with fewer than three
-// points dropped. Returns the number of faces.
-vtkIdType CollapsedFaceStream(int type, const vtkIdType* ids, std::vector<vtkIdType>& stream)
+// The face stream of a collapsed cell of fixed type `type` (its `n` input ids `pts`, some
+// repeated; a voxel as the hexahedron): each face of its table with repeated neighbours merged,
+// the faces left with fewer than three points dropped. Returns the number of faces.
+vtkIdType CollapsedFaceStream(int type, int n, const vtkIdType* pts, std::vector<vtkIdType>& stream)
 {
   stream.clear();
-  const zoo::CellFaceTable* table = zoo::FaceTableOf(type);
+  std::array<vtkIdType, 12> ids;
+  const zoo::CellFaceTable* table = zoo::GetCellCorners(type, n, pts, ids);
   vtkIdType faces = 0;
   for (int f = 0; table && f < table->NumberOfFaces; ++f)
   {
@@ -572,6 +575,7 @@ struct ClassifyCounts
   vtkIdType NonConvex = 0;
   std::vector<std::pair<vtkIdType, std::array<vtkIdType, 12>>> Edits; // cells given a new order
   std::vector<std::pair<vtkIdType, int>> Collapsed; // and how many distinct corners, if collapsed
+  vtkIdType FewCorners = 0; // dropped: fewer than four distinct corners
 };
 
 // Per-cell classification (parallel): normalizes, orients, and decides keep/split/drop. Reads
@@ -653,7 +657,8 @@ struct Classifier
       // A collapsed cell (corners merged: a hexahedron with an edge collapsed into a wedge, a
       // prism with a face collapsed into a point): the polyhedron its distinct corners and the
       // faces left make, classified and split like one (or dropped as degenerate there).
-      if (k >= 4 && !voxel && !quadratic)
+      counts.FewCorners += k < 4 ? 1 : 0;
+      if (k >= 4 && !quadratic)
       {
         counts.Edits.emplace_back(c, std::array<vtkIdType, 12>());
         std::copy(distinct, distinct + k, counts.Edits.back().second.begin());
@@ -886,17 +891,16 @@ struct CellSplitter
   };
 
   // Polyhedron c as a vtkPolyhedron (in s.Cell), for its mean value coordinates: the input's
-  // cell, or for a collapsed cell of a fixed type the polyhedron of its distinct corners and
-  // remaining faces (as it was classified).
+  // cell, or for a collapsed cell of a fixed type the polyhedron of its distinct corners with the
+  // faces it was classified with.
   vtkPolyhedron* PolyhedronCell(vtkIdType c, Scratch& s) const
   {
-    const int type = this->Input->GetCellType(c);
-    if (type == VTK_POLYHEDRON)
+    const MeshArrays& m = this->M;
+    if (!m.Collapsed(c))
     {
       this->Input->GetCell(c, s.Cell);
       return static_cast<vtkPolyhedron*>(s.Cell->GetRepresentativeCell());
     }
-    const MeshArrays& m = this->M;
     const int n = m.Size(c);
     const vtkIdType* ids = m.Ids(c);
     s.Cell->SetCellTypeToPolyhedron();
@@ -907,8 +911,16 @@ struct CellSplitter
       s.Cell->GetPointIds()->SetId(i, ids[i]);
       s.Cell->GetPoints()->SetPoint(i, m.P(ids[i]));
     }
-    const vtkIdType faces = CollapsedFaceStream(type, m.Conn + m.Offsets[c], s.Faces);
-    s.Faces.insert(s.Faces.begin(), faces);
+    const zoo::PolyhedronFaceTable& table = this->Polyhedra.at(c);
+    s.Faces.assign(1, table.NumberOfFaces);
+    for (int f = 0; f < table.NumberOfFaces; ++f)
+    {
+      s.Faces.push_back(table.FaceSize[f]);
+      for (int k = 0; k < table.FaceSize[f]; ++k)
+      {
+        s.Faces.push_back(ids[table.Faces[f][k]]);
+      }
+    }
     s.Cell->SetFaces(s.Faces.data());
     s.Cell->Initialize();
     return static_cast<vtkPolyhedron*>(s.Cell->GetRepresentativeCell());
@@ -1367,6 +1379,7 @@ int vtkZooCellDecomposition::RequestData(
     output->Initialize();
     return 1;
   }
+  vtkIdType fewCorners = 0;
   for (ClassifyCounts& c : classifier.Counts)
   {
     this->NumberOfQuadFaces += c.QuadFaces;
@@ -1378,6 +1391,7 @@ int vtkZooCellDecomposition::RequestData(
       m.EditedIds.emplace(edit.first, edit.second);
       m.Edited[edit.first] = 1;
     }
+    fewCorners += c.FewCorners;
     for (const auto& collapsed : c.Collapsed)
     {
       m.CollapsedSizes.emplace(collapsed.first, collapsed.second);
@@ -1407,11 +1421,11 @@ int vtkZooCellDecomposition::RequestData(
     }
     vtkIdType nfaces = 0;
     const vtkIdType* stream = nullptr;
-    const int inputType = input->GetCellType(c);
-    const bool collapsed = inputType != VTK_POLYHEDRON;
+    const bool collapsed = m.Collapsed(c);
     if (collapsed)
     {
-      nfaces = CollapsedFaceStream(inputType, m.Conn + m.Offsets[c], collapsedStream);
+      nfaces = CollapsedFaceStream(input->GetCellType(c),
+        static_cast<int>(m.Offsets[c + 1] - m.Offsets[c]), m.Conn + m.Offsets[c], collapsedStream);
       stream = collapsedStream.data();
     }
     else
@@ -1451,7 +1465,7 @@ int vtkZooCellDecomposition::RequestData(
     m.Status[c] = StatusSplit;
     if (shape == PolyhedronShape::NonConvex)
     {
-      this->NumberOfNonConvexPolyhedra += collapsed ? 0 : 1;
+      ++this->NumberOfNonConvexPolyhedra;
       ++this->NumberOfProblemCells;
       ++this->NumberOfNonConvexCells;
       const double size = CellSize(x.data(), n);
@@ -1549,7 +1563,7 @@ int vtkZooCellDecomposition::RequestData(
   }
 
   std::map<int, vtkIdType> unsupported;
-  vtkIdType firstDegenerate = -1, repeatedIds = 0;
+  vtkIdType firstDegenerate = -1;
   bool hasPrisms = false;
   for (vtkIdType c = 0; c < numCells; ++c)
   {
@@ -1564,14 +1578,6 @@ int vtkZooCellDecomposition::RequestData(
       {
         firstDegenerate = c;
       }
-      const vtkIdType* ids = m.Ids(c);
-      const int n = m.Size(c);
-      bool repeated = false;
-      for (int i = 0; i < n && !repeated; ++i)
-      {
-        repeated = std::find(ids + i + 1, ids + n, ids[i]) != ids + n;
-      }
-      repeatedIds += repeated ? 1 : 0;
     }
     else
     {
@@ -1582,8 +1588,8 @@ int vtkZooCellDecomposition::RequestData(
   if (this->NumberOfDegenerateCellsDropped > 0)
   {
     vtkWarningMacro("Dropped " << this->NumberOfDegenerateCellsDropped << " degenerate cells ("
-                               << repeatedIds << " with fewer than four distinct corners, "
-                               << this->NumberOfDegenerateCellsDropped - repeatedIds
+                               << fewCorners << " with fewer than four distinct corners, "
+                               << this->NumberOfDegenerateCellsDropped - fewCorners
                                << " enclosing no volume (below DegenerateVolumeTolerance) or no "
                                   "closed surface; "
                                   "first: cell "
@@ -1773,15 +1779,8 @@ int vtkZooCellDecomposition::RequestData(
         r.Clear();
         continue;
       }
-      // Collapsed cells of the fixed types take the polyhedron path: counted on their own.
-      if (input->GetCellType(c) == VTK_POLYHEDRON)
-      {
-        this->NumberOfPolyhedraTetrahedralized += r.Tetrahedralized ? 1 : 0;
-      }
-      else
-      {
-        ++this->NumberOfCollapsedCells;
-      }
+      this->NumberOfPolyhedraTetrahedralized += r.Tetrahedralized ? 1 : 0;
+      this->NumberOfCollapsedCells += m.Collapsed(c) ? 1 : 0;
       record(k, r, splitStatistics.Local());
     }
     this->UpdateProgress(0.5 + 0.2 * static_cast<double>(first + count) / splitCells.size());

@@ -30,8 +30,9 @@
  *   collapsed into a wedge, a prism with a face collapsed into a point) are split as the
  *   polyhedron their distinct corners and remaining faces make (each face with its repeated
  *   neighbours merged, faces of fewer than three points gone; its added points interpolated by
- *   that polyhedron's mean value coordinates), counted in GetNumberOfCollapsedCells(). Voxels
- *   and quadratic tetrahedra with a repeated id are dropped as degenerate.
+ *   that polyhedron's mean value coordinates), counted in GetNumberOfCollapsedCells() and, having
+ *   taken the polyhedra's path, in their counters too (non-convex, tetrahedralized, dropped).
+ *   Quadratic tetrahedra with a repeated id are dropped as degenerate.
  * - Dropped: degenerate cells (fewer than four distinct corners, or |volume| below
  *   DegenerateVolumeTolerance x (bounding-box diagonal)^3), with one warning giving the count of
  *   each and the first such cell, and every other cell type (vertices,

@@ -688,6 +688,16 @@ void TestBadInput()
     ZOO_CHECK(both && fromFirst > 0 && fromFirst < out->GetNumberOfCells(),
       "collapsed: children of both cells");
   }
+  // The same wedge as a voxel (its own point order).
+  {
+    vtkNew<vtkUnstructuredGrid> g = MakeGrid(TwoCubes(0.0));
+    AddCell(g, VTK_VOXEL, { 0, 1, 3, 2, 4, 4, 7, 7 });
+    Run run;
+    vtkUnstructuredGrid* out = run.Execute(g);
+    const double volume = zoo::GridVolume(out);
+    ZOO_CHECK(run.Filter->GetNumberOfCollapsedCells() == 1 && std::fabs(volume - 0.5) < 1e-12,
+      "collapsed voxel: split, volume 1/2 (" + std::to_string(volume) + ")");
+  }
   // NaN: an error naming the point, empty output.
   {
     std::vector<double> x = TwoCubes(0.0);
