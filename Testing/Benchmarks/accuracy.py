@@ -21,7 +21,8 @@ import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from peers import DATASETS, MAPPERS, mapper_args, mapper_list  # noqa: E402  (one list of each)
+from peers import (DATASETS, MAPPERS, mapper_args, mapper_list, only_list,  # noqa: E402
+                   result_columns)
 
 VIEWS = {
     "A": ["--start-azimuth", "30", "--elevation", "25"],
@@ -69,7 +70,7 @@ def main():
     args = parser.parse_args()
     mappers = mapper_list(args.mappers)
     os.makedirs(args.out, exist_ok=True)
-    chosen = [d for d in DATASETS if not args.only or d[0] in args.only.split(",")]
+    chosen = only_list(DATASETS, args.only)
     results = []
     for name, array in chosen:
         path = os.path.join(args.data, name)
@@ -80,10 +81,10 @@ def main():
             common = ["--input", path, "--array", array, "--size", args.size] + camera
             ref = render_reference(args.bin, common, stem)
             if ref.returncode != 0:
-                print("%s %s: reference failed: %s" % (name, view, ref.stderr.strip()),
+                print("%s %s: reference failed: %s" % (name, view, error_line(ref)),
                       file=sys.stderr)
                 results.append({"dataset": name, "view": view, "mapper": "reference",
-                                 "error": ref.stderr.strip()})
+                                 "error": error_line(ref)})
                 continue
             with open(stem + "-reference.json") as f:
                 ref_stats = json.load(f)
@@ -116,8 +117,7 @@ def main():
 
 
 def print_table(results, mappers=None):
-    if mappers is None:  # the columns the results have, in their order
-        mappers = list(dict.fromkeys(r["mapper"] for r in results if r["mapper"] != "reference"))
+    mappers = result_columns(results, mappers)
     datasets = list(dict.fromkeys(r["dataset"] for r in results))
     print("| dataset | " + " | ".join(mappers) + " |")
     print("|---|" + "---|" * len(mappers))

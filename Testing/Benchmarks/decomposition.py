@@ -26,6 +26,9 @@ import subprocess
 import sys
 import time
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from peers import only_list  # noqa: E402  (one --only check)
+
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 MESHES = ["lox_post_tet6.vtu", "bluntfin_hex.vtu", "heating_coil_fluid_mixed.vtu"]
 HEX_MESHES = {"bluntfin_hex.vtu"}  # plus every generated grid
@@ -64,8 +67,7 @@ def main():
     inputs += [("hex-%d-L%g" % (min(sizes), float(l)),
                 ["--generate-hex", str(min(sizes)), "--wavelength", l] + generate)
                for l in args.sweep.split(",") if l]
-    if args.only:
-        inputs = [i for i in inputs if i[0] in args.only.split(",")]
+    inputs = only_list(inputs, args.only)
     for name, command in inputs:
         if command[0] == "--input" and not os.path.exists(command[1]):
             sys.exit("decomposition.py: error: %s not found (use --data)" % command[1])

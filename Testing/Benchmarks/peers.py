@@ -42,13 +42,36 @@ MAPPER_ARGS = {
 
 
 def mapper_list(text):
-    """The --mappers option's columns (comma-separated), checked."""
-    chosen = [m for m in text.split(",") if m]
+    """The --mappers option's columns (comma-separated, each once), checked."""
+    chosen = list(dict.fromkeys(m for m in text.split(",") if m))
     known = MAPPERS + [m for m in MAPPER_ARGS if m not in MAPPERS]
+    if not chosen:
+        sys.exit("error: --mappers lists no mapper (known: %s)" % ", ".join(known))
     for m in chosen:
         if m not in known:
             sys.exit("error: unknown mapper '%s' (known: %s)" % (m, ", ".join(known)))
     return chosen
+
+
+def only_list(items, only, name=lambda item: item[0]):
+    """The items named in --only (comma-separated; all without it), checked."""
+    if not only:
+        return list(items)
+    known = [name(i) for i in items]
+    wanted = [w for w in only.split(",") if w]
+    for w in wanted:
+        if w not in known:
+            sys.exit("error: unknown dataset '%s' in --only (known: %s)" % (w, ", ".join(known)))
+    if not wanted:
+        sys.exit("error: --only lists no dataset")
+    return [i for i in items if name(i) in wanted]
+
+
+def result_columns(results, mappers):
+    """The table's columns: `mappers`, else those the results have, in their order."""
+    if mappers is not None:
+        return mappers
+    return list(dict.fromkeys(r["mapper"] for r in results if r["mapper"] != "reference"))
 
 
 def mapper_args(mapper):
@@ -68,7 +91,7 @@ def main():
     mappers = mapper_list(args.mappers)
     render = os.path.join(ROOT, "build", "bin", "zoo-render")
     os.makedirs(args.out, exist_ok=True)
-    chosen = [d for d in DATASETS if not args.only or d[0] in args.only.split(",")]
+    chosen = only_list(DATASETS, args.only)
 
     results = []
     for name, array in chosen:
@@ -109,8 +132,7 @@ def main():
 
 def print_tables(results, mappers=None):
     """Markdown: one row per dataset, one column per peer (median frame s / peak RSS MB)."""
-    if mappers is None:  # the columns the results have, in their order
-        mappers = list(dict.fromkeys(r["mapper"] for r in results if r["mapper"] != "reference"))
+    mappers = result_columns(results, mappers)
     by_cell = {(r["dataset"], r["mapper"]): r for r in results}
     datasets = list(dict.fromkeys(r["dataset"] for r in results))
     print("| dataset | cells | " + " | ".join(mappers) + " |")

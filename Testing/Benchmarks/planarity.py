@@ -25,7 +25,7 @@ import time
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from accuracy import VIEWS, compare_images, render_reference, run  # noqa: E402  (one set of views)
-from peers import DATASETS  # noqa: E402
+from peers import DATASETS, only_list  # noqa: E402
 
 # The shared datasets with quad faces (the others have nothing for the tolerance to decide).
 QUAD_DATASETS = ["bluntfin_hex.vtu", "comb_hex.vtu", "disk_out_ref_hex.vtu",
@@ -58,7 +58,7 @@ def main():
     os.makedirs(args.out, exist_ok=True)
     tolerances = [t.strip() for t in args.tolerances.split(",") if t.strip()]
     arrays = dict(DATASETS)
-    chosen = [d for d in QUAD_DATASETS if not args.only or d in args.only.split(",")]
+    chosen = only_list(QUAD_DATASETS, args.only, name=lambda d: d)
     results = []
     for name in chosen:
         path = os.path.join(args.data, name)
