@@ -9,8 +9,6 @@
 #include "vtkType.h" // For vtkIdType
 
 #include <algorithm>
-#include <memory>
-#include <utility>
 
 #include <cstdint>
 #include <cstring>
@@ -186,8 +184,9 @@ inline vtkIdType CountDuplicatePoints(const double* x, vtkIdType n, vtkIdType* c
   {
     return 0;
   }
-  // 32-bit ids while they fit: 8 bytes a grouped point instead of 16.
-  return n < std::numeric_limits<std::int32_t>::max() / 2
+  // 32-bit ids (point ids and places in a bucket, both below n) while they fit: 8 bytes a
+  // grouped point instead of 16.
+  return n < std::numeric_limits<std::int32_t>::max()
     ? detail::CountDuplicatePoints<std::int32_t>(x, n, canon)
     : detail::CountDuplicatePoints<std::int64_t>(x, n, canon);
 }
