@@ -448,6 +448,103 @@ vtkIdType CollapsedFaceStream(int type, int n, const vtkIdType* pts, std::vector
   return faces;
 }
 
+// The fixed type a collapsed cell's face stream (CollapsedFaceStream) makes, when it is one: four
+// triangles a tetrahedron, a quadrilateral and four triangles a pyramid, two triangles and three
+// quadrilaterals a wedge; its corner ids into `ids` in that type's order (orientation left to
+// the volume test). 0 when the faces make none of these (or repeat a point).
+int CollapsedFixedType(const std::vector<vtkIdType>& stream, vtkIdType faces, vtkIdType ids[6])
+{
+  const vtkIdType* face[6];
+  int size[6], triangles = 0, quads = 0;
+  if (faces < 4 || faces > 5)
+  {
+    return 0;
+  }
+  const vtkIdType* at = stream.data();
+  for (vtkIdType f = 0; f < faces; ++f)
+  {
+    size[f] = static_cast<int>(*at++);
+    face[f] = at;
+    at += size[f];
+    for (int i = 0; i < size[f]; ++i)
+    {
+      if (std::find(face[f] + i + 1, face[f] + size[f], face[f][i]) != face[f] + size[f])
+      {
+        return 0;
+      }
+    }
+    triangles += size[f] == 3 ? 1 : 0;
+    quads += size[f] == 4 ? 1 : 0;
+  }
+  // The corner of face g not on face f (for the apexes).
+  auto offFace = [&](int f, int g) -> vtkIdType {
+    for (int i = 0; i < size[g]; ++i)
+    {
+      if (std::find(face[f], face[f] + size[f], face[g][i]) == face[f] + size[f])
+      {
+        return face[g][i];
+      }
+    }
+    return -1;
+  };
+  if (faces == 4 && triangles == 4)
+  {
+    ids[0] = face[0][0];
+    ids[1] = face[0][2];
+    ids[2] = face[0][1];
+    ids[3] = offFace(0, 1);
+    return ids[3] < 0 ? 0 : VTK_TETRA;
+  }
+  if (faces == 5 && quads == 1 && triangles == 4)
+  {
+    const int base = static_cast<int>(std::find(size, size + 5, 4) - size);
+    for (int i = 0; i < 4; ++i)
+    {
+      ids[i] = face[base][(4 - i) % 4]; // the outward base reversed: turning towards the apex
+    }
+    ids[4] = offFace(base, base == 0 ? 1 : 0);
+    return ids[4] < 0 ? 0 : VTK_PYRAMID;
+  }
+  if (faces == 5 && quads == 3 && triangles == 2)
+  {
+    int t[2], k = 0;
+    for (int f = 0; f < 5; ++f)
+    {
+      if (size[f] == 3)
+      {
+        t[k++] = f;
+      }
+    }
+    // Each corner of the first triangle joined to its partner on the second by a quad's edge.
+    for (int i = 0; i < 3; ++i)
+    {
+      const vtkIdType a = face[t[0]][i];
+      ids[i] = a;
+      ids[3 + i] = -1;
+      for (int f = 0; f < 5 && ids[3 + i] < 0; ++f)
+      {
+        for (int j = 0; size[f] == 4 && j < 4; ++j)
+        {
+          for (const vtkIdType b : { face[f][(j + 1) % 4], face[f][(j + 3) % 4] })
+          {
+            if (face[f][j] == a && std::find(face[t[1]], face[t[1]] + 3, b) != face[t[1]] + 3)
+            {
+              ids[3 + i] = b;
+            }
+          }
+        }
+      }
+      if (ids[3 + i] < 0)
+      {
+        return 0;
+      }
+    }
+    const bool distinct = ids[3] != ids[4] && ids[3] != ids[5] && ids[4] != ids[5];
+    return distinct ? VTK_WEDGE : 0;
+  }
+  return 0;
+}
+
 PolyhedronShape ClassifyPolyhedron(const double* const* x, const vtkIdType* ids, int n,
   vtkIdType nfaces, const vtkIdType* stream, const std::vector<vtkIdType>* canon,
   double planarity, double degenerate, zoo::PolyhedronFaceTable& t, bool& inverted,
@@ -575,7 +672,9 @@ struct ClassifyCounts
   vtkIdType NonConvex = 0;
   std::vector<std::pair<vtkIdType, std::array<vtkIdType, 12>>> Edits; // cells given a new order
   std::vector<std::pair<vtkIdType, int>> Collapsed; // and how many distinct corners, if collapsed
-  vtkIdType FewCorners = 0; // dropped: fewer than four distinct corners
+  vtkIdType FewCorners = 0;       // dropped: fewer than four distinct corners
+  vtkIdType CollapsedToFixed = 0; // collapsed cells classified as a tetrahedron, pyramid or wedge
+  std::vector<vtkIdType> Stream;  // scratch: a collapsed cell's faces
 };
 
 // Per-cell classification (parallel): normalizes, orients, and decides keep/split/drop. Reads
@@ -624,13 +723,12 @@ struct Classifier
     }
     const bool voxel = type == VTK_VOXEL;
     const zoo::CellFaceTable* table = zoo::FaceTableOf(voxel ? VTK_HEXAHEDRON : type);
-    const int n = m.Size(c);
+    int n = m.Size(c);
     const bool quadratic = type == VTK_QUADRATIC_TETRA;
     if (!table || n != (quadratic ? 10 : table->NumberOfPoints))
     {
       return;
     }
-    const zoo::CellFaceTable& t = *table;
     vtkIdType ids[12];
     std::copy(m.Conn + m.Offsets[c], m.Conn + m.Offsets[c] + n, ids);
     bool edited = false;
@@ -652,22 +750,39 @@ struct Classifier
         distinct[k++] = ids[i];
       }
     }
+    bool collapsed = false;
     if (k < n)
     {
-      // A collapsed cell (corners merged: a hexahedron with an edge collapsed into a wedge, a
-      // prism with a face collapsed into a point): the polyhedron its distinct corners and the
-      // faces left make, classified and split like one (or dropped as degenerate there).
+      // A collapsed cell (corners merged: a hexahedron with edges collapsed into a wedge, a
+      // prism with a face collapsed into a point): the cell its distinct corners and the faces
+      // left make, classified below as that type when it is a tetrahedron, pyramid or wedge,
+      // else classified and split as a polyhedron (or dropped as degenerate there).
       counts.FewCorners += k < 4 ? 1 : 0;
-      if (k >= 4 && !quadratic)
+      if (k < 4 || quadratic)
       {
+        return;
+      }
+      const vtkIdType faces = CollapsedFaceStream(type, n, ids, counts.Stream);
+      vtkIdType fixedIds[6];
+      const int fixed = CollapsedFixedType(counts.Stream, faces, fixedIds);
+      if (!fixed)
+      {
+        counts.Collapsed.emplace_back(c, k);
         counts.Edits.emplace_back(c, std::array<vtkIdType, 12>());
         std::copy(distinct, distinct + k, counts.Edits.back().second.begin());
-        counts.Collapsed.emplace_back(c, k);
         m.Status[c] = StatusPolyhedron;
         m.Types[c] = VTK_POLYHEDRON;
+        return;
       }
-      return;
+      type = fixed;
+      m.Types[c] = static_cast<unsigned char>(fixed);
+      table = zoo::FaceTableOf(fixed);
+      n = k;
+      std::copy(fixedIds, fixedIds + k, ids);
+      collapsed = true;
+      edited = true;
     }
+    const zoo::CellFaceTable& t = *table;
     const int corners = t.NumberOfPoints;
     const double* x[12];
     for (int i = 0; i < corners; ++i)
@@ -694,6 +809,11 @@ struct Classifier
     {
       counts.Edits.emplace_back(c, std::array<vtkIdType, 12>());
       std::copy(ids, ids + n, counts.Edits.back().second.begin());
+    }
+    if (collapsed)
+    {
+      counts.Collapsed.emplace_back(c, n);
+      ++counts.CollapsedToFixed;
     }
     if (quadratic)
     {
@@ -1392,6 +1512,7 @@ int vtkZooCellDecomposition::RequestData(
       m.Edited[edit.first] = 1;
     }
     fewCorners += c.FewCorners;
+    this->NumberOfCollapsedCells += c.CollapsedToFixed;
     for (const auto& collapsed : c.Collapsed)
     {
       m.CollapsedSizes.emplace(collapsed.first, collapsed.second);

@@ -26,13 +26,15 @@
  *   the optional TetGen module) with their faces triangulated by the lowest-id rule, or, when
  *   none is set, dropped and counted with a warning. Kept neighbours sharing a quad with a
  *   polyhedron going to the tetrahedralizer are split so that both sides have the same triangles.
- * - Collapsed cells (a fixed type with a repeated point id, e.g. a hexahedron with an edge
- *   collapsed into a wedge, a prism with a face collapsed into a point) are split as the
- *   polyhedron their distinct corners and remaining faces make (each face with its repeated
- *   neighbours merged, faces of fewer than three points gone; its added points interpolated by
- *   that polyhedron's mean value coordinates), counted in GetNumberOfCollapsedCells() and, having
- *   taken the polyhedra's path, in their counters too (non-convex, tetrahedralized, dropped).
- *   Quadratic tetrahedra with a repeated id are dropped as degenerate.
+ * - Collapsed cells (a fixed type with a repeated point id, e.g. a hexahedron with two edges
+ *   collapsed into a wedge, a prism with a face collapsed into a point) become the cell their
+ *   distinct corners and remaining faces make (each face with its repeated neighbours merged,
+ *   faces of fewer than three points gone): a tetrahedron, pyramid or wedge is classified as
+ *   that type (kept when convex and planar); any other shape is split as a polyhedron (its added
+ *   points interpolated by that polyhedron's mean value coordinates) and counted in the
+ *   polyhedron counters too (non-convex, tetrahedralized, dropped). All are counted in
+ *   GetNumberOfCollapsedCells(). Quadratic tetrahedra with a repeated id are dropped as
+ *   degenerate.
  * - Dropped: degenerate cells (fewer than four distinct corners, or |volume| below
  *   DegenerateVolumeTolerance x (bounding-box diagonal)^3), with one warning giving the count of
  *   each and the first such cell, and every other cell type (vertices,

@@ -661,8 +661,8 @@ void TestBadInput()
     ZOO_CHECK(orig && orig->GetValue(0) == 3, "degenerate: the survivor is input cell 3");
   }
   // Collapsed: a hexahedron with two top corners merged into the others (a wedge, volume 1/2)
-  // and one with its whole top merged into one point (a pyramid, volume 1/3) are decomposed as
-  // the polyhedra they are, not dropped.
+  // and one with its whole top merged into one point (a pyramid, volume 1/3) are kept as the
+  // cells they are, not dropped.
   {
     vtkNew<vtkUnstructuredGrid> g = MakeGrid(TwoCubes(0.0));
     AddCell(g, VTK_HEXAHEDRON, { 0, 1, 2, 3, 4, 4, 7, 7 });
@@ -678,6 +678,10 @@ void TestBadInput()
       "collapsed: the children fill the wedge and the pyramid (volume " + std::to_string(volume) +
         ")");
     Conforming(out, "collapsed");
+    ZOO_CHECK(out->GetNumberOfCells() == 2 &&
+        run.Filter->GetNumberOfOutputCellsOfType(VTK_WEDGE) == 1 &&
+        run.Filter->GetNumberOfOutputCellsOfType(VTK_PYRAMID) == 1,
+      "collapsed: kept as the wedge and the pyramid they are");
     auto* orig = vtkIdTypeArray::SafeDownCast(out->GetCellData()->GetArray("vtkOriginalCellIds"));
     bool both = orig && orig->GetNumberOfTuples() == out->GetNumberOfCells();
     vtkIdType fromFirst = 0;
@@ -688,6 +692,19 @@ void TestBadInput()
     ZOO_CHECK(both && fromFirst > 0 && fromFirst < out->GetNumberOfCells(),
       "collapsed: children of both cells");
   }
+  // A hexahedron collapsed into a tetrahedron (volume 1/6).
+  {
+    vtkNew<vtkUnstructuredGrid> g = MakeGrid(TwoCubes(0.0));
+    AddCell(g, VTK_HEXAHEDRON, { 0, 1, 2, 2, 4, 4, 4, 4 });
+    Run run;
+    vtkUnstructuredGrid* out = run.Execute(g);
+    double minVolume = 0.0;
+    const double volume = zoo::GridVolume(out, &minVolume);
+    ZOO_CHECK(run.Filter->GetNumberOfCollapsedCells() == 1 && out->GetNumberOfCells() == 1 &&
+        out->GetCellType(0) == VTK_TETRA && std::fabs(volume - 1.0 / 6.0) < 1e-12 &&
+        minVolume > 0.0,
+      "collapsed into a tetrahedron: kept as one, volume 1/6 (" + std::to_string(volume) + ")");
+  }
   // The same wedge as a voxel (its own point order).
   {
     vtkNew<vtkUnstructuredGrid> g = MakeGrid(TwoCubes(0.0));
@@ -695,8 +712,9 @@ void TestBadInput()
     Run run;
     vtkUnstructuredGrid* out = run.Execute(g);
     const double volume = zoo::GridVolume(out);
-    ZOO_CHECK(run.Filter->GetNumberOfCollapsedCells() == 1 && std::fabs(volume - 0.5) < 1e-12,
-      "collapsed voxel: split, volume 1/2 (" + std::to_string(volume) + ")");
+    ZOO_CHECK(run.Filter->GetNumberOfCollapsedCells() == 1 && std::fabs(volume - 0.5) < 1e-12 &&
+        run.Filter->GetNumberOfOutputCellsOfType(VTK_WEDGE) == 1,
+      "collapsed voxel: a wedge, volume 1/2 (" + std::to_string(volume) + ")");
   }
   // NaN: an error naming the point, empty output.
   {
