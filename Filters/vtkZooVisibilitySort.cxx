@@ -263,7 +263,7 @@ bool vtkZooVisibilitySort::BuildAdjacency()
   in.SortedInput = nullptr; // the order must be recomputed
   if (adj.TooLarge)
   {
-    vtkErrorMacro("the input has 2^31 cells or points or more; cells are handed out by id");
+    vtkErrorMacro("the input has 2^31 cells, points or cell faces or more; cells are handed out by id");
   }
   in.CheckConvexity(this->Input);
   this->AdjacencySeconds = Seconds(start);

@@ -3,15 +3,16 @@
 // keyed by their sorted point ids, and, built from them once per mesh, the compact
 // view-independent adjacency the visibility sort walks.
 //
-// - ForEachCellFace(grid, f): calls f(cellId, ids, n) for every face of every supported cell
-//   (outward winding, voxels read as hexahedra); returns the number of unsupported cells.
+// - CellFaceReader: the faces of one cell at a time (outward winding, voxels read as hexahedra).
+// - ForEachCellFace(grid, f): calls f(cellId, ids, n) for every face of every supported cell;
+//   returns the number of unsupported cells.
 // - FaceKey / MakeKey / FaceKeyHash: the face identity (size, then the sorted ids).
 // - FaceAdjacency / BuildFaceAdjacency: interior faces (two cells) with the three corners that
 //   span their plane, oriented out of the first cell; per cell the list of its interior faces;
 //   exterior faces (one cell, including both sides of a duplicated-point seam) with their cell
 //   and all their corners; faces of more than two cells (non-manifold) become exterior faces of
 //   each of their cells and are counted. 32-bit indices: BuildFaceAdjacency refuses meshes of
-//   2^31 cells or points or more.
+//   2^31 cells, points or face uses or more.
 #ifndef zooFaceAdjacency_h
 #define zooFaceAdjacency_h
 
@@ -22,10 +23,11 @@
 #include "vtkUnstructuredGrid.h" // For vtkUnstructuredGrid
 #include "zooCellTopology.h"     // For the face tables
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <limits>
-#include <unordered_map>
+#include <utility>
 #include <vector>
 
 namespace zoo
@@ -80,6 +82,57 @@ inline const CellFaceTable* GetCellCorners(
   return nullptr;
 }
 
+/// Reads the faces of the cells of a dataset one cell at a time: Read(c) takes cell c's corners
+/// (from a vtkUnstructuredGrid's cell array in place, else through GetCellPoints) and returns its
+/// face table, nullptr when it is not a 3D linear zoo cell (then nothing else is usable); Face(k,
+/// ids) gives face k of the cell last read in outward winding (voxels as hexahedra, quadratic
+/// tetrahedra by their corner faces) and returns its number of corners.
+class CellFaceReader
+{
+public:
+  explicit CellFaceReader(vtkDataSet* data)
+    : Data(data)
+  {
+    auto* grid = vtkUnstructuredGrid::SafeDownCast(data);
+    this->Cells = grid ? grid->GetCells() : nullptr;
+  }
+
+  const CellFaceTable* Read(vtkIdType c)
+  {
+    vtkIdType npts;
+    const vtkIdType* pts;
+    if (this->Cells)
+    {
+      this->Cells->GetCellAtId(c, npts, pts);
+    }
+    else
+    {
+      this->Data->GetCellPoints(c, this->List);
+      npts = this->List->GetNumberOfIds();
+      pts = this->List->GetPointer(0);
+    }
+    this->Table = GetCellCorners(this->Data->GetCellType(c), npts, pts, this->Local);
+    return this->Table;
+  }
+
+  int Face(int k, vtkIdType ids[6]) const
+  {
+    const int n = this->Table->FaceSize[k];
+    for (int i = 0; i < n; ++i)
+    {
+      ids[i] = this->Local[this->Table->Faces[k][i]];
+    }
+    return n;
+  }
+
+private:
+  vtkDataSet* Data;
+  vtkCellArray* Cells = nullptr;
+  vtkNew<vtkIdList> List;
+  std::array<vtkIdType, 12> Local;
+  const CellFaceTable* Table = nullptr;
+};
+
 /// Calls f(cellId, ids, n) for every outward face of every 3D linear zoo cell of `data` (voxels
 /// as hexahedra, quadratic tetrahedra by their corner faces). Returns the number of cells skipped
 /// (not 3D linear zoo cells).
@@ -91,26 +144,11 @@ vtkIdType ForEachCellFace(vtkDataSet* data, F&& f)
   {
     return 0;
   }
-  auto* grid = vtkUnstructuredGrid::SafeDownCast(data);
-  vtkCellArray* cells = grid ? grid->GetCells() : nullptr;
-  vtkNew<vtkIdList> list;
+  CellFaceReader reader(data);
   const vtkIdType numCells = data->GetNumberOfCells();
   for (vtkIdType c = 0; c < numCells; ++c)
   {
-    vtkIdType npts;
-    const vtkIdType* pts;
-    if (cells)
-    {
-      cells->GetCellAtId(c, npts, pts);
-    }
-    else
-    {
-      data->GetCellPoints(c, list);
-      npts = list->GetNumberOfIds();
-      pts = list->GetPointer(0);
-    }
-    std::array<vtkIdType, 12> local;
-    const CellFaceTable* table = GetCellCorners(data->GetCellType(c), npts, pts, local);
+    const CellFaceTable* table = reader.Read(c);
     if (!table)
     {
       ++unsupported;
@@ -118,12 +156,8 @@ vtkIdType ForEachCellFace(vtkDataSet* data, F&& f)
     }
     for (int k = 0; k < table->NumberOfFaces; ++k)
     {
-      const int n = table->FaceSize[k];
       vtkIdType ids[6];
-      for (int i = 0; i < n; ++i)
-      {
-        ids[i] = local[table->Faces[k][i]];
-      }
+      const int n = reader.Face(k, ids);
       f(c, static_cast<const vtkIdType*>(ids), n);
     }
   }
@@ -160,7 +194,7 @@ struct FaceAdjacency
   vtkIdType NonManifoldFaces = 0;   // faces of more than two cells
   vtkIdType DegenerateFaces = 0;    // interior faces without a plane (zero area)
   vtkIdType SameOrientationPairs = 0; // interior faces whose two uses turn the same way
-  bool TooLarge = false;            // 2^31 cells or points or more: nothing was built
+  bool TooLarge = false;            // 2^31 cells, points or face uses or more: nothing built
 
   vtkIdType GetNumberOfInteriorFaces() const
   {
@@ -200,6 +234,12 @@ inline int CycleOrientation(const vtkIdType* ids, int n)
 }
 
 /// Builds the adjacency of `data` (points are read for the plane corners of interior faces).
+///
+/// Without a hash table of face keys: every face use (numbered in cell order) is filed under its
+/// smallest corner id (a counting sort), the few uses under one point are sorted by their keys,
+/// and the uses of one face are chained from the latest back. A use is its cell and local face
+/// (5 bytes; its corners are read again from the cell when needed), so the build holds about 14
+/// bytes per face use besides its output, where a table of keys held over 80.
 inline void BuildFaceAdjacency(vtkDataSet* data, FaceAdjacency& adj)
 {
   using Index = FaceAdjacency::Index;
@@ -209,102 +249,182 @@ inline void BuildFaceAdjacency(vtkDataSet* data, FaceAdjacency& adj)
     return;
   }
   const vtkIdType numCells = data->GetNumberOfCells();
-  if (numCells >= std::numeric_limits<Index>::max() ||
-    data->GetNumberOfPoints() >= std::numeric_limits<Index>::max())
+  const vtkIdType numPoints = data->GetNumberOfPoints();
+  constexpr vtkIdType kIndexLimit = std::numeric_limits<Index>::max();
+  if (numCells >= kIndexLimit || numPoints >= kIndexLimit)
   {
     adj.TooLarge = true;
     return;
   }
   adj.NumberOfCells = numCells;
-
-  // Pass 1: every face use, by key. A use: cell, its corners in outward winding.
-  struct Use
-  {
-    Index Cell;
-    Index Next; // next use of the same face, -1 at the end
-    std::array<Index, 6> Ids;
-    int N;
-  };
-  std::vector<Use> uses;
-  uses.reserve(static_cast<std::size_t>(numCells) * 4);
-  std::unordered_map<FaceKey, Index, FaceKeyHash> first;
-  first.reserve(static_cast<std::size_t>(numCells) * 3);
-  adj.UnsupportedCells = ForEachCellFace(data, [&](vtkIdType c, const vtkIdType* ids, int n) {
-    Use u;
-    u.Cell = static_cast<Index>(c);
-    u.N = n;
+  CellFaceReader reader(data);
+  auto smallest = [](const vtkIdType* ids, int n) {
+    vtkIdType m = std::numeric_limits<vtkIdType>::max();
     for (int i = 0; i < n; ++i)
     {
-      u.Ids[i] = static_cast<Index>(ids[i]);
+      m = std::min(m, ids[i]);
     }
-    const Index self = static_cast<Index>(uses.size());
-    auto inserted = first.emplace(MakeKey(ids, n), self);
-    u.Next = inserted.second ? -1 : inserted.first->second;
-    inserted.first->second = self; // the chain runs from the latest use back
-    uses.push_back(u);
-  });
-  std::vector<Index> heads;
-  heads.reserve(first.size());
-  for (const auto& entry : first)
-  {
-    heads.push_back(entry.second);
-  }
-  first = decltype(first)();
-  std::sort(heads.begin(), heads.end()); // a deterministic face order
-
-  // Pass 2: classify.
-  std::vector<Index> degree(static_cast<std::size_t>(numCells) + 1, 0);
-  auto addExterior = [&adj](const Use& u) {
-    if (adj.ExteriorOffsets.empty())
-    {
-      adj.ExteriorOffsets.push_back(0);
-    }
-    adj.ExteriorCell.push_back(u.Cell);
-    adj.ExteriorPoints.insert(adj.ExteriorPoints.end(), u.Ids.begin(), u.Ids.begin() + u.N);
-    adj.ExteriorOffsets.push_back(static_cast<Index>(adj.ExteriorPoints.size()));
+    return m;
   };
-  double x[6][3];
-  for (Index h : heads)
+
+  // Pass 1: the number of uses and, per point, of the uses whose smallest corner it is.
+  std::vector<Index> bucketOffsets(static_cast<std::size_t>(numPoints) + 1, 0);
+  vtkIdType numUses = 0;
+  for (vtkIdType c = 0; c < numCells; ++c)
   {
-    int count = 0;
-    for (Index u = h; u >= 0; u = uses[u].Next)
+    const CellFaceTable* table = reader.Read(c);
+    if (!table)
     {
-      ++count;
+      ++adj.UnsupportedCells;
+      continue;
     }
-    if (count != 2)
+    for (int k = 0; k < table->NumberOfFaces; ++k)
     {
-      adj.NonManifoldFaces += count > 2 ? 1 : 0;
-      for (Index u = h; u >= 0; u = uses[u].Next)
+      vtkIdType ids[6];
+      const int n = reader.Face(k, ids);
+      ++bucketOffsets[smallest(ids, n) + 1];
+    }
+    numUses += table->NumberOfFaces;
+  }
+  if (numUses >= kIndexLimit)
+  {
+    adj = FaceAdjacency();
+    adj.TooLarge = true;
+    return;
+  }
+  for (vtkIdType p = 0; p < numPoints; ++p)
+  {
+    bucketOffsets[p + 1] += bucketOffsets[p];
+  }
+
+  // Pass 2: the uses (cell, local face) and their buckets.
+  std::vector<Index> useCell(static_cast<std::size_t>(numUses));
+  std::vector<std::uint8_t> useFace(static_cast<std::size_t>(numUses));
+  std::vector<Index> bucket(static_cast<std::size_t>(numUses));
+  {
+    std::vector<Index> fill(bucketOffsets.begin(), bucketOffsets.end() - 1);
+    Index u = 0;
+    for (vtkIdType c = 0; c < numCells; ++c)
+    {
+      const CellFaceTable* table = reader.Read(c);
+      for (int k = 0; table && k < table->NumberOfFaces; ++k, ++u)
       {
-        addExterior(uses[u]);
+        vtkIdType ids[6];
+        const int n = reader.Face(k, ids);
+        useCell[u] = static_cast<Index>(c);
+        useFace[u] = static_cast<std::uint8_t>(k);
+        bucket[fill[smallest(ids, n)]++] = u;
+      }
+    }
+  }
+  auto readUse = [&](Index u, vtkIdType ids[6]) {
+    reader.Read(useCell[u]);
+    return reader.Face(useFace[u], ids);
+  };
+
+  // Pass 3: the uses of one face are those of one bucket with the same key; chained from the
+  // latest (the head) back, in increasing use order, as a table keyed by face would chain them.
+  std::vector<Index> next(static_cast<std::size_t>(numUses), -1);
+  std::vector<std::uint8_t> isHead(static_cast<std::size_t>(numUses), 0);
+  vtkIdType numInterior = 0;
+  vtkIdType numExteriorPoints = 0;
+  bool interiorQuad = false;
+  {
+    std::vector<std::pair<FaceKey, Index>> local;
+    for (vtkIdType p = 0; p < numPoints; ++p)
+    {
+      local.clear();
+      for (Index i = bucketOffsets[p]; i < bucketOffsets[p + 1]; ++i)
+      {
+        vtkIdType ids[6];
+        const int n = readUse(bucket[i], ids);
+        local.emplace_back(MakeKey(ids, n), bucket[i]);
+      }
+      std::sort(local.begin(), local.end());
+      for (std::size_t first = 0; first < local.size();)
+      {
+        std::size_t last = first + 1;
+        while (last < local.size() && local[last].first == local[first].first)
+        {
+          next[local[last].second] = local[last - 1].second;
+          ++last;
+        }
+        isHead[local[last - 1].second] = 1;
+        const vtkIdType count = static_cast<vtkIdType>(last - first);
+        const int n = static_cast<int>(local[first].first[0]);
+        if (count == 2)
+        {
+          ++numInterior;
+          interiorQuad = interiorQuad || n == 4;
+        }
+        else
+        {
+          numExteriorPoints += count * n;
+        }
+        first = last;
+      }
+    }
+  }
+  bucket = std::vector<Index>();
+  bucketOffsets = std::vector<Index>();
+
+  // Pass 4: classify the faces in the order of their heads (a deterministic face order).
+  adj.InteriorCells.reserve(2 * static_cast<std::size_t>(numInterior));
+  adj.InteriorPlane.reserve(3 * static_cast<std::size_t>(numInterior));
+  if (interiorQuad)
+  {
+    adj.InteriorPlaneFourth.reserve(static_cast<std::size_t>(numInterior));
+  }
+  adj.ExteriorCell.reserve(static_cast<std::size_t>(numUses - 2 * numInterior));
+  adj.ExteriorOffsets.reserve(static_cast<std::size_t>(numUses - 2 * numInterior) + 1);
+  adj.ExteriorOffsets.push_back(0);
+  adj.ExteriorPoints.reserve(static_cast<std::size_t>(numExteriorPoints));
+  std::vector<Index> degree(static_cast<std::size_t>(numCells) + 1, 0);
+  double x[6][3];
+  for (Index h = 0; h < numUses; ++h)
+  {
+    if (!isHead[h])
+    {
+      continue;
+    }
+    if (next[h] < 0 || next[next[h]] >= 0)
+    {
+      adj.NonManifoldFaces += next[h] >= 0 ? 1 : 0;
+      for (Index u = h; u >= 0; u = next[u])
+      {
+        vtkIdType ids[6];
+        const int n = readUse(u, ids);
+        adj.ExteriorCell.push_back(useCell[u]);
+        for (int i = 0; i < n; ++i)
+        {
+          adj.ExteriorPoints.push_back(static_cast<Index>(ids[i]));
+        }
+        adj.ExteriorOffsets.push_back(static_cast<Index>(adj.ExteriorPoints.size()));
       }
       continue;
     }
-    const Use& b = uses[h];
-    const Use& a = uses[b.Next]; // the earlier use
+    const Index a = next[h]; // the earlier use
+    const Index b = h;
     vtkIdType ids[6], other[6];
-    for (int i = 0; i < a.N; ++i)
-    {
-      ids[i] = a.Ids[i];
-      other[i] = b.Ids[i];
-    }
-    if (detail::CycleOrientation(ids, a.N) == detail::CycleOrientation(other, a.N))
+    const int n = readUse(a, ids);
+    readUse(b, other);
+    if (detail::CycleOrientation(ids, n) == detail::CycleOrientation(other, n))
     {
       ++adj.SameOrientationPairs;
     }
     // The three corners spanning the largest triangle (a planar polygon: any three of them that
     // are not collinear span its plane; the largest is the best conditioned).
-    for (int i = 0; i < a.N; ++i)
+    for (int i = 0; i < n; ++i)
     {
       data->GetPoint(ids[i], x[i]);
     }
     int best[3] = { 0, 1, 2 };
     double bestArea = -1.0;
-    for (int i = 0; i < a.N; ++i)
+    for (int i = 0; i < n; ++i)
     {
-      for (int j = i + 1; j < a.N; ++j)
+      for (int j = i + 1; j < n; ++j)
       {
-        for (int k = j + 1; k < a.N; ++k)
+        for (int k = j + 1; k < n; ++k)
         {
           double u[3], v[3], w[3];
           Sub(x[j], x[i], u);
@@ -328,35 +448,23 @@ inline void BuildFaceAdjacency(vtkDataSet* data, FaceAdjacency& adj)
     {
       ++adj.DegenerateFaces;
     }
-    adj.InteriorCells.push_back(a.Cell);
-    adj.InteriorCells.push_back(b.Cell);
-    if (a.N == 4)
+    adj.InteriorCells.push_back(useCell[a]);
+    adj.InteriorCells.push_back(useCell[b]);
+    for (int i = 0; i < 3; ++i)
     {
-      if (adj.InteriorPlaneFourth.empty())
-      {
-        adj.InteriorPlaneFourth.assign(adj.InteriorCells.size() / 2 - 1, -1);
-      }
-      for (int i = 0; i < 3; ++i)
-      {
-        adj.InteriorPlane.push_back(a.Ids[i]);
-      }
-      adj.InteriorPlaneFourth.push_back(a.Ids[3]);
+      adj.InteriorPlane.push_back(static_cast<Index>(ids[n == 4 ? i : best[i]]));
     }
-    else
+    if (interiorQuad)
     {
-      for (int i = 0; i < 3; ++i)
-      {
-        adj.InteriorPlane.push_back(a.Ids[best[i]]);
-      }
-      if (!adj.InteriorPlaneFourth.empty())
-      {
-        adj.InteriorPlaneFourth.push_back(-1);
-      }
+      adj.InteriorPlaneFourth.push_back(n == 4 ? static_cast<Index>(ids[3]) : -1);
     }
-    ++degree[a.Cell];
-    ++degree[b.Cell];
+    ++degree[useCell[a]];
+    ++degree[useCell[b]];
   }
-  uses = std::vector<Use>();
+  useCell = std::vector<Index>();
+  useFace = std::vector<std::uint8_t>();
+  next = std::vector<Index>();
+  isHead = std::vector<std::uint8_t>();
 
   // Per-cell lists of interior faces (CSR).
   adj.CellOffsets.assign(static_cast<std::size_t>(numCells) + 1, 0);
@@ -366,22 +474,11 @@ inline void BuildFaceAdjacency(vtkDataSet* data, FaceAdjacency& adj)
   }
   adj.CellFaces.resize(adj.InteriorCells.size());
   std::vector<Index> fill(adj.CellOffsets.begin(), adj.CellOffsets.end() - 1);
-  const Index numInterior = static_cast<Index>(adj.InteriorCells.size() / 2);
-  for (Index i = 0; i < numInterior; ++i)
+  for (Index i = 0; i < static_cast<Index>(numInterior); ++i)
   {
     adj.CellFaces[fill[adj.InteriorCells[2 * i]]++] = i;
     adj.CellFaces[fill[adj.InteriorCells[2 * i + 1]]++] = i;
   }
-  if (adj.ExteriorOffsets.empty())
-  {
-    adj.ExteriorOffsets.push_back(0);
-  }
-  adj.InteriorCells.shrink_to_fit();
-  adj.InteriorPlane.shrink_to_fit();
-  adj.InteriorPlaneFourth.shrink_to_fit();
-  adj.ExteriorCell.shrink_to_fit();
-  adj.ExteriorOffsets.shrink_to_fit();
-  adj.ExteriorPoints.shrink_to_fit();
 }
 }
 
