@@ -14,8 +14,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <iostream>
 #include <sstream>
+#include <string>
 
 namespace
 {
@@ -207,5 +209,43 @@ double PeakRSSMegabytes()
     return 0.0;
   }
   return static_cast<double>(usage.ru_maxrss) / 1024.0; // ru_maxrss is in KiB on Linux
+}
+
+double CurrentRSSMegabytes()
+{
+  std::ifstream statm("/proc/self/statm");
+  long size = 0, resident = 0;
+  if (!(statm >> size >> resident))
+  {
+    return -1.0;
+  }
+  return resident * static_cast<double>(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
+}
+
+double RSSHighWaterMegabytes()
+{
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line))
+  {
+    if (line.rfind("VmHWM:", 0) == 0)
+    {
+      return std::atof(line.c_str() + 6) / 1024.0; // kB
+    }
+  }
+  return -1.0;
+}
+
+bool ResetRSSHighWater()
+{
+  {
+    std::ofstream clear("/proc/self/clear_refs");
+    if (!clear || !(clear << "5" << std::flush))
+    {
+      return false;
+    }
+  }
+  const double highWater = RSSHighWaterMegabytes();
+  return highWater >= 0.0 && highWater <= CurrentRSSMegabytes() + 1.0;
 }
 }

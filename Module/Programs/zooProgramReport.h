@@ -43,6 +43,17 @@ void ReportCrashesAs(const std::string& stage);
 
 // The peak resident set size of the process so far, in MiB (0 if unknown).
 double PeakRSSMegabytes();
+
+// The resident set size now, in MiB (-1 if unknown).
+double CurrentRSSMegabytes();
+
+// The resident set's high-water mark (Linux's VmHWM), in MiB (-1 if unknown): the same as
+// PeakRSSMegabytes until ResetRSSHighWater lowers it.
+double RSSHighWaterMegabytes();
+
+// Resets the high-water mark to the resident set now (Linux >= 4.0, /proc/self/clear_refs), so
+// that RSSHighWaterMegabytes then gives the peak of what follows; false where that failed.
+bool ResetRSSHighWater();
 }
 
 #endif

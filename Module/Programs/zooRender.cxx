@@ -211,6 +211,13 @@ struct ZooRenderFrames
   vtkSmartPointer<vtkImageData> MapperImage;
   Json::Value MapperStats;
   Json::Value Camera; // of the first frame, for reproducing the view elsewhere (e.g. ParaView)
+  // The resident set before the first render (libraries, the input and what the peer prepared
+  // from it) and its peak during the renders (exact where the kernel lets the high-water mark be
+  // reset, else the process's peak so far): the difference is what rendering added.
+  double RSSBeforeMB = -1.0;
+  double PeakBeforeMB = 0.0; // the peak before the reset (reading the input may exceed the renders)
+  double RenderPeakRSSMB = -1.0;
+  bool RenderPeakExact = false;
   double NonBackground = 0.0;
   std::string RendererName;
 };
@@ -300,6 +307,9 @@ void RenderFrames(
   const ZooRenderOptions& options, const ZooRenderView& view, ZooRenderFrames& frames)
 {
   zoo::ReportCrashesAs("rendering with " + options.Mapper);
+  frames.PeakBeforeMB = zoo::PeakRSSMegabytes();
+  frames.RenderPeakExact = zoo::ResetRSSHighWater();
+  frames.RSSBeforeMB = zoo::CurrentRSSMegabytes();
   // VTK 9.1's vtkOpenGLProjectedTetrahedraMapper sets up its vertex attributes only once its index
   // buffer has been filled, so the first batch (the 1000 back-most tetrahedra) of its first render
   // is drawn without attributes and vanishes, in any window (a mesh of fewer cells comes out
@@ -332,6 +342,8 @@ void RenderFrames(
       }
     }
   }
+  frames.RenderPeakRSSMB =
+    frames.RenderPeakExact ? zoo::RSSHighWaterMegabytes() : zoo::PeakRSSMegabytes();
   zoo::FlushVTKWarnings();
   frames.RendererName = RendererString(view.Window, view.OSMesa);
   frames.NonBackground = vtkZooRenderCapture::NonBackgroundFraction(frames.Image, 0.5 / 255.0);
@@ -439,7 +451,13 @@ void WriteStats(const ZooRenderOptions& options, const ZooRenderInput& input,
   {
     stats["frame_s"].append(s);
   }
-  stats["peak_rss_mb"] = zoo::PeakRSSMegabytes();
+  // getrusage's peak is the kernel's high-water mark, which the reset lowered (and which it
+  // updates lazily, VmHWM not): the largest of the three is the process's peak.
+  stats["peak_rss_mb"] = std::max(
+    { frames.PeakBeforeMB, zoo::PeakRSSMegabytes(), zoo::RSSHighWaterMegabytes() });
+  stats["rss_before_render_mb"] = frames.RSSBeforeMB;
+  stats["render_peak_rss_mb"] = frames.RenderPeakRSSMB;
+  stats["render_peak_rss_exact"] = frames.RenderPeakExact;
   stats["warnings"] = Json::Value(Json::arrayValue);
   for (const auto& w : zoo::Warnings())
   {

@@ -5,5 +5,5 @@
 # Driven by decomposition.py (issue #4).
 add_executable(ZooDecompositionBench ZooDecompositionBench.cxx)
 target_link_libraries(ZooDecompositionBench PRIVATE
-  ZooVolume::Filters VTK::FiltersGeneral VTK::IOXML VTK::IOLegacy VTK::CommonSystem
+  ZooVolume::Filters zooPrograms VTK::FiltersGeneral VTK::IOXML VTK::IOLegacy VTK::CommonSystem
   VTK::CommonDataModel VTK::CommonCore)

@@ -30,6 +30,7 @@
 // This is a benchmark, not a test: times on a shared machine drift; compare within one run.
 
 #include "vtkZooCellDecomposition.h"
+#include "zooProgramReport.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellType.h"
@@ -46,9 +47,6 @@
 #include "vtkUnstructuredGridReader.h"
 #include "vtkVersion.h"
 #include "vtkXMLUnstructuredGridReader.h"
-
-#include <sys/resource.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <array>
@@ -70,56 +68,6 @@ const char* Program = "ZooDecompositionBench";
 {
   std::fprintf(stderr, "%s: error: %s\n", Program, message.c_str());
   std::exit(1);
-}
-
-double CurrentRssMB()
-{
-  std::ifstream statm("/proc/self/statm");
-  long size = 0, resident = 0;
-  if (!(statm >> size >> resident))
-  {
-    return -1.0;
-  }
-  return resident * static_cast<double>(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
-}
-
-double MaxRssMB()
-{
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return usage.ru_maxrss / 1024.0; // kB on Linux
-}
-
-// VmHWM from /proc/self/status, MB; -1 when unavailable.
-double HighWaterMB()
-{
-  std::ifstream status("/proc/self/status");
-  std::string line;
-  while (std::getline(status, line))
-  {
-    if (line.rfind("VmHWM:", 0) == 0)
-    {
-      return std::atof(line.c_str() + 6) / 1024.0;
-    }
-  }
-  return -1.0;
-}
-
-// Resets VmHWM to the current RSS (Linux >= 4.0); true when it worked.
-bool ResetHighWater()
-{
-  std::ofstream clear("/proc/self/clear_refs");
-  if (!clear)
-  {
-    return false;
-  }
-  clear << "5" << std::flush;
-  if (!clear)
-  {
-    return false;
-  }
-  const double hwm = HighWaterMB();
-  return hwm >= 0.0 && hwm <= CurrentRssMB() + 1.0;
 }
 
 std::string TypeName(int type)
@@ -466,7 +414,7 @@ int main(int argc, char* argv[])
     Fail("--warp must be in [0, 0.25) and --wavelength > 0");
   }
 
-  const double rssStart = CurrentRssMB();
+  const double rssStart = zoo::CurrentRSSMegabytes();
   GeneratedInfo generated;
   auto inputStart = std::chrono::steady_clock::now();
   vtkSmartPointer<vtkUnstructuredGrid> grid = generate > 0
@@ -476,11 +424,11 @@ int main(int argc, char* argv[])
     std::chrono::duration<double>(std::chrono::steady_clock::now() - inputStart).count();
   const auto inputTypes = CellsByType(grid);
   const double inputMB = grid->GetActualMemorySize() / 1024.0;
-  const double rssAfterInput = CurrentRssMB();
-  const double maxRssAfterInput = MaxRssMB();
+  const double rssAfterInput = zoo::CurrentRSSMegabytes();
+  const double maxRssAfterInput = zoo::PeakRSSMegabytes();
 
-  const bool exactPeak = ResetHighWater();
-  const double rssBeforeFilter = CurrentRssMB();
+  const bool exactPeak = zoo::ResetRSSHighWater();
+  const double rssBeforeFilter = zoo::CurrentRSSMegabytes();
   std::vector<double> seconds;
   std::map<std::string, long long> outputTypes;
   long long outputCells = 0, outputPoints = 0;
@@ -531,8 +479,8 @@ int main(int argc, char* argv[])
       }
     }
   }
-  const double filterPeak = exactPeak ? HighWaterMB() : MaxRssMB();
-  const double rssAfterFilter = CurrentRssMB();
+  const double filterPeak = exactPeak ? zoo::RSSHighWaterMegabytes() : zoo::PeakRSSMegabytes();
+  const double rssAfterFilter = zoo::CurrentRSSMegabytes();
   std::vector<double> sorted = seconds;
   std::sort(sorted.begin(), sorted.end());
   const double median = sorted.size() % 2
@@ -592,7 +540,7 @@ int main(int argc, char* argv[])
   json << " \"filter_peak_rss_mb\": " << filterPeak << ",\n";
   json << " \"filter_peak_exact\": " << (exactPeak ? "true" : "false") << ",\n";
   json << " \"filter_extra_peak_mb\": " << (filterPeak - rssBeforeFilter) << ",\n";
-  json << " \"peak_rss_mb\": " << MaxRssMB();
+  json << " \"peak_rss_mb\": " << zoo::PeakRSSMegabytes();
   if (filterName == "zoo")
   {
     json << ",\n \"zoo\": " << zooStats.str();

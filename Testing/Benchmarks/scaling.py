@@ -7,8 +7,10 @@
 
 Makes each mesh once with zoo-mesh (the non-convex TetGen torus, kept in --meshes), then renders
 it with each mapper through zoo-render, each run in its own process: median frame time after the
-first (sorting included), first frame, peak RSS, and the time per million cells. Prints a Markdown
-table and writes scaling.json. A benchmark, not a test: compare within one run.
+first (sorting included), first frame, peak RSS, what rendering added to the resident set (its peak
+during the renders less the resident set before them, which holds the libraries and the input),
+and the time per million cells. Prints a Markdown table and writes scaling.json. A benchmark, not
+a test: compare within one run.
 """
 import argparse
 import json
@@ -69,7 +71,9 @@ def main():
                     stats = json.load(f)
                 row.update({"cells": stats["input_cells"], "median_frame_s": stats["median_frame_s"],
                             "first_frame_s": stats["first_frame_s"],
-                            "peak_rss_mb": stats["peak_rss_mb"]})
+                            "peak_rss_mb": stats["peak_rss_mb"],
+                            "render_added_mb": stats["render_peak_rss_mb"] -
+                            stats["rss_before_render_mb"]})
             results.append(row)
             print("%8d %-13s %s" % (target, mapper, row.get("error") or "%.3f s, %.0f MB" % (
                 row["median_frame_s"], row["peak_rss_mb"])), file=sys.stderr)
@@ -90,9 +94,9 @@ def main():
             if "error" in r or not r:
                 row.append("failed" if r else "")
             else:
-                row.append("%.3f s (%.2f s/Mcell) / %.0f MB / first %.2f s" % (
+                row.append("%.3f s (%.2f s/Mcell) / %.0f MB (+%.0f) / first %.2f s" % (
                     r["median_frame_s"], r["median_frame_s"] / (r["cells"] / 1e6),
-                    r["peak_rss_mb"], r["first_frame_s"]))
+                    r["peak_rss_mb"], r["render_added_mb"], r["first_frame_s"]))
         print("| %d | %s |" % (cells, " | ".join(row)))
 
 

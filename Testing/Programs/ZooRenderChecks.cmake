@@ -30,13 +30,22 @@ if (DEFINED STATS)
   else ()
     file(READ "${WORKDIR}/${STATS}" _json)
     foreach (_key mapper input array input_cells rendered_cells cell_types tetrahedralized size
-        frames first_frame_s median_frame_s frame_s peak_rss_mb warnings non_background_fraction
-        renderer)
+        frames first_frame_s median_frame_s frame_s peak_rss_mb rss_before_render_mb
+        render_peak_rss_mb render_peak_rss_exact warnings non_background_fraction renderer)
       string(JSON _v ERROR_VARIABLE _e GET "${_json}" ${_key})
       if (_e)
         _zoo_fail("stats: missing key ${_key}")
       endif ()
     endforeach ()
+    # The memory of the renders: a resident set before them, a peak during them not below it, and
+    # no peak above the process's (if() compares these as floating-point numbers).
+    string(JSON _before ERROR_VARIABLE _e GET "${_json}" rss_before_render_mb)
+    string(JSON _during ERROR_VARIABLE _e GET "${_json}" render_peak_rss_mb)
+    string(JSON _peak ERROR_VARIABLE _e GET "${_json}" peak_rss_mb)
+    if (NOT _before GREATER 0 OR _during LESS _before OR _during GREATER _peak)
+      _zoo_fail("stats: memory before the renders ${_before} MB, during ${_during} MB, "
+        "peak ${_peak} MB: not 0 < before <= during <= peak")
+    endif ()
     string(JSON _v ERROR_VARIABLE _e GET "${_json}" mapper)
     if (DEFINED MAPPER AND NOT _v STREQUAL MAPPER)
       _zoo_fail("stats: mapper is '${_v}', expected '${MAPPER}'")
