@@ -1068,7 +1068,9 @@ vtkIdTypeArray* vtkZooVisibilitySort::GetNextCells()
   }
   // In the background: as soon as a full block (or the rest) is final.
   const vtkIdType ready = in.WaitFor(std::min(total, in.Position + this->MaxCellsReturned));
-  if (in.Failed.load(std::memory_order_acquire))
+  // A failed sort still hands out the cells it made final (a short block); the call after that
+  // reports the failure.
+  if (ready <= in.Position && in.Failed.load(std::memory_order_acquire))
   {
     this->JoinSort();
     vtkErrorMacro(<< "The background sort failed (" << in.Failure << "); the traversal ends after "
