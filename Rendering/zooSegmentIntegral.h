@@ -265,11 +265,14 @@ struct Limits
 };
 
 // Series orders of the thin-segment series by s = a + c (truncation error < eps / 5 up to each
-// bound, measured at 40 digits on a + c = bound).
-constexpr double kSeriesBound[] = { 1e-6, 1e-4, 1e-3, 1e-2, 0.05, 0.1, 0.25, 0.5, 1.0, 2.0 };
-constexpr int kSeriesOrderDouble[] = { 3, 4, 5, 6, 8, 9, 11, 13, 15, 19 };
-constexpr int kSeriesOrderFloat[] = { 2, 2, 3, 3, 4, 5, 6, 7, 9, 11 };
-constexpr int kSeriesTiers = 10;
+// bound, measured at 40 digits on a + c = bound, over 101 splits of s into a and c). Above 0.5,
+// where thick cells spend most of their time, the tiers are a quarter wide (one order each
+// instead of two to four); the last keeps order 19 although 18 measured 0.17 eps there.
+constexpr double kSeriesBound[] = { 1e-6, 1e-4, 1e-3, 1e-2, 0.05, 0.1, 0.25, 0.5, 0.75, 1.0,
+  1.25, 1.5, 1.75, 2.0 };
+constexpr int kSeriesOrderDouble[] = { 3, 4, 5, 6, 8, 9, 11, 12, 14, 15, 16, 17, 18, 19 };
+constexpr int kSeriesOrderFloat[] = { 2, 2, 3, 3, 4, 5, 6, 7, 8, 9, 9, 10, 11, 11 };
+constexpr int kSeriesTiers = 14;
 // The series is used for a + c <= kSeriesMax, on two pieces up to twice that, the closed forms
 // above.
 constexpr double kSeriesMax = 2.0;
@@ -453,9 +456,14 @@ inline void SeriesWeights(Real a, Real c, Real& front, Real& back)
     case 7: SeriesOfOrder<7>(a, c, front, back); break;
     case 8: SeriesOfOrder<8>(a, c, front, back); break;
     case 9: SeriesOfOrder<9>(a, c, front, back); break;
+    case 10: SeriesOfOrder<10>(a, c, front, back); break;
     case 11: SeriesOfOrder<11>(a, c, front, back); break;
-    case 13: SeriesOfOrder<13>(a, c, front, back); break;
+    case 12: SeriesOfOrder<12>(a, c, front, back); break;
+    case 14: SeriesOfOrder<14>(a, c, front, back); break;
     case 15: SeriesOfOrder<15>(a, c, front, back); break;
+    case 16: SeriesOfOrder<16>(a, c, front, back); break;
+    case 17: SeriesOfOrder<17>(a, c, front, back); break;
+    case 18: SeriesOfOrder<18>(a, c, front, back); break;
     default: SeriesOfOrder<kSeriesDegree>(a, c, front, back); break;
   }
 }

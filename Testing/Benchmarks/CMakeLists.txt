@@ -7,3 +7,8 @@ add_executable(ZooDecompositionBench ZooDecompositionBench.cxx)
 target_link_libraries(ZooDecompositionBench PRIVATE
   ZooVolume::Filters zooPrograms VTK::FiltersGeneral VTK::IOXML VTK::IOLegacy VTK::CommonSystem
   VTK::CommonDataModel VTK::CommonCore)
+
+# ZooSegmentIntegralBench: the cost of one LinearSegmentWeights call by class of inputs, double
+# and float (Documents/segment-integral.md, "Cost").
+add_executable(ZooSegmentIntegralBench ZooSegmentIntegralBench.cxx)
+target_link_libraries(ZooSegmentIntegralBench PRIVATE ZooVolume::Rendering)

@@ -225,9 +225,19 @@ void TestWeights()
       }
     }
   }
-  // Either side of every switch of the implementation (its series tiers, the two-piece band
-  // and the closed forms at a + c = 2 and 4), for several shares of a in a + c.
-  for (double s : { 1e-6, 1e-4, 1e-3, 1e-2, 0.05, 0.1, 0.25, 0.5, 1.0, 2.0, 4.0 })
+  // Either side of every switch of the implementation (its series tiers, the same tiers in the
+  // two pieces of the band 2 .. 4, and the closed forms at a + c = 4), for several shares of a in
+  // a + c.
+  std::vector<double> switches;
+  for (double bound : zoo::segment_detail::kSeriesBound)
+  {
+    switches.push_back(bound);
+    if (bound > 1.0)
+    {
+      switches.push_back(2 * bound); // the pieces of the two-piece band reach this tier
+    }
+  }
+  for (double s : switches)
   {
     for (double share : { 0.0, 0.01, 0.3, 0.5, 0.7, 0.99, 1.0 })
     {
