@@ -36,8 +36,10 @@
 #include "vtkUnstructuredGrid.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
+#include "vtk_glew.h"
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -65,6 +67,10 @@ struct vtkZooProjectedCellMapper::vtkInternals
   vtkSmartPointer<vtkOpenGLRayCastImageDisplayHelper> Display;
   zoo::FanCompositor Compositor;
   bool WarnedNoHardware = false;
+  // The GL_RENDERER string of the window last rendered in (PROJECTION_AUTO decides by it), read
+  // once per window.
+  vtkRenderWindow* RendererOf = nullptr;
+  std::string Renderer;
 
   // The cells drawn (the decomposition's output, or a presorted input) and what was derived
   // from them, with the times they were derived at.
@@ -229,8 +235,38 @@ vtkImageData* vtkZooProjectedCellMapper::GetFloatImage()
   return this->Internals->HaveImage ? this->Internals->FloatImage.Get() : nullptr;
 }
 
+bool vtkZooProjectedCellMapper::IsCPURasterizer(const char* renderer)
+{
+  if (!renderer)
+  {
+    return false;
+  }
+  std::string lower(renderer);
+  std::transform(lower.begin(), lower.end(), lower.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  for (const char* name :
+    { "llvmpipe", "softpipe", "software rasterizer", "swiftshader", "gdi generic",
+      "basic render driver" })
+  {
+    if (lower.find(name) != std::string::npos)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+const char* vtkZooProjectedCellMapper::GetLastRendererString()
+{
+  return this->Internals->Renderer.c_str();
+}
+
 void vtkZooProjectedCellMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
+  if (window == this->Internals->RendererOf)
+  {
+    this->Internals->RendererOf = nullptr; // read again: the next context may differ
+  }
   this->Internals->Compositor.ReleaseGraphicsResources(window);
   if (this->Internals->Display)
   {
@@ -524,6 +560,26 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     }
   }
 
+  // The projection: PROJECTION_AUTO asks the context's renderer once per window.
+  vtkRenderWindow* renderWindow = ren->GetRenderWindow();
+  auto* openGLWindow = vtkOpenGLRenderWindow::SafeDownCast(renderWindow);
+  if (renderWindow != in.RendererOf)
+  {
+    in.RendererOf = renderWindow;
+    in.Renderer.clear();
+    if (openGLWindow)
+    {
+      openGLWindow->MakeCurrent();
+      if (const GLubyte* name = glGetString(GL_RENDERER))
+      {
+        in.Renderer = reinterpret_cast<const char*>(name);
+      }
+    }
+  }
+  const bool wantHardware = this->ProjectionMode == PROJECTION_HARDWARE ||
+    (this->ProjectionMode == PROJECTION_AUTO && openGLWindow &&
+      !IsCPURasterizer(in.Renderer.c_str()));
+
   // 4. The order: sorted again only when the cells, the view (the projection's x, y and w rows:
   // the depth range does not change the order), the volume's matrix, the viewport or the sort
   // mode changed (a new transfer function alone keeps it).
@@ -589,8 +645,8 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     sort->SetModelTransform(matrix);
     sort->SetDirectionToBackToFront();
     // In the background the blocks are smaller: the projection starts on the first one.
-    const bool overlap = this->OverlapSortAndProjection && sort == in.Sort.GetPointer() &&
-      this->ProjectionMode == PROJECTION_HARDWARE;
+    const bool overlap =
+      this->OverlapSortAndProjection && sort == in.Sort.GetPointer() && wantHardware;
     in.Sort->SetSortInBackground(overlap);
     sort->SetMaxCellsReturned(overlap ? vtkZooVisibilitySort::BACKGROUND_BLOCK_CELLS : 1 << 16);
     sort->InitTraversal();
@@ -618,11 +674,10 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   mesh.NumberOfCells = cells->GetNumberOfCells();
   mesh.Scalars = in.Scalars.data();
   mesh.CellScalars = in.CellScalars;
-  vtkRenderWindow* window = ren->GetRenderWindow();
   in.Image.assign(static_cast<std::size_t>(width) * height * 4, 0.0);
-  bool hardware = this->ProjectionMode == PROJECTION_HARDWARE;
+  bool hardware = wantHardware;
   std::string problem;
-  auto* glWindow = vtkOpenGLRenderWindow::SafeDownCast(window);
+  vtkOpenGLRenderWindow* glWindow = openGLWindow;
   // Hardware projection: planes and scalar functions about the mesh's centre, and the matrix that
   // takes a fragment back to those coordinates.
   zoo::FanSettings fanSettings;
@@ -657,7 +712,7 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   if (hardware && (!glWindow || !in.Compositor.Begin(glWindow, width, height, frame, problem)))
   {
-    if (!in.WarnedNoHardware)
+    if (!in.WarnedNoHardware && this->ProjectionMode == PROJECTION_HARDWARE)
     {
       vtkWarningMacro(<< "Hardware projection is not available ("
                       << (glWindow ? problem : std::string("not an OpenGL window"))
@@ -686,7 +741,7 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     zoo::RasterSettings settings;
     settings.Threads = this->NumberOfThreads;
-    settings.Abort = [window] { return window && window->CheckAbortStatus(); };
+    settings.Abort = [renderWindow] { return renderWindow && renderWindow->CheckAbortStatus(); };
     settings.Progress = [this](double fraction) {
       this->InvokeEvent(vtkCommand::VolumeMapperRenderProgressEvent, &fraction);
     };
@@ -741,8 +796,10 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 void vtkZooProjectedCellMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "ProjectionMode: "
-     << (this->ProjectionMode == PROJECTION_HARDWARE ? "Hardware" : "Software") << "\n";
+  static const char* projectionNames[] = { "Hardware", "Software", "Auto" };
+  os << indent << "ProjectionMode: " << projectionNames[this->ProjectionMode] << "\n";
+  os << indent << "LastProjectionMode: " << projectionNames[this->LastProjectionMode] << "\n";
+  os << indent << "LastRendererString: " << this->Internals->Renderer << "\n";
   static const char* sortNames[] = { "Auto", "Mpvo", "Sxmpvo", "CellCenter" };
   os << indent << "SortMode: " << sortNames[this->SortMode] << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";

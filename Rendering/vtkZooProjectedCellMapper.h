@@ -14,7 +14,7 @@
  * 2. vtkZooVisibilitySort orders the cells exactly (MPVO, SXMPVO for non-convex meshes; see
  *    SetSortMode); the adjacency is built once per mesh. The cell-centre order of VTK's
  *    vtkCellCenterDepthSort can be chosen for comparison.
- * 3. Hardware projection (the default, PROJECTION_HARDWARE): per cell, the image-plane silhouette
+ * 3. Hardware projection (PROJECTION_HARDWARE): per cell, the image-plane silhouette
  *    is divided into the polygons where one front face lies over one back face; at every polygon
  *    vertex the segment from the front to the back face is integrated exactly; the polygons go
  *    to OpenGL as triangle fans carrying the segment's mean colour and the polygon's front and
@@ -32,6 +32,11 @@
  *    image is spread over rows interleaved between NumberOfThreads threads. It is drawn into the
  *    render window over the opaque geometry, which hides the parts of the volume behind it (the
  *    window's depth buffer is read), and kept as a float image (GetFloatImage()).
+ *    PROJECTION_AUTO (the default) takes the hardware projection unless the context's OpenGL
+ *    renderer runs on the CPU (Mesa's llvmpipe, softpipe or swrast, as through OSMesa;
+ *    SwiftShader; Windows' GDI Generic or WARP), where the software projection is as exact and
+ *    faster (BENCHMARKS.md: on llvmpipe 1.4 to 3.7 times on nine of the shared datasets, about
+ *    even on PentaHexa's 210 large cells).
  *
  * The transfer function is the volume property's first colour and scalar-opacity functions with
  * extinction = opacity / scalar-opacity unit distance, in world units (the volume's matrix
@@ -80,19 +85,35 @@ public:
   enum ProjectionModes
   {
     PROJECTION_HARDWARE = 0, ///< triangle fans composited by OpenGL in a float framebuffer
-    PROJECTION_SOFTWARE = 1  ///< per-pixel scan conversion and integration on the CPU
+    PROJECTION_SOFTWARE = 1, ///< per-pixel scan conversion and integration on the CPU
+    PROJECTION_AUTO = 2      ///< hardware, unless OpenGL itself runs on the CPU (the default)
   };
 
   ///@{
   /**
-   * How cells are projected (default PROJECTION_HARDWARE; when the OpenGL context cannot do it,
-   * the mapper warns once and projects in software).
+   * How cells are projected (default PROJECTION_AUTO). When the OpenGL context cannot do the
+   * hardware projection, the mapper projects in software (asked for hardware, it warns once).
    */
-  vtkSetClampMacro(ProjectionMode, int, PROJECTION_HARDWARE, PROJECTION_SOFTWARE);
+  vtkSetClampMacro(ProjectionMode, int, PROJECTION_HARDWARE, PROJECTION_AUTO);
   vtkGetMacro(ProjectionMode, int);
   void SetProjectionModeToHardware() { this->SetProjectionMode(PROJECTION_HARDWARE); }
   void SetProjectionModeToSoftware() { this->SetProjectionMode(PROJECTION_SOFTWARE); }
+  void SetProjectionModeToAuto() { this->SetProjectionMode(PROJECTION_AUTO); }
   ///@}
+
+  /**
+   * Whether an OpenGL renderer string (GL_RENDERER) names a rasterizer that runs on the CPU, for
+   * which PROJECTION_AUTO projects in software: Mesa's llvmpipe, softpipe and swrast ("Software
+   * Rasterizer"), SwiftShader, Windows' "GDI Generic" and WARP ("Basic Render Driver"); the
+   * comparison ignores case. Empty or null: false.
+   */
+  static bool IsCPURasterizer(const char* renderer);
+
+  /**
+   * The GL_RENDERER string of the context the mapper last rendered in (empty before the first
+   * render, or without an OpenGL window).
+   */
+  const char* GetLastRendererString();
 
   /**
    * The projection the last render used (PROJECTION_HARDWARE or PROJECTION_SOFTWARE).
@@ -208,7 +229,7 @@ protected:
   vtkZooProjectedCellMapper();
   ~vtkZooProjectedCellMapper() override;
 
-  int ProjectionMode = PROJECTION_HARDWARE;
+  int ProjectionMode = PROJECTION_AUTO;
   int LastProjectionMode = PROJECTION_HARDWARE;
   int SortMode = SORT_AUTO;
   int NumberOfThreads = 1;

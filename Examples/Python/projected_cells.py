@@ -2,11 +2,12 @@
 """Example: ZooVolume's projected-cell mapper from Python, headless: any linear zoo mesh as it
 is, exact visibility order, the float image of the volume written as EXR.
 
-    /usr/bin/python3 projected_cells.py MESH.vtu OUTPUT.exr [hardware|software|vertex-colors]
+    /usr/bin/python3 projected_cells.py MESH.vtu OUTPUT.exr [auto|hardware|software|vertex-colors]
 
-hardware (the default): triangle fans composited by OpenGL, each fragment integrating its own
-colour; software: per pixel, exact; vertex-colors: hardware with the colour integrated at the fan
-vertices and interpolated (mapper.FragmentColorsOff(): faster on a software OpenGL, less exact).
+auto (the default, the mapper's): hardware unless OpenGL runs on the CPU (OSMesa's llvmpipe), then
+software; hardware: triangle fans composited by OpenGL, each fragment integrating its own colour;
+software: per pixel, exact; vertex-colors: hardware with the colour integrated at the fan vertices
+and interpolated (mapper.FragmentColorsOff(): less exact).
 """
 import sys
 
@@ -15,7 +16,7 @@ zoovolume.use_osmesa()
 import vtk  # noqa: E402  (must follow use_osmesa)
 
 
-def main(mesh, output, projection="hardware"):
+def main(mesh, output, projection="auto"):
     reader = vtk.vtkXMLUnstructuredGridReader()
     reader.SetFileName(mesh)
     reader.Update()
@@ -34,8 +35,13 @@ def main(mesh, output, projection="hardware"):
     mapper.SetInputConnection(reader.GetOutputPort())
     if projection == "software":
         mapper.SetProjectionModeToSoftware()
-    elif projection == "vertex-colors":
-        mapper.FragmentColorsOff()
+    elif projection in ("hardware", "vertex-colors"):
+        mapper.SetProjectionModeToHardware()
+        if projection == "vertex-colors":
+            mapper.FragmentColorsOff()
+    elif projection != "auto":
+        sys.exit("projected_cells: error: unknown projection '%s' (auto, hardware, software or "
+                 "vertex-colors)" % projection)
     volume = vtk.vtkVolume()
     volume.SetMapper(mapper)
     volume.SetProperty(prop)

@@ -251,6 +251,8 @@ void RecordZooFrame(const ZooRenderView& view, ZooRenderFrames& frames)
   m["projection"] = zoo->GetLastProjectionMode() == vtkZooProjectedCellMapper::PROJECTION_HARDWARE
     ? "hardware"
     : "software";
+  static const char* asked[] = { "hardware", "software", "auto" };
+  m["projection_mode"] = asked[zoo->GetProjectionMode()];
   m["threads"] = zoo->GetNumberOfThreads();
   m["overlap"] = zoo->GetOverlapSortAndProjection();
   m["fragment_colors"] = zoo->GetFragmentColors();
@@ -497,7 +499,8 @@ void UseVisibilitySort(const ZooRenderOptions& options, const ZooRenderVolume& v
     }
     zoo->SetProjectionMode(options.Projection == "software"
         ? vtkZooProjectedCellMapper::PROJECTION_SOFTWARE
-        : vtkZooProjectedCellMapper::PROJECTION_HARDWARE);
+        : options.Projection == "hardware" ? vtkZooProjectedCellMapper::PROJECTION_HARDWARE
+                                           : vtkZooProjectedCellMapper::PROJECTION_AUTO);
     zoo->SetOverlapSortAndProjection(options.Overlap);
     zoo->SetFragmentColors(options.FragmentColors);
     if (options.PlanarityGiven)

@@ -125,7 +125,9 @@ std::string ZooRenderUsage()
        "                      vtkCellCenterDepthSort, vtk-pt's default) or vtkZooVisibilitySort in\n"
        "                      mode auto (zoo's default), mpvo or sxmpvo\n"
        "  --projection MODE   zoo's cell projection: hardware (triangle fans composited by OpenGL\n"
-       "                      in a float framebuffer, default) or software (per-pixel, exact)\n"
+       "                      in a float framebuffer), software (per-pixel, exact) or auto\n"
+       "                      (default: hardware unless OpenGL runs on the CPU, as OSMesa's\n"
+       "                      llvmpipe does, then software; the stats say which ran)\n"
        "  --threads N         zoo's projection threads (default: the hardware's concurrency)\n"
        "  --overlap on|off    zoo in hardware: the exact sort on its own thread, each block\n"
        "                      projected as soon as it is sorted (default on)\n"
@@ -305,9 +307,9 @@ bool ZooParseRenderOptions(int argc, char* argv[], ZooRenderOptions& o, std::str
       }
       else if (arg == "--projection")
       {
-        if (v != "hardware" && v != "software")
+        if (v != "hardware" && v != "software" && v != "auto")
         {
-          error = "bad --projection '" + v + "': expected hardware or software";
+          error = "bad --projection '" + v + "': expected auto, hardware or software";
           return false;
         }
         o.Projection = v;

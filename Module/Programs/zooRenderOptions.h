@@ -26,7 +26,7 @@ struct ZooRenderOptions
   std::string Stats = "zoo-render.json"; // --stats FILE.json
   std::string Window = "osmesa";  // --window osmesa|x
   std::string Sort;               // --sort centroid|auto|mpvo|sxmpvo (empty: the mapper's default)
-  std::string Projection = "hardware"; // --projection hardware|software (zoo only)
+  std::string Projection = "auto"; // --projection auto|hardware|software (zoo only)
   bool ProjectionGiven = false;
   bool Overlap = true; // --overlap on|off (zoo only): the sort on its own thread
   bool OverlapGiven = false;

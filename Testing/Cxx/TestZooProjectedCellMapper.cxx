@@ -1,6 +1,6 @@
 // vtkZooProjectedCellMapper in a VTK scene: the mixed mesh su2_knowles_beam_mixed.vtu
 // (hexahedra, wedges, pyramids, drawn as they are) with an opaque sphere cutting into it, through
-// the headless window, in hardware projection (the default). Checks: the hardware projection is
+// the headless window, in hardware projection. Checks: the hardware projection is
 // used and agrees with the software projection to a stated bound; the image matches the baseline
 // and is not blank; the sphere hides
 // the volume behind it (the float image loses opacity where the sphere is in front); a second
@@ -141,6 +141,35 @@ int TestZooProjectedCellMapper(int argc, char* argv[])
   renderer->GetActiveCamera()->Elevation(20);
   renderer->ResetCameraClippingRange();
 
+  // The default projection, auto: software where OpenGL runs on the CPU (OSMesa: llvmpipe here),
+  // hardware on a GPU; decided by the context's renderer string.
+  ZOO_CHECK(mapper->GetProjectionMode() == vtkZooProjectedCellMapper::PROJECTION_AUTO,
+    "the projection is automatic by default");
+  window->Render();
+  const std::string glRenderer = mapper->GetLastRendererString();
+  ZOO_CHECK(!glRenderer.empty(), "the mapper read the context's renderer string");
+  ZOO_CHECK(mapper->GetLastProjectionMode() ==
+      (vtkZooProjectedCellMapper::IsCPURasterizer(glRenderer.c_str())
+          ? vtkZooProjectedCellMapper::PROJECTION_SOFTWARE
+          : vtkZooProjectedCellMapper::PROJECTION_HARDWARE),
+    "auto projects in software on a CPU rasterizer, in hardware otherwise (renderer '" +
+      glRenderer + "')");
+  for (const char* cpu : { "llvmpipe (LLVM 15.0.6, 256 bits)", "LLVMPIPE", "softpipe",
+         "Software Rasterizer", "SwiftShader Device (Subzero)", "GDI Generic",
+         "D3D12 (Microsoft Basic Render Driver)" })
+  {
+    ZOO_CHECK(vtkZooProjectedCellMapper::IsCPURasterizer(cpu),
+      std::string("a CPU rasterizer: ") + cpu);
+  }
+  for (const char* gpu : { "NVIDIA GeForce RTX 3080/PCIe/SSE2",
+         "Mesa Intel(R) UHD Graphics 620 (KBL GT2)", "AMD Radeon RX 6800 (radeonsi, navi21)",
+         "Apple M1", "" })
+  {
+    ZOO_CHECK(!vtkZooProjectedCellMapper::IsCPURasterizer(gpu),
+      std::string("not a CPU rasterizer: '") + gpu + "'");
+  }
+  ZOO_CHECK(!vtkZooProjectedCellMapper::IsCPURasterizer(nullptr), "null: not a CPU rasterizer");
+
   // The volume alone first, in software and then hardware projection.
   mapper->SetProjectionModeToSoftware();
   window->Render();
@@ -258,6 +287,7 @@ int TestZooProjectedCellMapper(int argc, char* argv[])
   sortFilter->SetCamera(renderer->GetActiveCamera());
   sortFilter->SetViewportSize(300, 300);
   vtkNew<vtkZooProjectedCellMapper> presorted;
+  presorted->SetProjectionModeToHardware(); // as `alone` was drawn
   presorted->SetInputConnection(sortFilter->GetOutputPort());
   volume->SetMapper(presorted);
   window->Render();

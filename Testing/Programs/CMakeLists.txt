@@ -93,30 +93,39 @@ zoo_render_test(DiskHex-zoo-software EXPECT success
     --size 256x256 ${_stats}
   CHECKS ${_files} -DMAPPER=zoo -DMIN_FRACTION=0.05 -DRENDERED_CELLS=7472)
 zoo_render_test(DiskHex-zoo EXPECT success
-  ARGS --input "${_zoo_data}/disk_out_ref_hex.vtu" --mapper zoo --size 256x256 ${_stats}
+  ARGS --input "${_zoo_data}/disk_out_ref_hex.vtu" --mapper zoo --projection hardware
+    --size 256x256 ${_stats}
   CHECKS ${_files} -DMAPPER=zoo -DMIN_FRACTION=0.05 -DRENDERED_CELLS=7472 -DTETRAHEDRALIZED=false
-    -DSORT=auto)
+    -DSORT=auto -DPROJECTION=hardware -DPROJECTION_MODE=hardware)
+# The default projection, auto: software on OSMesa's llvmpipe, hardware on a GPU.
+zoo_render_test(DiskHex-zoo-auto EXPECT success
+  ARGS --input "${_zoo_data}/disk_out_ref_hex.vtu" --mapper zoo --size 128x128 ${_stats}
+  CHECKS ${_files} -DMIN_FRACTION=0.05 -DPROJECTION_MODE=auto -DAUTO_PROJECTION=ON)
 zoo_render_test(Beam-zoo EXPECT success
-  ARGS --mapper zoo --size 256x256 ${_stats}
+  ARGS --mapper zoo --projection hardware --size 256x256 ${_stats}
   CHECKS ${_files} -DMIN_FRACTION=0.05 -DTETRAHEDRALIZED=false -DRENDERED_CELLS=11744)
 zoo_render_test(PentaHexa-zoo EXPECT success
-  ARGS --input "${_zoo_data}/PentaHexa.vtk" --mapper zoo --size 256x256 ${_stats}
+  ARGS --input "${_zoo_data}/PentaHexa.vtk" --mapper zoo --projection hardware --size 256x256
+    ${_stats}
   CHECKS ${_files} -DMIN_FRACTION=0.05 -DTETRAHEDRALIZED=false -DRENDERED_CELLS=210
     -DCELL_TYPE=pentagonalprism=60)
 zoo_render_test(QuadraticTet-zoo EXPECT success
-  ARGS --input "${_zoo_data}/Quadratic_CylinderQuadratic.vtk" --mapper zoo --size 256x256
-    ${_stats}
+  ARGS --input "${_zoo_data}/Quadratic_CylinderQuadratic.vtk" --mapper zoo --projection hardware
+    --size 256x256 ${_stats}
   CHECKS ${_files} -DMIN_FRACTION=0.05 -DTETRAHEDRALIZED=false -DRENDERED_CELLS=1522)
 zoo_render_test(NaNScalars-zoo EXPECT success
-  ARGS --input "${_zoo_bad}/nan_scalars.vtu" --mapper zoo --size 128x128 ${_stats}
+  ARGS --input "${_zoo_bad}/nan_scalars.vtu" --mapper zoo --projection hardware --size 128x128
+    ${_stats}
   CHECKS ${_files} -DMIN_FRACTION=0.05 -DNON_FINITE=2
     "-DEXPECT_STDERR=zoo-render: warning: array s has 2 NaN or infinite values")
 zoo_render_test(DollyInside-zoo EXPECT success
-  ARGS --input "${_zoo_data}/disk_out_ref_hex.vtu" --mapper zoo --dolly 8 --size 128x128 ${_stats}
+  ARGS --input "${_zoo_data}/disk_out_ref_hex.vtu" --mapper zoo --projection hardware --dolly 8
+    --size 128x128 ${_stats}
   CHECKS ${_files} -DMIN_FRACTION=0.2)
 foreach (_sort mpvo sxmpvo centroid)
   zoo_render_test(PostTet-zoo-${_sort} EXPECT success
-    ARGS --input "${_zoo_data}/vtk_post_tet.vtu" --mapper zoo --sort ${_sort} --parallel
+    ARGS --input "${_zoo_data}/vtk_post_tet.vtu" --mapper zoo --projection hardware --sort ${_sort}
+      --parallel
       --threads 1 --size 128x128 ${_stats}
     CHECKS ${_files} -DMIN_FRACTION=0.2 -DSORT=${_sort})
 endforeach ()
@@ -312,7 +321,7 @@ zoo_render_test(ThreadsNeedZoo EXPECT failure ARGS --mapper vtk-pt --threads 2
 zoo_render_test(BadThreads EXPECT failure ARGS --mapper zoo --threads 0
   CHECKS "-DEXPECT_STDERR=${_e}bad --threads '0'")
 zoo_render_test(BadProjection EXPECT failure ARGS --mapper zoo --projection gpu
-  CHECKS "-DEXPECT_STDERR=${_e}bad --projection 'gpu': expected hardware or software")
+  CHECKS "-DEXPECT_STDERR=${_e}bad --projection 'gpu': expected auto, hardware or software")
 zoo_render_test(ProjectionNeedsZoo EXPECT failure ARGS --mapper vtk-pt --projection software
   CHECKS "-DEXPECT_STDERR=${_e}--projection applies to zoo")
 zoo_render_test(BadOverlap EXPECT failure ARGS --mapper zoo --overlap maybe
@@ -321,11 +330,12 @@ zoo_render_test(OverlapNeedsZoo EXPECT failure ARGS --mapper vtk-pt --overlap of
   CHECKS "-DEXPECT_STDERR=${_e}--overlap applies to zoo")
 # --fragment-colors reaches the mapper: on by default, off when asked (both draw the mesh).
 zoo_render_test(PostTet-zoo-fragment-colors-default EXPECT success
-  ARGS --input "${_zoo_data}/vtk_post_tet.vtu" --mapper zoo --size 128x128 ${_stats}
+  ARGS --input "${_zoo_data}/vtk_post_tet.vtu" --mapper zoo --projection hardware --size 128x128
+    ${_stats}
   CHECKS ${_files} -DMIN_FRACTION=0.2 -DFRAGMENT_COLORS=ON)
 zoo_render_test(PostTet-zoo-fragment-colors-off EXPECT success
-  ARGS --input "${_zoo_data}/vtk_post_tet.vtu" --mapper zoo --fragment-colors off --size 128x128
-    ${_stats}
+  ARGS --input "${_zoo_data}/vtk_post_tet.vtu" --mapper zoo --projection hardware
+    --fragment-colors off --size 128x128 ${_stats}
   CHECKS ${_files} -DMIN_FRACTION=0.2 -DFRAGMENT_COLORS=OFF)
 zoo_render_test(BadFragmentColors EXPECT failure ARGS --mapper zoo --fragment-colors yes
   CHECKS "-DEXPECT_STDERR=${_e}bad --fragment-colors 'yes': expected on or off")

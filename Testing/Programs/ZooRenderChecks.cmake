@@ -15,6 +15,10 @@
 #     -DPLANARITY=<x>            "zoo"."planarity_tolerance" equals x (as printed)
 #     -DCELLS_DROPPED=<n>        "zoo"."cells_dropped" equals n
 #     -DFRAGMENT_COLORS=ON|OFF   "zoo"."fragment_colors" is true / false
+#     -DPROJECTION=<p>           "zoo"."projection" (the projection that ran) is p
+#     -DPROJECTION_MODE=<m>      "zoo"."projection_mode" (the one asked for) is m
+#     -DAUTO_PROJECTION=ON       "zoo"."projection" is software where "renderer" is one of Mesa's
+#                                CPU rasterizers (llvmpipe, softpipe, swrast), else hardware
 
 # Fails unless "zoo"."<key>" in _json compares <how> (EQUAL or STREQUAL) to <expected>.
 macro (_zoo_expect_zoo_stat key expected how)
@@ -122,14 +126,25 @@ if (DEFINED STATS)
         _zoo_fail("stats: zoo.cells_split is '${_v}', expected ${CELLS_SPLIT}${MIN_CELLS_SPLIT} (exactly / more than)")
       endif ()
     endif ()
-    if (DEFINED CELLS_DROPPED)
-      _zoo_expect_zoo_stat(cells_dropped "${CELLS_DROPPED}" EQUAL)
-    endif ()
-    if (DEFINED PLANARITY)
-      _zoo_expect_zoo_stat(planarity_tolerance "${PLANARITY}" STREQUAL)
-    endif ()
-    if (DEFINED FRAGMENT_COLORS)
-      _zoo_expect_zoo_stat(fragment_colors "${FRAGMENT_COLORS}" STREQUAL)
+    # Option -> "zoo" key, compared as a number (EQUAL) or a string (STREQUAL).
+    foreach (_check CELLS_DROPPED:cells_dropped:EQUAL PLANARITY:planarity_tolerance:STREQUAL
+        FRAGMENT_COLORS:fragment_colors:STREQUAL PROJECTION:projection:STREQUAL
+        PROJECTION_MODE:projection_mode:STREQUAL)
+      string(REPLACE ":" ";" _check "${_check}")
+      list(GET _check 0 _option)
+      list(GET _check 1 _key)
+      list(GET _check 2 _how)
+      if (DEFINED ${_option})
+        _zoo_expect_zoo_stat(${_key} "${${_option}}" ${_how})
+      endif ()
+    endforeach ()
+    if (AUTO_PROJECTION)
+      string(JSON _renderer ERROR_VARIABLE _e GET "${_json}" renderer)
+      if (_renderer MATCHES "llvmpipe|softpipe|Software Rasterizer")
+        _zoo_expect_zoo_stat(projection software STREQUAL)
+      else ()
+        _zoo_expect_zoo_stat(projection hardware STREQUAL)
+      endif ()
     endif ()
     if (DEFINED NON_FINITE)
       string(JSON _v ERROR_VARIABLE _e GET "${_json}" non_finite_scalars)

@@ -109,6 +109,27 @@ class ProjectedCellMapperTest(unittest.TestCase):
                            0.2, "the window image is blank")
         self.check_against(shown, "test_projected_cell_mapper.png", 1.0 / 255 + 1e-9)
 
+    def test_auto_projection_follows_the_renderer(self):
+        # The default: software where OpenGL runs on the CPU (OSMesa's llvmpipe), hardware on a
+        # GPU, and the same image as the projection it chose.
+        self.assertEqual(zoovolume.vtkZooProjectedCellMapper().GetProjectionMode(),
+                         zoovolume.vtkZooProjectedCellMapper.PROJECTION_AUTO)
+        mapper, window = self.render()
+        software = vtk.vtkImageData()
+        software.DeepCopy(mapper.GetFloatImage())
+        mapper.SetProjectionModeToAuto()
+        window.Render()
+        renderer = mapper.GetLastRendererString()
+        self.assertTrue(renderer, "the mapper read the context's renderer string")
+        cpu = mapper.IsCPURasterizer(renderer)
+        self.assertEqual(mapper.GetLastProjectionMode(),
+                         mapper.PROJECTION_SOFTWARE if cpu else mapper.PROJECTION_HARDWARE,
+                         "auto on '%s'" % renderer)
+        self.assertTrue(mapper.IsCPURasterizer("llvmpipe (LLVM 15.0.6, 256 bits)"))
+        self.assertFalse(mapper.IsCPURasterizer("NVIDIA GeForce RTX 3080/PCIe/SSE2"))
+        if cpu:
+            self.assertEqual(compare(mapper.GetFloatImage(), software).GetMaxAbsError(), 0.0)
+
     def test_hardware_fragment_colors_match_software(self):
         # The hardware projection's fragments integrate their colours as the software projection
         # integrates each pixel: the same float image up to float rounding; with the colour

@@ -117,7 +117,7 @@ zoo_reference_test(ZooSoftwareCameraInside
   CHECKS -DSTATS=ref.json -DEXR=ref.exr -DMIN_PIXELS_HIT=4000 -DMIN_BEHIND_EYE=1 -DPEER=zoo
     -DMAX_RMSE=6e-4 -DMAX_ABS=1.3e-3)
 
-# Hardware projection (the default), each fragment integrating its colour over the transfer
+# Hardware projection, each fragment integrating its colour over the transfer
 # function's nodes (FragmentColors, on by default): the scenes above, where the model is exact.
 # Measured (llvmpipe, 2026-12-15, the fragments deciding coverage by exact edges): RMSE 1e-7 to
 # 5e-7 and max 1e-6 to 3.6e-6 on the single cells and the slab (float arithmetic in the

@@ -34,16 +34,18 @@
       <IntVectorProperty name="ZooProjectionMode"
         label="Projection"
         command="SetProjectionMode"
-        default_values="0"
+        default_values="2"
         number_of_elements="1">
         <EnumerationDomain name="enum">
+          <Entry value="2" text="Automatic" />
           <Entry value="0" text="Hardware" />
           <Entry value="1" text="Software" />
         </EnumerationDomain>
         <Documentation>
-          Hardware: triangle fans composited by OpenGL in a float framebuffer, opacity exact per
-          pixel, colour exact at the fan vertices. Software: per-pixel scan conversion and exact
-          integration on the CPU.
+          Hardware: triangle fans composited by OpenGL in a float framebuffer, exact per pixel.
+          Software: per-pixel scan conversion and exact integration on the CPU. Automatic (the
+          default): hardware, unless OpenGL itself runs on the CPU (Mesa's llvmpipe, as in
+          pvbatch through OSMesa), where the software projection is the faster.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="ZooSortMode"
