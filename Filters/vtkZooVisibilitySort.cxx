@@ -278,7 +278,8 @@ bool vtkZooVisibilitySort::BuildAdjacency()
   note(adj.NonManifoldFaces, "faces shared by more than two cells (treated as exterior faces)");
   note(adj.DegenerateFaces, "interior faces of zero area (ordered by cell id)");
   note(adj.SameOrientationPairs, "interior faces whose two cells are on the same side");
-  note(adj.UnsupportedCells, "cells without zoo-cell faces (unordered)");
+  note(adj.UnsupportedCells,
+    "cells without zoo-cell faces or with point ids out of range (unordered)");
   if (!problems.empty())
   {
     vtkWarningMacro("the input is not a face-conforming mesh of zoo cells: "

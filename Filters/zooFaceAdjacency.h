@@ -115,6 +115,19 @@ public:
     return this->Table;
   }
 
+  // Whether every corner of the cell last read is a point id in [0, numPoints).
+  bool CornersWithin(vtkIdType numPoints) const
+  {
+    for (int i = 0; i < this->Table->NumberOfPoints; ++i)
+    {
+      if (this->Local[i] < 0 || this->Local[i] >= numPoints)
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+
   int Face(int k, vtkIdType ids[6]) const
   {
     const int n = this->Table->FaceSize[k];
@@ -267,12 +280,19 @@ inline void BuildFaceAdjacency(vtkDataSet* data, FaceAdjacency& adj)
     return m;
   };
 
+  // A cell takes part when it is a 3D linear zoo cell whose corners are points of the mesh (a
+  // cell with an id out of range is counted with the unsupported ones).
+  auto readCell = [&](vtkIdType c) -> const CellFaceTable* {
+    const CellFaceTable* table = reader.Read(c);
+    return table && reader.CornersWithin(numPoints) ? table : nullptr;
+  };
+
   // Pass 1: the number of uses and, per point, of the uses whose smallest corner it is.
   std::vector<Index> bucketOffsets(static_cast<std::size_t>(numPoints) + 1, 0);
-  vtkIdType numUses = 0;
+  std::int64_t numUses = 0;
   for (vtkIdType c = 0; c < numCells; ++c)
   {
-    const CellFaceTable* table = reader.Read(c);
+    const CellFaceTable* table = readCell(c);
     if (!table)
     {
       ++adj.UnsupportedCells;
@@ -306,7 +326,7 @@ inline void BuildFaceAdjacency(vtkDataSet* data, FaceAdjacency& adj)
     Index u = 0;
     for (vtkIdType c = 0; c < numCells; ++c)
     {
-      const CellFaceTable* table = reader.Read(c);
+      const CellFaceTable* table = readCell(c);
       for (int k = 0; table && k < table->NumberOfFaces; ++k, ++u)
       {
         vtkIdType ids[6];

@@ -246,7 +246,7 @@ bool vtkZooProjectedCellMapper::IsCPURasterizer(const char* renderer)
     [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   for (const char* name :
     { "llvmpipe", "softpipe", "software rasterizer", "swiftshader", "gdi generic",
-      "basic render driver" })
+      "basic render driver", "apple software renderer", "mesa offscreen" })
   {
     if (lower.find(name) != std::string::npos)
     {

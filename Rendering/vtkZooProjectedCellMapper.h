@@ -104,8 +104,9 @@ public:
   /**
    * Whether an OpenGL renderer string (GL_RENDERER) names a rasterizer that runs on the CPU, for
    * which PROJECTION_AUTO projects in software: Mesa's llvmpipe, softpipe and swrast ("Software
-   * Rasterizer"), SwiftShader, Windows' "GDI Generic" and WARP ("Basic Render Driver"); the
-   * comparison ignores case. Empty or null: false.
+   * Rasterizer", "Mesa OffScreen" of the old OSMesa), SwiftShader, Windows' "GDI Generic" and
+   * WARP ("Basic Render Driver"), "Apple Software Renderer"; the comparison ignores case. Empty
+   * or null: false.
    */
   static bool IsCPURasterizer(const char* renderer);
 

@@ -27,7 +27,7 @@ display.RescaleTransferFunctionToDataRange(True)
 GetOpacityTransferFunction(array).Points = [0.0, 0.2, 0.5, 0.0, 1.0, 0.8, 0.5, 0.0]
 display.RescaleTransferFunctionToDataRange(True)
 display.ScalarOpacityUnitDistance = 0.02
-display.ZooProjectionMode = 0  # 0 hardware (default), 1 software
+display.ZooProjectionMode = 0  # 0 hardware, 1 software, 2 automatic (the default)
 display.ZooSortMode = 0        # 0 auto (MPVO or SXMPVO), 1 MPVO, 2 SXMPVO, 3 cell centre
 display.ZooNumberOfThreads = 2
 view.ResetCamera()

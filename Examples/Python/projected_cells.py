@@ -80,7 +80,7 @@ def main(mesh, output, projection="auto"):
 
 if __name__ == "__main__":
     if len(sys.argv) not in (3, 4) or (len(sys.argv) == 4 and
-                                       sys.argv[3] not in ("hardware", "software",
+                                       sys.argv[3] not in ("auto", "hardware", "software",
                                                            "vertex-colors")):
         sys.exit(__doc__)
     sys.exit(main(*sys.argv[1:]))

@@ -50,7 +50,7 @@ std::pair<double, double> Split(std::mt19937_64& rng, double lo, double hi)
 const InputClass kClasses[] = {
   { "a + c in 1e-4 .. 1e-2 (low-order series)",
     [](std::mt19937_64& r) { return Split(r, 1e-4, 1e-2); } },
-  { "a + c in 0.1 .. 1 (series, orders 9 to 15)",
+  { "a + c in 0.1 .. 1 (series, orders 11 to 15)",
     [](std::mt19937_64& r) { return Split(r, 0.1, 1.0); } },
   { "a + c in 1 .. 2 (series, orders 16 to 19)",
     [](std::mt19937_64& r) { return Split(r, 1.0, 2.0); } },

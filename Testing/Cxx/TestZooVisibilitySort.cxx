@@ -520,6 +520,21 @@ void TestBadInput()
     g->InsertNextCell(VTK_VERTEX, 1, vertex);
     ExpectValid(g, "unsupported cells", true);
   }
+  // Point ids out of range (beyond the points, negative): those cells are counted with the
+  // unsupported ones and handed out unordered; nothing is read outside the points.
+  {
+    vtkSmartPointer<vtkUnstructuredGrid> g = Block(1);
+    const vtkIdType n = g->GetNumberOfPoints();
+    const vtkIdType beyond[4] = { 0, 1, 2, n + 1000 }, negative[4] = { -1, 1, 2, 3 };
+    g->InsertNextCell(VTK_TETRA, 4, beyond);
+    g->InsertNextCell(VTK_TETRA, 4, negative);
+    ExpectValid(g, "point ids out of range", true);
+    vtkNew<vtkZooVisibilitySort> sort;
+    sort->SetInput(g);
+    sort->BuildAdjacency();
+    ZOO_CHECK(sort->GetNumberOfUnsupportedCells() == 2,
+      "the two cells with ids out of range are left out of the adjacency");
+  }
   // No cells, no points.
   {
     vtkNew<vtkUnstructuredGrid> g;

@@ -17,8 +17,9 @@
 #     -DFRAGMENT_COLORS=ON|OFF   "zoo"."fragment_colors" is true / false
 #     -DPROJECTION=<p>           "zoo"."projection" (the projection that ran) is p
 #     -DPROJECTION_MODE=<m>      "zoo"."projection_mode" (the one asked for) is m
-#     -DAUTO_PROJECTION=ON       "zoo"."projection" is software where "renderer" is one of Mesa's
-#                                CPU rasterizers (llvmpipe, softpipe, swrast), else hardware
+#     -DAUTO_PROJECTION=ON       "zoo"."projection" is software where "renderer" names a CPU
+#                                rasterizer (the list of vtkZooProjectedCellMapper::
+#                                IsCPURasterizer, any case), else hardware
 
 # Fails unless "zoo"."<key>" in _json compares <how> (EQUAL or STREQUAL) to <expected>.
 macro (_zoo_expect_zoo_stat key expected how)
@@ -140,7 +141,8 @@ if (DEFINED STATS)
     endforeach ()
     if (AUTO_PROJECTION)
       string(JSON _renderer ERROR_VARIABLE _e GET "${_json}" renderer)
-      if (_renderer MATCHES "llvmpipe|softpipe|Software Rasterizer")
+      string(TOLOWER "${_renderer}" _renderer)
+      if (_renderer MATCHES "llvmpipe|softpipe|software rasterizer|swiftshader|gdi generic|basic render driver|apple software renderer|mesa offscreen")
         _zoo_expect_zoo_stat(projection software STREQUAL)
       else ()
         _zoo_expect_zoo_stat(projection hardware STREQUAL)
