@@ -388,6 +388,48 @@ private:
       }
       ready = true;
     };
+    // Whether pixel centre (x, y) is on the triangle's side of edge e, as the triangle runs it
+    // (the one test of coverage: a pixel is covered when all three hold, front face, or none,
+    // back face).
+    auto inside = [](const Edge& e, double x, double y) {
+      const double value = e.DX * (y - e.Y0) - e.DY * (x - e.X0);
+      const bool onLeft = value > 0.0 || (value == 0.0 && e.Inclusive);
+      return onLeft != e.Reversed;
+    };
+    auto enter = [&](int i, int j, bool front) {
+      const double x = i + 0.5, y = j + 0.5;
+      if (!ready)
+      {
+        setUp();
+      }
+      const double w = 1.0 / pInvW(x, y);
+      const double p[3] = { pP[0](x, y) * w, pP[1](x, y) * w, pP[2](x, y) * w };
+      const Sample sample{ this->Measure(p), pS(x, y) * w };
+      const std::size_t at = this->Local(ts, i, j);
+      std::vector<Sample>& buffer = front ? ts.Front : ts.Back;
+      std::uint32_t& stamp = front ? ts.FrontStamp[at] : ts.BackStamp[at];
+      if (stamp != ts.Stamp)
+      {
+        stamp = ts.Stamp;
+        buffer[at] = sample;
+      }
+      else if (front ? sample.T < buffer[at].T : sample.T > buffer[at].T)
+      {
+        // A second face turned the same way (a slightly non-convex cell): keep the outermost.
+        buffer[at] = sample;
+      }
+    };
+    // Along a row each edge's test is monotone in x (x - X0, its product with DY and the
+    // difference from the row's term are each monotone under rounding), so it holds on a
+    // half-line of pixels and the covered pixels are the intersection of three: found from the
+    // line's crossing as a guess, then settled with the test itself, so the span is exactly
+    // the pixels the test covers one by one. Narrow boxes test every pixel.
+    const bool spans = i1 - i0 >= 6;
+    double slope[3]; // dx/dy of each edge, for the guess
+    for (int e = 0; e < 3; ++e)
+    {
+      slope[e] = edges[e].DY != 0.0 ? edges[e].DX / edges[e].DY : 0.0;
+    }
     for (int j = j0; j <= j1; ++j)
     {
       if (!this->Owns(ts, j))
@@ -395,41 +437,75 @@ private:
         continue;
       }
       const double y = j + 0.5;
-      for (int i = i0; i <= i1; ++i)
+      if (!spans)
       {
-        const double x = i + 0.5;
-        int left = 0;
-        for (const Edge& e : edges)
+        for (int i = i0; i <= i1; ++i)
         {
-          const double value = e.DX * (y - e.Y0) - e.DY * (x - e.X0);
-          const bool onLeft = value > 0.0 || (value == 0.0 && e.Inclusive);
-          left += onLeft != e.Reversed ? 1 : 0;
+          const double x = i + 0.5;
+          int left = 0;
+          for (const Edge& e : edges)
+          {
+            left += inside(e, x, y) ? 1 : 0;
+          }
+          if (left == 0 || left == 3)
+          {
+            enter(i, j, left == 3);
+          }
         }
-        if (left != 0 && left != 3)
+        continue;
+      }
+      // [frontLo, frontHi]: every edge's test holds; [backLo, backHi]: none does.
+      int frontLo = i0, frontHi = i1, backLo = i0, backHi = i1;
+      for (int e = 0; e < 3; ++e)
+      {
+        const Edge& edge = edges[e];
+        const bool first = inside(edge, i0 + 0.5, y);
+        const bool last = inside(edge, i1 + 0.5, y);
+        if (first == last)
         {
+          // Monotone: the same all along the row.
+          if (first)
+          {
+            backLo = i1 + 1;
+          }
+          else
+          {
+            frontLo = i1 + 1;
+          }
           continue;
         }
-        const bool front = left == 3;
-        if (!ready)
+        // k: the last pixel where the test has the value it has at i0.
+        double guess = edge.X0 + (y - edge.Y0) * slope[e] - 0.5;
+        if (!(guess > i0))
         {
-          setUp();
+          guess = i0;
         }
-        const double w = 1.0 / pInvW(x, y);
-        const double p[3] = { pP[0](x, y) * w, pP[1](x, y) * w, pP[2](x, y) * w };
-        const Sample sample{ this->Measure(p), pS(x, y) * w };
-        const std::size_t at = this->Local(ts, i, j);
-        std::vector<Sample>& buffer = front ? ts.Front : ts.Back;
-        std::uint32_t& stamp = front ? ts.FrontStamp[at] : ts.BackStamp[at];
-        if (stamp != ts.Stamp)
+        if (!(guess < i1 - 1))
         {
-          stamp = ts.Stamp;
-          buffer[at] = sample;
+          guess = i1 - 1;
         }
-        else if (front ? sample.T < buffer[at].T : sample.T > buffer[at].T)
+        int k = static_cast<int>(guess);
+        while (k + 1 < i1 && inside(edge, k + 1.5, y) == first)
         {
-          // A second face turned the same way (a slightly non-convex cell): keep the outermost.
-          buffer[at] = sample;
+          ++k;
         }
+        while (k > i0 && inside(edge, k + 0.5, y) != first)
+        {
+          --k;
+        }
+        // Holds on [i0, k] and fails on [k + 1, i1], or the other way round.
+        int& lo = first ? backLo : frontLo;
+        int& hi = first ? frontHi : backHi;
+        lo = std::max(lo, k + 1);
+        hi = std::min(hi, k);
+      }
+      for (int i = frontLo; i <= frontHi; ++i)
+      {
+        enter(i, j, true);
+      }
+      for (int i = backLo; i <= backHi; ++i)
+      {
+        enter(i, j, false);
       }
     }
   }
