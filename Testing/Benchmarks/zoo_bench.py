@@ -200,6 +200,16 @@ def draw_chart(report, png):
             plot.SetColor(int(255 * r), int(255 * g), int(255 * b), 255)
             plot.SetMarkerStyle(vtk.vtkPlotPoints.CIRCLE)
             plot.SetMarkerSize(9)
+        # Fixed ranges a little wider than the marks (the automatic ones cut marks at the
+        # edges in half): a fifth of a decade of margin on each side, in log space.
+        if points:
+            for axis, values in ((vtk.vtkAxis.BOTTOM, [p[0] for p in points]),
+                                 (vtk.vtkAxis.LEFT, [p[1] for p in points])):
+                lo, hi = min(values), max(values)
+                if hi <= lo * 1.5:
+                    lo, hi = lo / 1.5, hi * 1.5
+                chart.GetAxis(axis).SetBehavior(vtk.vtkAxis.FIXED)
+                chart.GetAxis(axis).SetUnscaledRange(lo / 10 ** 0.2, hi * 10 ** 0.2)
         front = pareto(points)
         if len(front) > 1:
             table = vtk.vtkTable()
