@@ -350,7 +350,24 @@ inline void BuildFaceAdjacency(vtkDataSet* data, FaceAdjacency& adj)
   vtkIdType numExteriorPoints = 0;
   bool interiorQuad = false;
   {
-    std::vector<std::pair<FaceKey, Index>> local;
+    // A use's key within its bucket: the size and the sorted corners (32-bit: the point ids
+    // were checked below 2^31), then the use, so that equal faces sort together in use order.
+    struct LocalKey
+    {
+      std::int32_t N;
+      std::array<std::int32_t, 6> Ids;
+      Index Use;
+      bool SameFace(const LocalKey& o) const { return this->N == o.N && this->Ids == o.Ids; }
+      bool operator<(const LocalKey& o) const
+      {
+        if (this->N != o.N)
+        {
+          return this->N < o.N;
+        }
+        return this->Ids != o.Ids ? this->Ids < o.Ids : this->Use < o.Use;
+      }
+    };
+    std::vector<LocalKey> local;
     for (vtkIdType p = 0; p < numPoints; ++p)
     {
       local.clear();
@@ -358,20 +375,33 @@ inline void BuildFaceAdjacency(vtkDataSet* data, FaceAdjacency& adj)
       {
         vtkIdType ids[6];
         const int n = readUse(bucket[i], ids);
-        local.emplace_back(MakeKey(ids, n), bucket[i]);
+        LocalKey key{ n, {}, bucket[i] };
+        key.Ids.fill(-1);
+        for (int k = 0; k < n; ++k)
+        {
+          // Insertion into the sorted prefix (at most six corners).
+          std::int32_t v = static_cast<std::int32_t>(ids[k]);
+          int at = k;
+          for (; at > 0 && key.Ids[at - 1] > v; --at)
+          {
+            key.Ids[at] = key.Ids[at - 1];
+          }
+          key.Ids[at] = v;
+        }
+        local.push_back(key);
       }
       std::sort(local.begin(), local.end());
       for (std::size_t first = 0; first < local.size();)
       {
         std::size_t last = first + 1;
-        while (last < local.size() && local[last].first == local[first].first)
+        while (last < local.size() && local[last].SameFace(local[first]))
         {
-          next[local[last].second] = local[last - 1].second;
+          next[local[last].Use] = local[last - 1].Use;
           ++last;
         }
-        isHead[local[last - 1].second] = 1;
+        isHead[local[last - 1].Use] = 1;
         const vtkIdType count = static_cast<vtkIdType>(last - first);
-        const int n = static_cast<int>(local[first].first[0]);
+        const int n = local[first].N;
         if (count == 2)
         {
           ++numInterior;
