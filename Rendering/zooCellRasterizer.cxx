@@ -423,7 +423,7 @@ private:
     // difference from the row's term are each monotone under rounding), so it holds on a
     // half-line of pixels and the covered pixels are the intersection of three: found from the
     // line's crossing as a guess, then settled with the test itself, so the span is exactly
-    // the pixels the test covers one by one. Narrow boxes test every pixel.
+    // the pixels the test covers one by one. Boxes narrower than 7 pixels test every pixel.
     const bool spans = i1 - i0 >= 6;
     double slope[3]; // dx/dy of each edge, for the guess
     for (int e = 0; e < 3; ++e)
