@@ -21,8 +21,8 @@ import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from peers import (DATASETS, MAPPERS, mapper_args, mapper_list, only_list,  # noqa: E402
-                   result_columns)
+from peers import (DATASETS, MAPPERS, dataset_path, mapper_args, mapper_list,  # noqa: E402
+                   only_list, result_columns)
 
 VIEWS = {
     "A": ["--start-azimuth", "30", "--elevation", "25"],
@@ -73,9 +73,7 @@ def main():
     chosen = only_list(DATASETS, args.only)
     results = []
     for name, array in chosen:
-        path = os.path.join(args.data, name)
-        if not os.path.exists(path):
-            sys.exit("accuracy.py: error: %s not found (use --data)" % path)
+        path = dataset_path(args.data, name, "accuracy.py")
         for view, camera in VIEWS.items():
             stem = os.path.join(args.out, "%s-%s" % (os.path.splitext(name)[0], view))
             common = ["--input", path, "--array", array, "--size", args.size] + camera

@@ -74,6 +74,14 @@ def result_columns(results, mappers):
     return list(dict.fromkeys(r["mapper"] for r in results if r["mapper"] != "reference"))
 
 
+def dataset_path(data, name, program):
+    """The path of a shared dataset under --data; exits naming it when it is not there."""
+    path = os.path.join(data, name)
+    if not os.path.exists(path):
+        sys.exit("%s: error: %s not found (use --data)" % (program, path))
+    return path
+
+
 def mapper_args(mapper):
     return MAPPER_ARGS.get(mapper, ["--mapper", mapper])
 
@@ -95,9 +103,7 @@ def main():
 
     results = []
     for name, array in chosen:
-        path = os.path.join(args.data, name)
-        if not os.path.exists(path):
-            sys.exit("peers.py: error: %s not found (use --data)" % path)
+        path = dataset_path(args.data, name, "peers.py")
         for mapper in mappers:
             stem = "%s-%s" % (os.path.splitext(name)[0], mapper)
             stats = os.path.join(args.out, stem + ".json")

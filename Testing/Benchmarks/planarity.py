@@ -25,7 +25,7 @@ import time
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from accuracy import VIEWS, compare_images, render_reference, run  # noqa: E402  (one set of views)
-from peers import DATASETS, only_list  # noqa: E402
+from peers import DATASETS, dataset_path, only_list  # noqa: E402
 
 # The shared datasets with quad faces (the others have nothing for the tolerance to decide).
 QUAD_DATASETS = ["bluntfin_hex.vtu", "comb_hex.vtu", "disk_out_ref_hex.vtu",
@@ -61,9 +61,7 @@ def main():
     chosen = only_list(QUAD_DATASETS, args.only, name=lambda d: d)
     results = []
     for name in chosen:
-        path = os.path.join(args.data, name)
-        if not os.path.exists(path):
-            sys.exit("planarity.py: error: %s not found (use --data)" % path)
+        path = dataset_path(args.data, name, "planarity.py")
         for view, camera in VIEWS.items():
             stem = os.path.join(args.out, "%s-%s" % (os.path.splitext(name)[0], view))
             common = ["--input", path, "--array", arrays[name], "--size", args.size] + camera

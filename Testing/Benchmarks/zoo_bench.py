@@ -25,7 +25,7 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, HERE)
-from peers import DATASETS, MAPPERS, mapper_args  # noqa: E402  (one list of datasets and mappers)
+from peers import DATASETS, MAPPERS, dataset_path, mapper_args  # noqa: E402  (one list of datasets and mappers)
 from accuracy import VIEWS, compare_images, error_line, render_reference, run  # noqa: E402
 
 QUICK_DATASETS = ["vtk_post_tet.vtu", "disk_out_ref_hex.vtu", "su2_knowles_beam_mixed.vtu",
@@ -48,9 +48,7 @@ def measure(args):
     for name in names:
         if name in NO_REFERENCE:
             continue
-        path = os.path.join(args.data, name)
-        if not os.path.exists(path):
-            sys.exit("zoo_bench.py: error: %s not found (use --data)" % path)
+        path = dataset_path(args.data, name, "zoo_bench.py")
         for view, camera in views.items():
             stem = os.path.join(args.out, "%s-%s" % (os.path.splitext(name)[0], view))
             common = ["--input", path, "--array", arrays[name], "--size", args.size] + camera
