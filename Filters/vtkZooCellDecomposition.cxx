@@ -156,23 +156,27 @@ struct MeshArrays
   std::vector<unsigned char> Types;
   std::vector<unsigned char> Status;
   std::vector<unsigned char> Inverted;
-  // 1: the cell's ids are in EditedIds; 2: also its size in CollapsedSizes (a collapsed cell's
-  // distinct corners)
+  // 1: the cell's ids are in EditedCells; 2: a collapsed cell, its size there too (the number of
+  // its distinct corners)
   std::vector<unsigned char> Edited;
-  std::unordered_map<vtkIdType, std::array<vtkIdType, 12>> EditedIds;
-  std::unordered_map<vtkIdType, int> CollapsedSizes;
+  struct EditedCell
+  {
+    std::array<vtkIdType, 12> Ids;
+    int Size = 0; // collapsed cells only
+  };
+  std::unordered_map<vtkIdType, EditedCell> EditedCells;
 
   const double* P(vtkIdType id) const { return this->X + 3 * id; } // an input point's
   int Size(vtkIdType c) const
   {
-    return this->Edited[c] == 2 ? this->CollapsedSizes.find(c)->second
+    return this->Edited[c] == 2 ? this->EditedCells.find(c)->second.Size
                                 : static_cast<int>(this->Offsets[c + 1] - this->Offsets[c]);
   }
   // A cell of a fixed type with repeated corners, taken as the polyhedron of its distinct ones.
   bool Collapsed(vtkIdType c) const { return this->Edited[c] == 2; }
   const vtkIdType* Ids(vtkIdType c) const
   {
-    return this->Edited[c] ? this->EditedIds.find(c)->second.data()
+    return this->Edited[c] ? this->EditedCells.find(c)->second.Ids.data()
                            : this->Conn + this->Offsets[c];
   }
   // The coordinates of the cell's n corners, by local index.
@@ -1508,14 +1512,14 @@ int vtkZooCellDecomposition::RequestData(
     this->NumberOfNonConvexCells += c.NonConvex;
     for (const auto& edit : c.Edits)
     {
-      m.EditedIds.emplace(edit.first, edit.second);
-      m.Edited[edit.first] = 1;
+      m.EditedCells[edit.first].Ids = edit.second;
+      m.Edited[edit.first] = std::max<unsigned char>(m.Edited[edit.first], 1);
     }
     fewCorners += c.FewCorners;
     this->NumberOfCollapsedCells += c.CollapsedToFixed;
     for (const auto& collapsed : c.Collapsed)
     {
-      m.CollapsedSizes.emplace(collapsed.first, collapsed.second);
+      m.EditedCells[collapsed.first].Size = collapsed.second;
       m.Edited[collapsed.first] = 2;
     }
     c.Edits.clear();
@@ -1949,7 +1953,7 @@ int vtkZooCellDecomposition::RequestData(
   {
     identity = m.Status[c] == StatusKeep || m.Status[c] == StatusQuadratic;
   }
-  const bool unchangedCells = identity && m.EditedIds.empty() && !this->MergeDuplicatePoints &&
+  const bool unchangedCells = identity && m.EditedCells.empty() && !this->MergeDuplicatePoints &&
     input->GetCellTypesArray() && input->GetCells();
   vtkNew<vtkIdTypeArray> originalIds;
   originalIds->SetName("vtkOriginalCellIds");
