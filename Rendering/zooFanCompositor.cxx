@@ -15,6 +15,9 @@
 #include "vtk_glew.h"
 
 #include <cstddef>
+#include <iomanip>
+#include <sstream>
+#include <string>
 
 namespace zoo
 {
@@ -167,7 +170,8 @@ float opacityOf(float depth)
 
 // One piece of the segment, from front values f to back values b (colour, extinction) over
 // `len`, behind transmittance T: premultiplied colour C_f Front + C_b Back (zooSegmentIntegral.h),
-// the series for thin pieces.
+// for thin pieces its series to the second order (its coefficients written in from the
+// integrator's own table when the program is built: FragmentSource).
 void addPiece(vec4 f, vec4 b, float len, inout vec3 color, inout float T, inout float depth)
 {
   float a = max(f.a, 0.0) * len;
@@ -176,7 +180,7 @@ void addPiece(vec4 f, vec4 b, float len, inout vec3 color, inout float T, inout 
   float front, back, zeta;
   if (a + c < 0.02)
   {
-    front = a / 3.0 + c / 6.0 - a * a / 15.0 - 0.075 * a * c - 0.025 * c * c;
+    front = ZOO_THIN_FRONT;
     float opacity = m * (1.0 - m * (0.5 - m / 6.0));
     back = opacity - front;
     zeta = 1.0 - opacity;
@@ -281,6 +285,33 @@ void main()
 }
 )";
 
+// The fragment shader with the thin pieces' Front (the terms of total degree <= 2 of
+// zooSegmentIntegral.h's series, truncation below 2e-7 for a + c < 0.02) written in from the
+// integrator's table, so that the shader holds no copy of its coefficients.
+const std::string& FragmentSource()
+{
+  static const std::string source = [] {
+    using zoo::segment_detail::kFrontSeries;
+    using zoo::segment_detail::kSeriesDegree;
+    auto coefficient = [](int k, int m) { // of a^k c^m
+      return kFrontSeries[m * (kSeriesDegree + 1) - (m * (m - 1)) / 2 + k];
+    };
+    std::ostringstream front;
+    front << std::scientific << std::setprecision(9);
+    front << "(" << coefficient(1, 0) << ") * a + (" << coefficient(0, 1) << ") * c + ("
+          << coefficient(2, 0) << ") * a * a + (" << coefficient(1, 1) << ") * a * c + ("
+          << coefficient(0, 2) << ") * c * c";
+    std::string text = FragmentShader;
+    const std::string token = "ZOO_THIN_FRONT";
+    for (auto at = text.find(token); at != std::string::npos; at = text.find(token, at))
+    {
+      text.replace(at, token.size(), front.str());
+    }
+    return text;
+  }();
+  return source;
+}
+
 // Texels of the extinction table.
 constexpr int TableSize = 2048;
 
@@ -345,7 +376,8 @@ bool FanCompositor::Begin(vtkOpenGLRenderWindow* window, int width, int height,
   state->vtkglClearColor(0.0f, 0.0f, 0.0f, 0.0f);
   state->vtkglClear(GL_COLOR_BUFFER_BIT);
 
-  this->Program = window->GetShaderCache()->ReadyShaderProgram(VertexShader, FragmentShader, "");
+  this->Program =
+    window->GetShaderCache()->ReadyShaderProgram(VertexShader, FragmentSource().c_str(), "");
   if (!this->Program)
   {
     state->PopFramebufferBindings();
