@@ -131,105 +131,6 @@ constexpr double kFrontSeries[] = {
   // c^19: a^0 .. a^0
   4.02041471756388821575e-25,
 };
-// Back = Psi - zeta likewise.
-constexpr double kBackSeries[] = {
-  // c^0: a^0 .. a^19
-  0.0, 1.66666666666666666667e-1, -5.83333333333333333333e-2, 1.13095238095238095238e-2,
-  -1.54596560846560846561e-3, 1.6421657046657046657e-4, -1.43013814888814888815e-5,
-  1.05676537968204634871e-6, -6.78615635340512791493e-8, 3.85493960236768544302e-9,
-  -1.96383526091162983639e-10, 9.07026090820617164717e-12, -3.83197894324211806296e-13,
-  1.49185636785308126409e-14, -5.38575256151456759797e-16, 1.81262112197904690184e-17,
-  -5.71378835885741276857e-19, 1.69379586424825180933e-20, -4.73886056854742873699e-22,
-  1.25529660064933855831e-23,
-  // c^1: a^0 .. a^18
-  3.33333333333333333333e-1, -1.75e-1, 4.52380952380952380952e-2, -7.72982804232804232804e-3,
-  9.85299422799422799423e-4, -1.0010967042217042217e-4, 8.4541230374563707897e-6,
-  -6.10754071806461512344e-7, 3.85493960236768544302e-8, -2.16021878700279282003e-9,
-  1.08843130898474059766e-10, -4.98157262621475348185e-12, 2.08859891499431376973e-13,
-  -8.07862884227185139695e-15, 2.90019379516647504294e-16, -9.71344021005760170656e-18,
-  3.04883255564685325679e-19, -9.00383508024011460028e-21, 2.51059320129867711662e-22,
-  // c^2: a^0 .. a^17
-  -1.0e-1, 5.05952380952380952381e-2, -1.27728174603174603175e-2, 2.14646464646464646465e-3,
-  -2.70230348355348355348e-4, 2.71928592241092241092e-5, -2.27872075585770438712e-6,
-  1.63581077931810000953e-7, -1.02701682665493847862e-8, 5.72923128066712781777e-10,
-  -2.87547709847137922501e-11, 1.31160596129617357218e-12, -5.48273682401147436711e-14,
-  2.11510535096078708991e-15, -7.57523160594945254727e-17, 2.53174574564501403501e-18,
-  -7.93134925018277177985e-20, 2.33821013079212685566e-21,
-  // c^3: a^0 .. a^16
-  1.78571428571428571429e-2, -8.96990740740740740741e-3, 2.2516835016835016835e-3,
-  -3.76663267288267288267e-4, 4.72400863025863025863e-5, -4.73841128999676793794e-6,
-  3.95974444002372278946e-7, -2.83571957555764346024e-8, 1.77659311248886893695e-9,
-  -9.892144733244609235e-11, 4.95648599398309834403e-12, -2.25740678377462962431e-13,
-  9.42341127307803337129e-15, -3.63078210066559762464e-16, 1.29887563606254636046e-17,
-  -4.3364605343962850494e-19, 1.35719215256177875401e-20,
-  // c^4: a^0 .. a^15
-  -2.31481481481481481481e-3, 1.16003787878787878788e-3, -2.90616501554001554002e-4,
-  4.8530028998778998779e-5, -6.0772130366569704805e-6, 6.08748540229932128797e-7,
-  -5.08095849461048226958e-8, 3.63468665943246486276e-9, -2.27489260863073611023e-10,
-  1.26552390510926300432e-11, -6.33568215274240698262e-13, 2.88335019877730488188e-14,
-  -1.20278714420404459329e-15, 4.63122599601138903873e-17, -1.65576292947896365928e-18,
-  5.52482248835837434212e-20,
-  // c^5: a^0 .. a^14
-  2.36742424242424242424e-4, -1.1852297008547008547e-4, 2.9666514041514041514e-5,
-  -4.95005945086367880486e-6, 6.19426468199365516187e-7, -6.20063011346107643837e-8,
-  5.17225061706219443914e-9, -3.69791818614344457371e-10, 2.31326567883720337053e-11,
-  -1.28624902826404293088e-12, 6.43653629611798442516e-14, -2.9280124644106393325e-15,
-  1.220934230073338885e-16, -4.69934801784726036109e-18, 1.67952764182669552702e-19,
-  // c^6: a^0 .. a^13
-  -2.00320512820512820513e-5, 1.00239748677248677249e-5, -2.50789334831154684096e-6,
-  4.18285499202117494171e-7, -5.2322069229332408727e-8, 5.23570448754041510843e-9,
-  -4.36589341976190338605e-10, 3.12042810465004171392e-11, -1.95143386550916034769e-12,
-  1.08475625595580317119e-13, -5.42681184972314098756e-15, 2.46806710981618660154e-16,
-  -1.02890044862674550689e-17, 3.95932198911542670471e-19,
-  // c^7: a^0 .. a^12
-  1.44675925925925925926e-6, -7.23759555905695611578e-7, 1.81031537858808240645e-7,
-  -3.01866820172675957973e-8, 3.77512007113567059628e-9, -3.77684877295162136001e-10,
-  3.14877075157003603825e-11, -2.25009027224082193497e-12, 1.40689432268596760495e-13,
-  -7.81925509750039429382e-15, 3.91117250241332272105e-16, -1.77848951183985184666e-17,
-  7.41314945803879658138e-19,
-  // c^8: a^0 .. a^11
-  -9.11823062558356676004e-8, 4.56078165610786224821e-8, -1.1406000974037275729e-8,
-  1.90165597334536581431e-9, -2.37786773677720154816e-10, 2.3786447265364680572e-11,
-  -1.98283503699449136174e-12, 1.41675042042980126458e-13, -8.85737219643254066119e-15,
-  4.92221752200731239316e-16, -2.46181975528209981522e-17, 1.11932495950583606021e-18,
-  // c^9: a^0 .. a^10
-  5.09901054720133667502e-9, -2.55017974589527168892e-9, 6.37709555699872297526e-10,
-  -1.06311729336785005565e-10, 1.32922412797685724976e-11, -1.32954446194790551606e-12,
-  1.10821495500787069956e-13, -7.91764811839289485475e-15, 4.94964865337436772611e-16,
-  -2.75041383852292096303e-17, 1.37550548786106540228e-18,
-  // c^10: a^0 .. a^9
-  -2.56299471949273536575e-10, 1.28175062009414364487e-10, -3.20499703808741021905e-11,
-  5.34267567346110298785e-12, -6.6795878167431186288e-13, 6.68080781685792269177e-14,
-  -5.56833792329378033866e-15, 3.97808437378095143319e-16, -2.48673264212537790354e-17,
-  1.38175286192768927014e-18,
-  // c^11: a^0 .. a^8
-  1.1700628067249444061e-11, -5.85120044484193789749e-12, 1.46301792593266358698e-12,
-  -2.43872015421081821868e-13, 3.04883904691336587923e-14, -3.04927083276208467105e-15,
-  2.54141316127689340383e-16, -1.81554414220435920666e-17, 1.1348683579145056898e-18,
-  // c^12: a^0 .. a^7
-  -4.89298991903158569825e-13, 2.44678537914536499927e-13, -6.11767876714807296653e-14,
-  1.01973061712761634016e-14, -1.27480803801740734436e-15, 1.27495077439627831918e-16,
-  -1.06257628501836415469e-17, 7.59065713887972701594e-19,
-  // c^13: a^0 .. a^6
-  1.88772759221897596383e-14, -9.43953211020070540459e-15, 2.36010368047467847142e-15,
-  -3.93386921831507199743e-16, 4.91778470245625398903e-17, -4.91822736153072254154e-18,
-  4.09888720692408106595e-19,
-  // c^14: a^0 .. a^5
-  -6.75976724004142586518e-16, 3.38014321169659777997e-16, -8.4509996336676871125e-17,
-  1.40860567487479472878e-17, -1.76088780293474099088e-18, 1.76101708727957516397e-19,
-  // c^15: a^0 .. a^4
-  2.25844758019817223606e-17, -1.12929507947977419165e-17, 2.82341412493987781258e-18,
-  -4.70598132407795629759e-19, 5.88283697118402488153e-20,
-  // c^16: a^0 .. a^3
-  -7.07190656425690296141e-19, 3.53613899396049604223e-19, -8.84080758178243158684e-20,
-  1.47354393010578696124e-20,
-  // c^17: a^0 .. a^2
-  2.08368675553998033684e-20, -1.04188938745810931655e-20, 2.60483756149536632063e-21,
-  // c^18: a^0 .. a^1
-  -5.79722070301266389424e-22, 2.89871901136356340356e-22,
-  // c^19: a^0 .. a^0
-  1.52775759267427752199e-23,
-};
 
 // 1 / (n! (2n + 1)), n = 0 .. 19.
 constexpr double kDawsonSeries[] = {
@@ -398,19 +299,17 @@ Real DawsonT(Real x)
   return x < 0 ? -f : f;
 }
 
-// The series of a fixed order: the terms of total degree <= Order, Horner in c for all powers of
-// a in lockstep (independent, so they pipeline), then Horner in a. Fixed at compile time so that
-// it unrolls completely.
+// Front's series of a fixed order: the terms of total degree <= Order, Horner in c for all
+// powers of a in lockstep (independent, so they pipeline), then Horner in a. Fixed at compile
+// time so that it unrolls completely.
 template <int Order, typename Real>
-inline void SeriesOfOrder(Real a, Real c, Real& front, Real& back)
+inline Real SeriesOfOrder(Real a, Real c)
 {
   Real pf[Order + 1]; // pf[k]: the coefficient of a^k in Front, a polynomial in c
-  Real pb[Order + 1];
   for (int k = 0; k <= Order; ++k)
   {
     const int column = (Order - k) * (kSeriesDegree + 1) - ((Order - k) * (Order - k - 1)) / 2;
     pf[k] = Real(kFrontSeries[column + k]);
-    pb[k] = Real(kBackSeries[column + k]);
   }
   for (int m = Order - 1; m >= 0; --m)
   {
@@ -418,27 +317,25 @@ inline void SeriesOfOrder(Real a, Real c, Real& front, Real& back)
     for (int k = 0; k < Order - m; ++k)
     {
       pf[k] = pf[k] * c + Real(kFrontSeries[column + k]);
-      pb[k] = pb[k] * c + Real(kBackSeries[column + k]);
     }
   }
   Real f = pf[Order];
-  Real b = pb[Order];
   for (int k = Order - 1; k >= 0; --k)
   {
     f = f * a + pf[k];
-    b = b * a + pb[k];
   }
-  front = f;
-  back = b;
+  return f;
 }
 
-// Front and Back of a thin segment (a + c <= kSeriesMax): power series in a and c whose
-// coefficients were derived exactly (Front = sum_n (-1)^(n+1)/n! int E^n, Back = sum_n
-// (-1)^(n+1)/n! int (E(1)^n - E^n)); the leading terms (2a + c)/6 and (a + 2c)/6 are positive and
-// dominate, so the sums keep relative accuracy however thin the segment. The order is the
-// smallest whose truncation error is below eps/5 for the a + c at hand (kSeriesBound).
+// Front and Back of a thin segment (a + c <= kSeriesMax) whose opacity 1 - zeta is `opacity`:
+// Front by its power series in a and c, whose coefficients were derived exactly (Front = sum_n
+// (-1)^(n+1)/n! int E^n); its leading term (2a + c)/6 is positive and dominates, so the sum keeps
+// relative accuracy however thin the segment. The order is the smallest whose truncation error
+// is below eps/5 for the a + c at hand (kSeriesBound). Back = opacity - Front (Front + Back =
+// 1 - zeta exactly): Back is at least 0.27 of the opacity up to a + c = 2 (measured at 40
+// digits), so the difference loses at most a few ulps, and one series is evaluated instead of two.
 template <typename Real>
-inline void SeriesWeights(Real a, Real c, Real& front, Real& back)
+inline void SeriesWeights(Real a, Real c, Real opacity, Real& front, Real& back)
 {
   const Real s = a + c;
   int tier = 0;
@@ -448,24 +345,25 @@ inline void SeriesWeights(Real a, Real c, Real& front, Real& back)
   }
   switch (Limits<Real>::IsDouble ? kSeriesOrderDouble[tier] : kSeriesOrderFloat[tier])
   {
-    case 2: SeriesOfOrder<2>(a, c, front, back); break;
-    case 3: SeriesOfOrder<3>(a, c, front, back); break;
-    case 4: SeriesOfOrder<4>(a, c, front, back); break;
-    case 5: SeriesOfOrder<5>(a, c, front, back); break;
-    case 6: SeriesOfOrder<6>(a, c, front, back); break;
-    case 7: SeriesOfOrder<7>(a, c, front, back); break;
-    case 8: SeriesOfOrder<8>(a, c, front, back); break;
-    case 9: SeriesOfOrder<9>(a, c, front, back); break;
-    case 10: SeriesOfOrder<10>(a, c, front, back); break;
-    case 11: SeriesOfOrder<11>(a, c, front, back); break;
-    case 12: SeriesOfOrder<12>(a, c, front, back); break;
-    case 14: SeriesOfOrder<14>(a, c, front, back); break;
-    case 15: SeriesOfOrder<15>(a, c, front, back); break;
-    case 16: SeriesOfOrder<16>(a, c, front, back); break;
-    case 17: SeriesOfOrder<17>(a, c, front, back); break;
-    case 18: SeriesOfOrder<18>(a, c, front, back); break;
-    default: SeriesOfOrder<kSeriesDegree>(a, c, front, back); break;
+    case 2: front = SeriesOfOrder<2>(a, c); break;
+    case 3: front = SeriesOfOrder<3>(a, c); break;
+    case 4: front = SeriesOfOrder<4>(a, c); break;
+    case 5: front = SeriesOfOrder<5>(a, c); break;
+    case 6: front = SeriesOfOrder<6>(a, c); break;
+    case 7: front = SeriesOfOrder<7>(a, c); break;
+    case 8: front = SeriesOfOrder<8>(a, c); break;
+    case 9: front = SeriesOfOrder<9>(a, c); break;
+    case 10: front = SeriesOfOrder<10>(a, c); break;
+    case 11: front = SeriesOfOrder<11>(a, c); break;
+    case 12: front = SeriesOfOrder<12>(a, c); break;
+    case 14: front = SeriesOfOrder<14>(a, c); break;
+    case 15: front = SeriesOfOrder<15>(a, c); break;
+    case 16: front = SeriesOfOrder<16>(a, c); break;
+    case 17: front = SeriesOfOrder<17>(a, c); break;
+    case 18: front = SeriesOfOrder<18>(a, c); break;
+    default: front = SeriesOfOrder<kSeriesDegree>(a, c); break;
   }
+  back = opacity - front;
 }
 } // namespace segment_detail
 
@@ -527,7 +425,7 @@ SegmentWeights<Real> LinearSegmentWeights(Real a, Real c)
   w.Opacity = -std::expm1(-half) + e * halfLo;
   if (s <= Real(kSeriesMax))
   {
-    SeriesWeights(a, c, w.Front, w.Back);
+    SeriesWeights(a, c, w.Opacity, w.Front, w.Back);
     return w;
   }
   if (s <= Real(2 * kSeriesMax))
@@ -542,9 +440,10 @@ SegmentWeights<Real> LinearSegmentWeights(Real a, Real c)
     const Real y0 = 1 - x0;
     const Real tau0 = a * y0 + c * x0;
     Real front1, back1, front2, back2;
-    SeriesWeights(a * x0, tau0 * x0, front1, back1);
-    SeriesWeights(tau0 * y0, c * y0, front2, back2);
-    const Real zeta1 = std::exp(-(a * x0 + tau0 * x0) / 2);
+    const Real a1 = a * x0, c1 = tau0 * x0, a2 = tau0 * y0, c2 = c * y0;
+    SeriesWeights(a1, c1, -std::expm1(-(a1 + c1) / 2), front1, back1);
+    SeriesWeights(a2, c2, -std::expm1(-(a2 + c2) / 2), front2, back2);
+    const Real zeta1 = std::exp(-(a1 + c1) / 2);
     const Real middle = back1 + zeta1 * front2; // the weight of C_0
     w.Front = front1 + y0 * middle;
     w.Back = x0 * middle + zeta1 * back2;
