@@ -420,9 +420,21 @@ SegmentWeights<Real> LinearSegmentWeights(Real a, Real c)
   // the depth itself, so the rounding of a + c would cost up to depth * eps (6e-14 at depth 560).
   const Real half = s / 2;
   const Real halfLo = ((a - (s - (s - a))) + (c - (s - a))) / 2;
-  const Real e = std::exp(-half);
+  // One transcendental: below ln 2 the opacity from expm1 and e = 1 - opacity (e >= 1/2, so
+  // the difference is exact to an ulp), above it e from exp and 1 - e (e < 1/2, likewise).
+  Real e, opacity;
+  if (half < Real(0.69314718055994530942))
+  {
+    opacity = -std::expm1(-half);
+    e = 1 - opacity;
+  }
+  else
+  {
+    e = std::exp(-half);
+    opacity = 1 - e;
+  }
   w.Transmittance = e - e * halfLo;
-  w.Opacity = -std::expm1(-half) + e * halfLo;
+  w.Opacity = opacity + e * halfLo;
   if (s <= Real(kSeriesMax))
   {
     SeriesWeights(a, c, w.Opacity, w.Front, w.Back);
