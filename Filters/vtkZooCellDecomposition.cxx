@@ -455,8 +455,45 @@ vtkIdType CollapsedFaceStream(int type, int n, const vtkIdType* pts, std::vector
 // The fixed type a collapsed cell's face stream (CollapsedFaceStream) makes, when it is one: four
 // triangles a tetrahedron, a quadrilateral and four triangles a pyramid, two triangles and three
 // quadrilaterals a wedge; its corner ids into `ids` in that type's order (orientation left to
-// the volume test). 0 when the faces make none of these (or repeat a point).
-int CollapsedFixedType(const std::vector<vtkIdType>& stream, vtkIdType faces, vtkIdType ids[6])
+// the volume test). 0 when the faces make none of these (or repeat a point): the type is taken
+// only when its faces on `ids` are exactly the faces left and its corners are the cell's
+// `corners` distinct ones.
+int CollapsedFixedTypeCandidate(
+  const std::vector<vtkIdType>& stream, vtkIdType faces, vtkIdType ids[6]);
+
+int CollapsedFixedType(
+  const std::vector<vtkIdType>& stream, vtkIdType faces, int corners, vtkIdType ids[6])
+{
+  const int type = CollapsedFixedTypeCandidate(stream, faces, ids);
+  const zoo::CellFaceTable* table = type ? zoo::FaceTableOf(type) : nullptr;
+  if (!table || table->NumberOfPoints != corners || table->NumberOfFaces != faces)
+  {
+    return 0;
+  }
+  for (int i = 0; i < corners; ++i)
+  {
+    if (std::find(ids + i + 1, ids + corners, ids[i]) != ids + corners)
+    {
+      return 0;
+    }
+  }
+  std::vector<zoo::FaceKey> left, made;
+  const vtkIdType* at = stream.data();
+  for (vtkIdType f = 0; f < faces; ++f)
+  {
+    const int n = static_cast<int>(*at++);
+    left.push_back(zoo::MakeKey(at, n));
+    at += n;
+    made.push_back(FaceKeyOf(ids, table->Faces[f], table->FaceSize[f]));
+  }
+  std::sort(left.begin(), left.end());
+  std::sort(made.begin(), made.end());
+  return left == made ? type : 0;
+}
+
+// The type CollapsedFixedType checks, read from the face sizes.
+int CollapsedFixedTypeCandidate(
+  const std::vector<vtkIdType>& stream, vtkIdType faces, vtkIdType ids[6])
 {
   const vtkIdType* face[6];
   int size[6], triangles = 0, quads = 0;
@@ -768,7 +805,7 @@ struct Classifier
       }
       const vtkIdType faces = CollapsedFaceStream(type, n, ids, counts.Stream);
       vtkIdType fixedIds[6];
-      const int fixed = CollapsedFixedType(counts.Stream, faces, fixedIds);
+      const int fixed = CollapsedFixedType(counts.Stream, faces, k, fixedIds);
       if (!fixed)
       {
         counts.Collapsed.emplace_back(c, k);

@@ -81,6 +81,41 @@ class CellDecompositionTest(unittest.TestCase):
                 volume += abs(vtk.vtkTetra.ComputeVolume(*corners))
         self.assertAlmostEqual(volume, 1.0 / 3.0, places=12)
 
+    def test_collapsed_cells_that_make_no_fixed_type(self):
+        # Corners merged so that the faces left have the face sizes of a pyramid or wedge but are
+        # not its faces (the first) or leave a corner on no face (the second): neither may come
+        # out as that type (repeated ids, missing ids, or volume the input does not enclose).
+        corners = [(0, 0, 0), (1, 0.1, 0.2), (0.9, 1.1, 0.1), (0.1, 0.9, 1.0), (0.2, 0.1, 1.1)]
+        enclosed = abs(vtk.vtkTetra.ComputeVolume(corners[0], corners[2], corners[4], corners[3]))
+        for ids in ([0, 0, 0, 1, 2, 3, 4, 2], [0, 1, 2, 2, 3, 4, 2, 1]):
+            points = vtk.vtkPoints()
+            points.SetDataTypeToDouble()
+            for p in corners:
+                points.InsertNextPoint(p)
+            grid = vtk.vtkUnstructuredGrid()
+            grid.SetPoints(points)
+            grid.InsertNextCell(vtk.VTK_HEXAHEDRON, len(ids), ids)
+            f = zoovolume.vtkZooCellDecomposition()
+            f.AddObserver("WarningEvent", lambda obj, event: None)
+            f.SetInputData(grid)
+            f.Update()
+            out = f.GetOutput()
+            volume = 0.0
+            for c in range(out.GetNumberOfCells()):
+                cell = out.GetCell(c)
+                cell_ids = [cell.GetPointId(i) for i in range(cell.GetNumberOfPoints())]
+                self.assertEqual(len(set(cell_ids)), len(cell_ids), "%s: ids %s" % (ids, cell_ids))
+                expected = {vtk.VTK_TETRA: 4, vtk.VTK_PYRAMID: 5, vtk.VTK_WEDGE: 6}
+                if cell.GetCellType() in expected:
+                    self.assertEqual(len(cell_ids), expected[cell.GetCellType()])
+                tets = vtk.vtkIdList()
+                tet_points = vtk.vtkPoints()
+                cell.Triangulate(0, tets, tet_points)
+                for t in range(0, tet_points.GetNumberOfPoints(), 4):
+                    volume += abs(vtk.vtkTetra.ComputeVolume(
+                        *[tet_points.GetPoint(t + k) for k in range(4)]))
+            self.assertLessEqual(volume, enclosed + 1e-12, "%s: volume %g" % (ids, volume))
+
     def test_collapsed_cell_centre_interpolates(self):
         # A non-convex hexahedron (its top corner 7 pulled down inside) with corner 4 merged into
         # 7, away from the origin and scaled: split from a centre point, whose point data must
