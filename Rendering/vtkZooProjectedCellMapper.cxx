@@ -677,7 +677,6 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   in.Image.assign(static_cast<std::size_t>(width) * height * 4, 0.0);
   bool hardware = wantHardware;
   std::string problem;
-  vtkOpenGLRenderWindow* glWindow = openGLWindow;
   // Hardware projection: planes and scalar functions about the mesh's centre, and the matrix that
   // takes a fragment back to those coordinates.
   zoo::FanSettings fanSettings;
@@ -710,12 +709,13 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     frame.TransferFunctionVersion = in.TransferFunctionVersion;
     frame.FragmentColors = this->FragmentColors;
   }
-  if (hardware && (!glWindow || !in.Compositor.Begin(glWindow, width, height, frame, problem)))
+  if (hardware &&
+    (!openGLWindow || !in.Compositor.Begin(openGLWindow, width, height, frame, problem)))
   {
     if (!in.WarnedNoHardware && this->ProjectionMode == PROJECTION_HARDWARE)
     {
       vtkWarningMacro(<< "Hardware projection is not available ("
-                      << (glWindow ? problem : std::string("not an OpenGL window"))
+                      << (openGLWindow ? problem : std::string("not an OpenGL window"))
                       << "): projecting in software");
       in.WarnedNoHardware = true;
     }

@@ -1,6 +1,5 @@
 #include "zooCellProjection.h"
 
-#include "vtkCellType.h"
 
 #include <cmath>
 #include <limits>

@@ -1,6 +1,7 @@
 // What the two cell projections of vtkZooProjectedCellMapper share (plain C++): the mesh and view
 // they are given, every point projected once per frame, the affine screen-space functions used
-// for perspective-correct interpolation, and how a pixel measures distance along its ray. zooCellRasterizer.h (software) and zooCellFans.h (hardware) build on it.
+// for perspective-correct interpolation, and how a pixel measures distance along its ray.
+// zooCellRasterizer.h (software) and zooCellFans.h (hardware) build on it.
 #ifndef zooCellProjection_h
 #define zooCellProjection_h
 
@@ -55,7 +56,6 @@ struct ProjectedPoint
 // Projects every point of `mesh` (spread over `threads` threads).
 void ProjectPoints(const RasterMesh& mesh, const RasterView& view, int threads,
   std::vector<ProjectedPoint>& projected);
-
 
 // An affine function of the pixel position: value = C + X x + Y y.
 struct Plane2

@@ -291,11 +291,7 @@ void main()
 const std::string& FragmentSource()
 {
   static const std::string source = [] {
-    using zoo::segment_detail::kFrontSeries;
-    using zoo::segment_detail::kSeriesDegree;
-    auto coefficient = [](int k, int m) { // of a^k c^m
-      return kFrontSeries[m * (kSeriesDegree + 1) - (m * (m - 1)) / 2 + k];
-    };
+    auto coefficient = [](int k, int m) { return zoo::segment_detail::FrontCoefficient(k, m); };
     std::ostringstream front;
     front << std::scientific << std::setprecision(9);
     front << "(" << coefficient(1, 0) << ") * a + (" << coefficient(0, 1) << ") * c + ("

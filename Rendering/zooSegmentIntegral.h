@@ -299,6 +299,13 @@ Real DawsonT(Real x)
   return x < 0 ? -f : f;
 }
 
+// The coefficient of a^k c^m in Front's series (k + m <= kSeriesDegree; kFrontSeries is stored
+// by columns of equal m).
+constexpr double FrontCoefficient(int k, int m)
+{
+  return kFrontSeries[m * (kSeriesDegree + 1) - (m * (m - 1)) / 2 + k];
+}
+
 // Front's series of a fixed order: the terms of total degree <= Order, Horner in c for all
 // powers of a in lockstep (independent, so they pipeline), then Horner in a. Fixed at compile
 // time so that it unrolls completely.
@@ -308,15 +315,13 @@ inline Real SeriesOfOrder(Real a, Real c)
   Real pf[Order + 1]; // pf[k]: the coefficient of a^k in Front, a polynomial in c
   for (int k = 0; k <= Order; ++k)
   {
-    const int column = (Order - k) * (kSeriesDegree + 1) - ((Order - k) * (Order - k - 1)) / 2;
-    pf[k] = Real(kFrontSeries[column + k]);
+    pf[k] = Real(FrontCoefficient(k, Order - k));
   }
   for (int m = Order - 1; m >= 0; --m)
   {
-    const int column = m * (kSeriesDegree + 1) - (m * (m - 1)) / 2;
     for (int k = 0; k < Order - m; ++k)
     {
-      pf[k] = pf[k] * c + Real(kFrontSeries[column + k]);
+      pf[k] = pf[k] * c + Real(FrontCoefficient(k, m));
     }
   }
   Real f = pf[Order];

@@ -12,3 +12,8 @@ target_link_libraries(ZooDecompositionBench PRIVATE
 # and float (Documents/segment-integral.md, "Cost").
 add_executable(ZooSegmentIntegralBench ZooSegmentIntegralBench.cxx)
 target_link_libraries(ZooSegmentIntegralBench PRIVATE ZooVolume::Rendering)
+
+# ZooAdjacencyBench: the visibility sort's face adjacency built once for a mesh: time, the build's
+# peak memory, and a digest of its arrays (Documents/visibility-sort.md, "The adjacency").
+add_executable(ZooAdjacencyBench ZooAdjacencyBench.cxx)
+target_link_libraries(ZooAdjacencyBench PRIVATE ZooVolume::Filters zooPrograms)

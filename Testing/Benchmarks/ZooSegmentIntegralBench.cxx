@@ -118,9 +118,10 @@ int main(int argc, char* argv[])
     {
       char* end = nullptr;
       const long value = std::strtol(argv[++i], &end, 10);
-      if (!end || *end != '\0' || value < 1)
+      const long most = arg == "--inputs" ? 100000000L : 1000L;
+      if (!end || *end != '\0' || value < 1 || value > most)
       {
-        Usage((arg + " wants a positive integer").c_str());
+        Usage((arg + " wants an integer from 1 to " + std::to_string(most)).c_str());
       }
       if (arg == "--inputs")
       {
@@ -128,7 +129,7 @@ int main(int argc, char* argv[])
       }
       else
       {
-        repeats = static_cast<int>(std::min(value, 1000L));
+        repeats = static_cast<int>(value);
       }
     }
     else
