@@ -18,6 +18,17 @@ namespace
 {
 constexpr int MaxCellPoints = 12;
 
+// A hint to fetch the cache line at p; the cells come in visibility order, so their types, ids,
+// scalars and projected corners are scattered over memory and each would otherwise be a miss.
+inline void Prefetch(const void* p)
+{
+#if defined(__GNUC__) || defined(__clang__)
+  __builtin_prefetch(p);
+#else
+  (void)p;
+#endif
+}
+
 // Per-pixel entry or exit of the current cell: the distance along the ray and the scalar there.
 struct Sample
 {
@@ -41,6 +52,8 @@ public:
     // Cells with a corner projected further out than this are traced: their scan conversion
     // would interpolate over huge distances.
     this->Guard = 64.0 * std::max(view.Width, view.Height) + 64.0;
+    const double* m = view.Composite;
+    this->EyeW = m[12] * view.Eye[0] + m[13] * view.Eye[1] + m[14] * view.Eye[2] + m[15];
   }
 
   RasterStatistics Run(const vtkIdType* order, vtkIdType n)
@@ -81,6 +94,7 @@ private:
     std::vector<Sample> Front, Back;
     std::vector<std::uint32_t> FrontStamp, BackStamp;
     std::vector<double> OpaqueT; // per owned pixel; +inf where nothing opaque
+    std::vector<double> RayScale; // perspective, per owned pixel: distance from the eye per unit of w
     std::uint32_t Stamp = 0;
     int OwnedRows = 0;
     std::vector<std::ptrdiff_t> RowStart; // per image row: its first pixel in the buffers, or -1
@@ -130,10 +144,12 @@ private:
     ts.FrontStamp.assign(pixels, 0);
     ts.BackStamp.assign(pixels, 0);
     this->PrepareOpaque(ts);
+    this->PrepareRayScale(ts);
 
     const bool countCells = index == 0;
     for (vtkIdType k = 0; k < n; ++k)
     {
+      this->PrefetchAhead(order, k, n);
       if ((k & 1023) == 0)
       {
         if (index == 0)
@@ -225,6 +241,41 @@ private:
       else
       {
         stats.SegmentsIntegrated += this->Trace(ts, ids, table, s, box);
+      }
+    }
+  }
+
+  // Fetches ahead in stages what the cells further on in `order` need, each stage reading what an
+  // earlier one fetched: the type and offsets 24 cells ahead, the ids 12 ahead, the scalars and
+  // projected corners 6 ahead.
+  void PrefetchAhead(const vtkIdType* order, vtkIdType k, vtkIdType n) const
+  {
+    if (k + 24 < n)
+    {
+      const vtkIdType cell = order[k + 24];
+      Prefetch(this->Mesh.Types + cell);
+      Prefetch(this->Mesh.Offsets + cell);
+    }
+    if (k + 12 < n)
+    {
+      Prefetch(this->Mesh.Connectivity + this->Mesh.Offsets[order[k + 12]]);
+    }
+    if (k + 6 < n)
+    {
+      const vtkIdType cell = order[k + 6];
+      const vtkIdType* ids = this->Mesh.Connectivity + this->Mesh.Offsets[cell];
+      const vtkIdType npts = std::min<vtkIdType>(MaxCellPoints, this->Mesh.Offsets[cell + 1] - this->Mesh.Offsets[cell]);
+      if (this->Mesh.CellScalars)
+      {
+        Prefetch(this->Mesh.Scalars + cell);
+      }
+      for (vtkIdType v = 0; v < npts; ++v)
+      {
+        Prefetch(this->Projected.data() + ids[v]);
+        if (!this->Mesh.CellScalars)
+        {
+          Prefetch(this->Mesh.Scalars + ids[v]);
+        }
       }
     }
   }
@@ -372,19 +423,20 @@ private:
       edges[e] = { q[u]->X, q[u]->Y, dx, dy, TopLeft(dx, dy), reversed };
     }
     // Perspective-correct interpolation: 1/w and value/w are affine in the pixel position. Set
-    // up at the first pixel covered (most triangles of a fine mesh cover none).
-    Plane2 pInvW, pS, pP[3];
+    // up at the first pixel covered (most triangles of a fine mesh cover none). The distance
+    // along the ray comes from w (perspective: w - w(eye) grows in proportion to it along each
+    // ray, by the pixel's RayScale) or is itself affine (parallel).
+    Plane2 pInvW, pS, pT;
     bool ready = false;
+    const bool parallel = this->View.Parallel;
     auto setUp = [&]() {
-      auto plane = [&screen](double v0, double v1, double v2) { return screen.Through(v0, v1, v2); };
       const double iw[3] = { q[0]->InvW, q[1]->InvW, q[2]->InvW };
-      const double* pw[3] = { this->Mesh.Points + 3 * ids[a], this->Mesh.Points + 3 * ids[b],
-        this->Mesh.Points + 3 * ids[c] };
-      pInvW = plane(iw[0], iw[1], iw[2]);
-      pS = plane(s[a] * iw[0], s[b] * iw[1], s[c] * iw[2]);
-      for (int k = 0; k < 3; ++k)
+      pInvW = screen.Through(iw[0], iw[1], iw[2]);
+      pS = screen.Through(s[a] * iw[0], s[b] * iw[1], s[c] * iw[2]);
+      if (parallel)
       {
-        pP[k] = plane(pw[0][k] * iw[0], pw[1][k] * iw[1], pw[2][k] * iw[2]);
+        pT = screen.Through(this->Measure(this->Mesh.Points + 3 * ids[a]),
+          this->Measure(this->Mesh.Points + 3 * ids[b]), this->Measure(this->Mesh.Points + 3 * ids[c]));
       }
       ready = true;
     };
@@ -402,10 +454,9 @@ private:
       {
         setUp();
       }
-      const double w = 1.0 / pInvW(x, y);
-      const double p[3] = { pP[0](x, y) * w, pP[1](x, y) * w, pP[2](x, y) * w };
-      const Sample sample{ this->Measure(p), pS(x, y) * w };
       const std::size_t at = this->Local(ts, i, j);
+      const double w = 1.0 / pInvW(x, y);
+      const Sample sample{ parallel ? pT(x, y) : (w - this->EyeW) * ts.RayScale[at], pS(x, y) * w };
       std::vector<Sample>& buffer = front ? ts.Front : ts.Back;
       std::uint32_t& stamp = front ? ts.FrontStamp[at] : ts.BackStamp[at];
       if (stamp != ts.Stamp)
@@ -425,8 +476,8 @@ private:
     // line's crossing as a guess, then settled with the test itself, so the span is exactly
     // the pixels the test covers one by one. Boxes narrower than 7 pixels test every pixel.
     const bool spans = i1 - i0 >= 6;
-    double slope[3]; // dx/dy of each edge, for the guess
-    for (int e = 0; e < 3; ++e)
+    double slope[3] = { 0.0, 0.0, 0.0 }; // dx/dy of each edge, for the guess
+    for (int e = 0; spans && e < 3; ++e)
     {
       slope[e] = edges[e].DY != 0.0 ? edges[e].DX / edges[e].DY : 0.0;
     }
@@ -556,6 +607,36 @@ private:
             2.0 * (j + 0.5) / this->View.Height - 1.0, 2.0 * depth - 1.0, p);
           ts.OpaqueT[this->Local(ts, i, j)] = this->Measure(p);
         }
+      }
+    }
+  }
+
+  // Perspective: along the ray of a pixel, eye + l d, the clip-space w is w(eye) + l (row 3 . d),
+  // so the distance from the eye, l |d|, is (w - w(eye)) |d| / (row 3 . d): one multiply per
+  // sample instead of unprojecting it.
+  void PrepareRayScale(ThreadState& ts)
+  {
+    if (this->View.Parallel)
+    {
+      return;
+    }
+    const double* m = this->View.Composite;
+    const double* eye = this->View.Eye;
+    ts.RayScale.resize(static_cast<std::size_t>(ts.OwnedRows) * this->View.Width);
+    for (int j = 0; j < this->View.Height; ++j)
+    {
+      if (!this->Owns(ts, j))
+      {
+        continue;
+      }
+      for (int i = 0; i < this->View.Width; ++i)
+      {
+        double far[3], d[3];
+        this->Unproject(2.0 * (i + 0.5) / this->View.Width - 1.0,
+          2.0 * (j + 0.5) / this->View.Height - 1.0, 1.0, far);
+        Sub(far, eye, d);
+        const double dw = m[12] * d[0] + m[13] * d[1] + m[14] * d[2];
+        ts.RayScale[this->Local(ts, i, j)] = Norm(d) / dw;
       }
     }
   }
@@ -730,6 +811,7 @@ private:
   RayMeasure Measure;
   double Inverse[16];
   double Guard;
+  double EyeW = 0.0; // perspective: w of the eye, which every ray starts from
   std::vector<ProjectedPoint> Projected;
   std::atomic<bool> Aborted{ false };
 };
