@@ -1049,6 +1049,7 @@ struct CellSplitter
     std::vector<double> Weights;
     std::vector<const double*> X;
     std::vector<vtkIdType> Faces;
+    double Origin[3] = { 0.0, 0.0, 0.0 }; // stands for coordinates that are not read
   };
 
   // Polyhedron c as a vtkPolyhedron (in s.Cell), for its mean value coordinates: the input's
@@ -1236,7 +1237,25 @@ struct CellSplitter
       }
       return s.HexIds;
     }
-    this->Input->GetCell(c, s.Cell);
+    if (m.Collapsed(c))
+    {
+      // Kept as a tetrahedron, pyramid or wedge on its distinct corners: that cell's centre and
+      // interpolation (the input's cell, corners repeated, has its parametric centre elsewhere:
+      // a collapsed voxel's, from four of its corners, can lie on a face or outside).
+      const int n = m.Size(c);
+      s.Cell->SetCellType(m.Types[c]);
+      s.Cell->PointIds->SetNumberOfIds(n);
+      s.Cell->Points->SetNumberOfPoints(n);
+      for (int i = 0; i < n; ++i)
+      {
+        s.Cell->PointIds->SetId(i, ids[i]);
+        s.Cell->Points->SetPoint(i, p ? m.P(ids[i]) : s.Origin);
+      }
+    }
+    else
+    {
+      this->Input->GetCell(c, s.Cell);
+    }
     s.Weights.assign(std::max<vtkIdType>(16, s.Cell->GetNumberOfPoints()), 0.0);
     double pc[3], x[3];
     s.Cell->GetParametricCenter(pc);

@@ -146,6 +146,43 @@ class CellDecompositionTest(unittest.TestCase):
         got = out.GetPointData().GetArray("f").GetValue(added)
         self.assertAlmostEqual(got, field(out.GetPoint(added)), delta=1e-9)
 
+    def test_collapsed_voxel_split_from_its_own_centre(self):
+        # A distorted voxel with corner 2 merged into 0 and 6 into 4 is kept as a wedge; split
+        # (SplitAllCells) with no corner to cone from, its centre point must be the wedge's (the
+        # mean of its six corners) with the wedge's interpolation: a linear field exactly, and no
+        # tetrahedron inverted. The input voxel's parametric centre, from four corners, is elsewhere.
+        corners = [(0.4, 0.29, -0.24), (0.96, -0.38, 0.31), (0.16, 1.39, 0.29), (1.17, 1.23, 0.06),
+                   (-0.4, 0.09, 0.5), (0.64, 0.27, 0.54), (-0.41, 0.6, 1.38), (0.68, 0.52, 1.34)]
+        field = lambda x: x[0] + 2.0 * x[1] + 3.0 * x[2]
+        points = vtk.vtkPoints()
+        points.SetDataTypeToDouble()
+        values = vtk.vtkDoubleArray()
+        values.SetName("f")
+        for p in corners:
+            points.InsertNextPoint(p)
+            values.InsertNextValue(field(p))
+        grid = vtk.vtkUnstructuredGrid()
+        grid.SetPoints(points)
+        grid.GetPointData().SetScalars(values)
+        ids = [0, 1, 0, 3, 4, 5, 4, 7]
+        grid.InsertNextCell(vtk.VTK_VOXEL, len(ids), ids)
+        warnings = []
+        f = zoovolume.vtkZooCellDecomposition()
+        f.AddObserver("WarningEvent", lambda obj, event: warnings.append(event))
+        f.SetInputData(grid)
+        f.SetSplitAllCells(True)
+        f.Update()
+        out = f.GetOutput()
+        self.assertEqual(f.GetNumberOfCollapsedCells(), 1)
+        self.assertEqual(f.GetNumberOfPointsAdded(), 1)
+        self.assertEqual(warnings, [])
+        added = out.GetNumberOfPoints() - 1
+        centre = [sum(corners[i][k] for i in set(ids)) / 6.0 for k in range(3)]
+        for k in range(3):
+            self.assertAlmostEqual(out.GetPoint(added)[k], centre[k], delta=1e-6)
+        got = out.GetPointData().GetArray("f").GetValue(added)
+        self.assertAlmostEqual(got, field(out.GetPoint(added)), delta=1e-6)
+
     def test_duplicates_reported(self):
         observer_hits = []
         reader = vtk.vtkXMLUnstructuredGridReader()
