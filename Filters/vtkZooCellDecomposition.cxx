@@ -714,6 +714,7 @@ struct ClassifyCounts
   std::vector<std::pair<vtkIdType, std::array<vtkIdType, 12>>> Edits; // cells given a new order
   std::vector<std::pair<vtkIdType, int>> Collapsed; // and how many distinct corners, if collapsed
   vtkIdType FewCorners = 0;       // dropped: fewer than four distinct corners
+  vtkIdType QuadraticRepeated = 0; // dropped: a quadratic tetrahedron with a repeated id
   vtkIdType CollapsedToFixed = 0; // collapsed cells classified as a tetrahedron, pyramid or wedge
   std::vector<vtkIdType> Stream;  // scratch: a collapsed cell's faces
 };
@@ -799,6 +800,7 @@ struct Classifier
       // left make, classified below as that type when it is a tetrahedron, pyramid or wedge,
       // else classified and split as a polyhedron (or dropped as degenerate there).
       counts.FewCorners += k < 4 ? 1 : 0;
+      counts.QuadraticRepeated += k >= 4 && quadratic ? 1 : 0;
       if (k < 4 || quadratic)
       {
         return;
@@ -1560,6 +1562,7 @@ int vtkZooCellDecomposition::RequestData(
     return 1;
   }
   vtkIdType fewCorners = 0;
+  vtkIdType quadraticRepeated = 0;
   for (ClassifyCounts& c : classifier.Counts)
   {
     this->NumberOfQuadFaces += c.QuadFaces;
@@ -1572,6 +1575,7 @@ int vtkZooCellDecomposition::RequestData(
       m.Edited[edit.first] = std::max<unsigned char>(m.Edited[edit.first], 1);
     }
     fewCorners += c.FewCorners;
+    quadraticRepeated += c.QuadraticRepeated;
     this->NumberOfCollapsedCells += c.CollapsedToFixed;
     for (const auto& collapsed : c.Collapsed)
     {
@@ -1768,9 +1772,15 @@ int vtkZooCellDecomposition::RequestData(
   }
   if (this->NumberOfDegenerateCellsDropped > 0)
   {
+    std::ostringstream quadratic;
+    if (quadraticRepeated > 0)
+    {
+      quadratic << quadraticRepeated << " quadratic tetrahedra with a repeated point id, ";
+    }
     vtkWarningMacro("Dropped " << this->NumberOfDegenerateCellsDropped << " degenerate cells ("
                                << fewCorners << " with fewer than four distinct corners, "
-                               << this->NumberOfDegenerateCellsDropped - fewCorners
+                               << quadratic.str()
+                               << this->NumberOfDegenerateCellsDropped - fewCorners - quadraticRepeated
                                << " enclosing no volume (below DegenerateVolumeTolerance) or no "
                                   "closed surface; "
                                   "first: cell "

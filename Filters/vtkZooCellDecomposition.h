@@ -35,9 +35,9 @@
  *   polyhedron counters too (non-convex, tetrahedralized, dropped). All are counted in
  *   GetNumberOfCollapsedCells(). Quadratic tetrahedra with a repeated id are dropped as
  *   degenerate.
- * - Dropped: degenerate cells (fewer than four distinct corners, or |volume| below
- *   DegenerateVolumeTolerance x (bounding-box diagonal)^3), with one warning giving the count of
- *   each and the first such cell, and every other cell type (vertices,
+ * - Dropped: degenerate cells (fewer than four distinct corners, a quadratic tetrahedron with a
+ *   repeated id, or |volume| below DegenerateVolumeTolerance x (bounding-box diagonal)^3), with
+ *   one warning giving the count of each and the first such cell, and every other cell type (vertices,
  *   lines, 2D cells, higher-order cells other than the quadratic tetrahedron). A run
  *   that drops unsupported cells issues one warning naming the types and counts: this filter feeds
  *   a volume renderer, for which such cells have no volume (2D, 1D) or no exact linear model.

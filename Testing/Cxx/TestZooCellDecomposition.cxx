@@ -660,6 +660,22 @@ void TestBadInput()
     auto* orig = vtkIdTypeArray::SafeDownCast(out->GetCellData()->GetArray("vtkOriginalCellIds"));
     ZOO_CHECK(orig && orig->GetValue(0) == 3, "degenerate: the survivor is input cell 3");
   }
+  // A quadratic tetrahedron with a repeated id (a mid-edge node on a corner) is dropped and
+  // warned about under its own cause, not as a cell enclosing no volume.
+  {
+    vtkNew<vtkUnstructuredGrid> g = MakeGrid(TwoCubes(0.0));
+    AddCell(g, VTK_QUADRATIC_TETRA, { 0, 1, 3, 4, 1, 2, 5, 6, 7, 8 });
+    AddCell(g, VTK_TETRA, { 0, 1, 3, 4 });
+    Run run;
+    vtkUnstructuredGrid* out = run.Execute(g);
+    ZOO_CHECK(run.Filter->GetNumberOfDegenerateCellsDropped() == 1, "quadratic repeated: dropped");
+    ZOO_CHECK(run.Messages->Warnings == 1 &&
+        run.Messages->Last.find("Dropped 1 degenerate cells (0 with fewer than four distinct "
+                                "corners, 1 quadratic tetrahedra with a repeated point id, 0 "
+                                "enclosing no volume") != std::string::npos,
+      "quadratic repeated: warned under its own cause (" + run.Messages->Last + ")");
+    ZOO_CHECK(out->GetNumberOfCells() == 1, "quadratic repeated: the tetrahedron left");
+  }
   // Collapsed: a hexahedron with two top corners merged into the others (a wedge, volume 1/2)
   // and one with its whole top merged into one point (a pyramid, volume 1/3) are kept as the
   // cells they are, not dropped.
