@@ -315,13 +315,13 @@ private:
       const LocalVertex& a = this->Vertices[t.V[0]];
       const LocalVertex& b = this->Vertices[t.V[1]];
       const LocalVertex& c = this->Vertices[t.V[2]];
-      const double area = (b.X - a.X) * (c.Y - a.Y) - (b.Y - a.Y) * (c.X - a.X);
-      t.Valid = area != 0.0 && std::isfinite(area);
+      const ScreenTriangle screen(a.X, a.Y, b.X, b.Y, c.X, c.Y);
+      t.Valid = screen.Valid();
       if (!t.Valid)
       {
         continue;
       }
-      t.Front = area > 0.0;
+      t.Front = screen.Det > 0.0;
       t.Box[0] = std::min({ a.X, b.X, c.X });
       t.Box[1] = std::max({ a.X, b.X, c.X });
       t.Box[2] = std::min({ a.Y, b.Y, c.Y });
@@ -466,11 +466,12 @@ private:
       x[k] = (static_cast<double>(clip[0]) / clip[3] + 1.0) * 0.5 * this->View.Width;
       y[k] = (static_cast<double>(clip[1]) / clip[3] + 1.0) * 0.5 * this->View.Height;
     }
-    const double area = (x[1] - x[0]) * (y[2] - y[0]) - (y[1] - y[0]) * (x[2] - x[0]);
-    if (!(area != 0.0 && std::isfinite(area)))
+    const ScreenTriangle screen(x[0], y[0], x[1], y[1], x[2], y[2]);
+    if (!screen.Valid())
     {
       return; // covers no pixel centre
     }
+    const double area = screen.Det;
     float edges[3][3];
     for (int k = 0; k < 3; ++k)
     {
