@@ -162,10 +162,12 @@ float psi(float a, float c)
   return mix(mix(p00, p10, f.x), mix(p01, p11, f.x), f.y);
 }
 
-// 1 - exp(-depth), by its series where the subtraction would lose digits.
+// 1 - exp(-depth), by its series where the subtraction would lose digits: below 0.02 the
+// series' truncation (depth^3 / 24, relative) stays under 3.4e-7, where 1 - exp(-depth) in float
+// loses 6e-8 / depth.
 float opacityOf(float depth)
 {
-  return depth < 1e-3 ? depth * (1.0 - depth * (0.5 - depth / 6.0)) : 1.0 - exp(-depth);
+  return depth < 0.02 ? depth * (1.0 - depth * (0.5 - depth / 6.0)) : 1.0 - exp(-depth);
 }
 
 // One piece of the segment, from front values f to back values b (colour, extinction) over
@@ -181,7 +183,7 @@ void addPiece(vec4 f, vec4 b, float len, inout vec3 color, inout float T, inout 
   if (a + c < 0.02)
   {
     front = ZOO_THIN_FRONT;
-    float opacity = m * (1.0 - m * (0.5 - m / 6.0));
+    float opacity = opacityOf(m);
     back = opacity - front;
     zeta = 1.0 - opacity;
   }
