@@ -15,6 +15,12 @@ vtk_add_test_cxx(ZooVolumeFiltersCxxTests filters_tests
   TestZooVisibilitySort.cxx)
 vtk_test_cxx_executable(ZooVolumeFiltersCxxTests filters_tests)
 
+# The background sort running out of memory: a program of its own, as it replaces operator new.
+add_executable(TestZooBackgroundSortFailure TestZooBackgroundSortFailure.cxx)
+target_link_libraries(TestZooBackgroundSortFailure PRIVATE ZooVolume::Filters VTK::CommonCore
+  VTK::FiltersCore VTK::FiltersGeneral)
+add_test(NAME ZooVolume::FiltersCxx-TestZooBackgroundSortFailure COMMAND TestZooBackgroundSortFailure)
+
 # --- ZooVolume::Rendering (headless through OSMesa) ---
 set(_vtk_build_test ZooVolume::Rendering)
 set(rendering_tests)
