@@ -924,9 +924,10 @@ struct Child
 
 // Children of a split cell coned from apex (a corner's global id, or a new centre point id)
 // over every face not containing it. Returns false if the cone is not allowed from this corner.
+// With `centres`, face f whose centres[f] is a point id (not -1) is fanned from that point.
 template <class FaceTable>
 bool ConeChildren(const vtkIdType* ids, const FaceTable& t, const std::vector<char>& whole,
-  int apexLocal, vtkIdType apex, std::vector<Child>& children)
+  int apexLocal, vtkIdType apex, std::vector<Child>& children, const vtkIdType* centres = nullptr)
 {
   children.clear();
   for (int f = 0; f < t.NumberOfFaces; ++f)
@@ -934,6 +935,20 @@ bool ConeChildren(const vtkIdType* ids, const FaceTable& t, const std::vector<ch
     const int n = t.FaceSize[f];
     const int* face = t.Faces[f];
     const bool onFace = std::find(face, face + n, apexLocal) != face + n;
+    if (centres && centres[f] >= 0)
+    {
+      // Its triangles (centre, corner k, corner k + 1) do not all have a corner apex.
+      if (onFace)
+      {
+        return false;
+      }
+      for (int k = 0; k < n; ++k)
+      {
+        children.push_back(
+          Child{ VTK_TETRA, 4, { centres[f], ids[face[(k + 1) % n]], ids[face[k]], apex, -1 } });
+      }
+      continue;
+    }
     if (n == 4 && whole[f])
     {
       // A quad kept whole for its neighbour: a pyramid on it, so the apex must not be on it.
@@ -1025,6 +1040,53 @@ struct SplitResult
   }
 };
 
+// The centre points of the polygon faces of split prisms (the faces no polyhedron has): each
+// fanned from its centre, the corners' mean (where the prism's own interpolation puts its
+// parametric centre, with weights 1/n), by both prisms on it. Point ids Base + index.
+struct FaceCentres
+{
+  vtkIdType Base = 0;
+  std::unordered_map<zoo::FaceKey, vtkIdType, zoo::FaceKeyHash> IndexOf;
+  std::vector<double> X;             // 3 per centre
+  std::vector<vtkIdType> CornersFrom{ 0 }; // centre j: Corners[CornersFrom[j] .. CornersFrom[j + 1])
+  std::vector<vtkIdType> Corners;
+
+  vtkIdType Size() const { return static_cast<vtkIdType>(this->CornersFrom.size()) - 1; }
+  bool Has(vtkIdType id) const { return id >= this->Base && id < this->Base + this->Size(); }
+  const double* At(vtkIdType id) const { return this->X.data() + 3 * (id - this->Base); }
+  // Adds face f of cell `ids` (with corner coordinates from m) unless it is there.
+  template <class Mesh>
+  void Add(const Mesh& m, const vtkIdType* ids, const int* face, int n)
+  {
+    const auto inserted = this->IndexOf.emplace(FaceKeyOf(ids, face, n), this->Size());
+    if (!inserted.second)
+    {
+      return;
+    }
+    double p[3] = { 0.0, 0.0, 0.0 };
+    for (int k = 0; k < n; ++k)
+    {
+      this->Corners.push_back(ids[face[k]]);
+      for (int j = 0; j < 3; ++j)
+      {
+        p[j] += m.P(ids[face[k]])[j] / n;
+      }
+    }
+    this->CornersFrom.push_back(static_cast<vtkIdType>(this->Corners.size()));
+    this->X.insert(this->X.end(), p, p + 3);
+  }
+  // The centre's point id of face f of a cell of the fixed types, or -1.
+  vtkIdType Of(const vtkIdType* ids, const zoo::CellFaceTable& t, int f) const
+  {
+    if (this->IndexOf.empty() || t.FaceSize[f] < 5)
+    {
+      return -1;
+    }
+    const auto found = this->IndexOf.find(FaceKeyOf(ids, t.Faces[f], t.FaceSize[f]));
+    return found == this->IndexOf.end() ? -1 : this->Base + found->second;
+  }
+};
+
 // Splits one cell marked for splitting. Safe to run on several threads at once for cells of
 // the fixed types (each thread with its own Scratch); polyhedra are split on one thread (their
 // generic cells and the tetrahedralizer are not shared safely).
@@ -1038,6 +1100,7 @@ struct CellSplitter
   const std::unordered_map<vtkIdType, std::array<double, 3>>& PolyhedronCentres;
   vtkZooPolyhedronTetrahedralizer* Tetrahedralizer;
   double DegenerateTolerance;
+  const FaceCentres& Centres;
 
   struct Scratch // per thread; a copy starts empty (vtkSMPThreadLocal copies its exemplar)
   {
@@ -1051,8 +1114,27 @@ struct CellSplitter
     std::vector<double> Weights;
     std::vector<const double*> X;
     std::vector<vtkIdType> Faces;
+    std::vector<vtkIdType> FaceCentre; // per face: its centre point, or -1
     double Origin[3] = { 0.0, 0.0, 0.0 }; // stands for coordinates that are not read
   };
+
+  // s.FaceCentre for a cell of the fixed types; whether any face has a centre.
+  bool FindFaceCentres(const vtkIdType* ids, const zoo::CellFaceTable& table, Scratch& s) const
+  {
+    s.FaceCentre.assign(table.NumberOfFaces, -1);
+    bool any = false;
+    for (int f = 0; f < table.NumberOfFaces; ++f)
+    {
+      s.FaceCentre[f] = this->Centres.Of(ids, table, f);
+      any = any || s.FaceCentre[f] >= 0;
+    }
+    return any;
+  }
+  bool FindFaceCentres(const vtkIdType*, const zoo::PolyhedronFaceTable&, Scratch& s) const
+  {
+    s.FaceCentre.clear();
+    return false;
+  }
 
   // Polyhedron c as a vtkPolyhedron (in s.Cell), for its mean value coordinates: the input's
   // cell, or for a collapsed cell of a fixed type the polyhedron of its distinct corners with the
@@ -1123,15 +1205,16 @@ struct CellSplitter
     }
     r.Apex = apex;
     r.WholeFaces = wholeFaces;
+    const vtkIdType* centres = this->FindFaceCentres(ids, table, s) ? s.FaceCentre.data() : nullptr;
     if (apex >= 0)
     {
-      ConeChildren(ids, table, s.Whole, apex, ids[apex], r.Children);
+      ConeChildren(ids, table, s.Whole, apex, ids[apex], r.Children, centres);
       return;
     }
     double p[3];
     vtkIdList* weightIds = this->Centre(c, false, s, p);
     r.AddPoint(p, weightIds->GetPointer(0), weightIds->GetNumberOfIds(), s.Weights.data());
-    ConeChildren(ids, table, s.Whole, -1, -1, r.Children);
+    ConeChildren(ids, table, s.Whole, -1, -1, r.Children, centres);
   }
 
   // Coned from the lowest-id corner that gives valid children, else from a Steiner point at the
@@ -1154,9 +1237,11 @@ struct CellSplitter
     m.Corners(ids, n, s.X);
     const double size = CellSize(s.X.data(), n);
     const double minVolume = this->DegenerateTolerance * size * size * size;
+    // A face fanned from its centre leaves no corner to cone from: coned from the cell's centre.
+    const vtkIdType* centres = this->FindFaceCentres(ids, table, s) ? s.FaceCentre.data() : nullptr;
     auto P = [&m](vtkIdType id) { return m.P(id); };
     s.Corners.clear();
-    for (int i = 0; i < n; ++i)
+    for (int i = 0; i < n && !centres; ++i)
     {
       s.Corners.emplace_back(ids[i], i);
     }
@@ -1173,8 +1258,11 @@ struct CellSplitter
     double p[3];
     vtkIdList* weightIds = this->Centre(c, polyhedron, s, p);
     r.AddPoint(p, weightIds->GetPointer(0), weightIds->GetNumberOfIds(), s.Weights.data());
-    ConeChildren(ids, table, s.Whole, -1, -1, r.Children);
-    auto withCentre = [&m, &p](vtkIdType id) { return id < 0 ? p : m.P(id); };
+    ConeChildren(ids, table, s.Whole, -1, -1, r.Children, centres);
+    const FaceCentres& faceCentres = this->Centres;
+    auto withCentre = [&m, &p, &faceCentres](vtkIdType id) {
+      return id < 0 ? p : (faceCentres.Has(id) ? faceCentres.At(id) : m.P(id));
+    };
     r.CentreValid = ChildrenValid(r.Children, withCentre, 0.0);
   }
 
@@ -1917,8 +2005,41 @@ int vtkZooCellDecomposition::RequestData(
   };
   vtkSMPThreadLocal<SplitStatistics> splitStatistics;
   vtkIdType tetrahedralizerFailures = 0;
+  // The split prisms' polygon faces that no polyhedron has get centre points (FaceCentres).
+  FaceCentres faceCentres;
+  faceCentres.Base = numPts;
+  if (hasPrisms)
+  {
+    std::unordered_set<zoo::FaceKey, zoo::FaceKeyHash> polyhedronFaces;
+    for (const auto& entry : polyhedra)
+    {
+      const zoo::PolyhedronFaceTable& pt = entry.second;
+      for (int f = 0; f < pt.NumberOfFaces; ++f)
+      {
+        if (pt.FaceSize[f] == 5 || pt.FaceSize[f] == 6)
+        {
+          polyhedronFaces.insert(FaceKeyOf(m.Ids(entry.first), pt.Faces[f], pt.FaceSize[f]));
+        }
+      }
+    }
+    for (vtkIdType c : splitCells)
+    {
+      const int type = m.Types[c];
+      if (type == VTK_PENTAGONAL_PRISM || type == VTK_HEXAGONAL_PRISM)
+      {
+        const zoo::CellFaceTable& t = *zoo::FaceTableOf(type);
+        for (int f = 0; f < 2; ++f)
+        {
+          if (!polyhedronFaces.count(FaceKeyOf(m.Ids(c), t.Faces[f], t.FaceSize[f])))
+          {
+            faceCentres.Add(m, m.Ids(c), t.Faces[f], t.FaceSize[f]);
+          }
+        }
+      }
+    }
+  }
   const CellSplitter splitter{ m, input, keptQuads, polyhedra, toTetrahedralize, polyhedronCentres,
-    this->PolyhedronTetrahedralizer, this->DegenerateVolumeTolerance };
+    this->PolyhedronTetrahedralizer, this->DegenerateVolumeTolerance, faceCentres };
   vtkSMPThreadLocal<CellSplitter::Scratch> scratch;
   vtkSMPThreadLocal<SplitResult> splitResult;
   CellSplitter::Scratch serialScratch;
@@ -2001,8 +2122,9 @@ int vtkZooCellDecomposition::RequestData(
                     << " split cells are not star-shaped from their centre either; some of their "
                        "tetrahedra are inverted or flat.");
   }
-  // Added points are numbered in split-cell order: split cell k's first is addedFirst[k].
-  std::vector<vtkIdType> addedFirst(splitCells.size() + 1, numPts);
+  // Added points: the face centres first, then in split-cell order (split cell k's first is
+  // addedFirst[k]).
+  std::vector<vtkIdType> addedFirst(splitCells.size() + 1, numPts + faceCentres.Size());
   for (std::size_t k = 0; k < splitCells.size(); ++k)
   {
     addedFirst[k + 1] = addedFirst[k] + splitCounts[k].Added;
@@ -2010,6 +2132,7 @@ int vtkZooCellDecomposition::RequestData(
   const vtkIdType numAdded = addedFirst.back() - numPts;
   this->NumberOfPointsAdded = numAdded;
   std::vector<double> addedX(3 * static_cast<std::size_t>(numAdded));
+  std::copy(faceCentres.X.begin(), faceCentres.X.end(), addedX.begin());
 
   // Output cells, in parallel over blocks of input cells: each block counts its output cells
   // and ids, then fills its part of exactly allocated arrays. Every input cell kept as it is
@@ -2248,6 +2371,16 @@ int vtkZooCellDecomposition::RequestData(
     outPD->InterpolateAllocate(inPD, total);
     outPD->CopyData(inPD, 0, numPts, 0);
     vtkNew<vtkIdList> from;
+    std::vector<double> weights;
+    for (vtkIdType j = 0; j < faceCentres.Size(); ++j)
+    {
+      const vtkIdType n = faceCentres.CornersFrom[j + 1] - faceCentres.CornersFrom[j];
+      from->SetNumberOfIds(n);
+      std::copy(faceCentres.Corners.begin() + faceCentres.CornersFrom[j],
+        faceCentres.Corners.begin() + faceCentres.CornersFrom[j + 1], from->GetPointer(0));
+      weights.assign(n, 1.0 / n);
+      outPD->InterpolatePoint(inPD, numPts + j, from, weights.data());
+    }
     for (const AddingCell& adding : addingCells)
     {
       const std::size_t k = adding.Index;

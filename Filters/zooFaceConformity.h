@@ -157,9 +157,12 @@ inline FaceConformityReport CheckFaceConformity(vtkUnstructuredGrid* grid)
   }
   return r;
 }
-/// Sum of the signed volumes of the 3D linear cells of a grid, each cell's faces triangulated by
-/// the lowest-global-id rule (vtkZooCellDecomposition's definition of a cell's volume); other
-/// cells are skipped (absolute: the sum of |volume|). minCellVolume receives the smallest cell volume when not null.
+/// Sum of the signed volumes of the 3D linear cells of a grid, each cell's faces triangulated as
+/// vtkZooCellDecomposition triangulates them (its definition of a cell's volume): by the
+/// lowest-global-id rule, except the pentagons and hexagons of the prisms, which are fanned from
+/// their corners' mean unless a polyhedron or a prism with a repeated id has the face (those are
+/// split with their own fans). Other cells are skipped (absolute: the sum of |volume|).
+/// minCellVolume receives the smallest cell volume when not null.
 inline double GridVolume(
   vtkUnstructuredGrid* grid, double* minCellVolume = nullptr, bool absolute = false)
 {
@@ -170,6 +173,62 @@ inline double GridVolume(
     return 0.0;
   }
   vtkCellArray* cells = grid->GetCells();
+  auto isPrism = [](int type) {
+    return type == VTK_PENTAGONAL_PRISM || type == VTK_HEXAGONAL_PRISM;
+  };
+  auto distinct = [](const vtkIdType* ids, vtkIdType n) {
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      for (vtkIdType j = i + 1; j < n; ++j)
+      {
+        if (ids[i] == ids[j])
+        {
+          return false;
+        }
+      }
+    }
+    return true;
+  };
+  // The polygons fanned from a corner: those of polyhedra and of prisms with a repeated id.
+  std::unordered_map<FaceKey, char, FaceKeyHash> cornerFanned;
+  for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c)
+  {
+    const int type = grid->GetCellType(c);
+    vtkIdType npts;
+    const vtkIdType* pts;
+    if (type == VTK_POLYHEDRON)
+    {
+      vtkIdType nfaces = 0;
+      const vtkIdType* stream = nullptr;
+      grid->GetFaceStream(c, nfaces, stream);
+      for (vtkIdType f = 0; stream && f < nfaces; ++f)
+      {
+        const vtkIdType n = *stream++;
+        if (n == 5 || n == 6)
+        {
+          cornerFanned[MakeKey(stream, static_cast<int>(n))] = 1;
+        }
+        stream += n;
+      }
+    }
+    else if (isPrism(type))
+    {
+      cells->GetCellAtId(c, npts, pts);
+      const CellFaceTable* table = FaceTableOf(type);
+      if (npts == table->NumberOfPoints && !distinct(pts, npts))
+      {
+        for (int f = 0; f < 2; ++f)
+        {
+          vtkIdType ids[6];
+          for (int k = 0; k < table->FaceSize[f]; ++k)
+          {
+            ids[k] = pts[table->Faces[f][k]];
+          }
+          cornerFanned[MakeKey(ids, table->FaceSize[f])] = 1;
+        }
+      }
+    }
+  }
   std::array<std::array<double, 3>, 12> x;
   for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c)
   {
@@ -177,7 +236,8 @@ inline double GridVolume(
     const vtkIdType* pts;
     cells->GetCellAtId(c, npts, pts);
     std::array<vtkIdType, 12> local;
-    const CellFaceTable* found = GetCellCorners(grid->GetCellType(c), npts, pts, local);
+    const int type = grid->GetCellType(c);
+    const CellFaceTable* found = GetCellCorners(type, npts, pts, local);
     if (!found)
     {
       continue;
@@ -187,11 +247,33 @@ inline double GridVolume(
     {
       grid->GetPoint(local[i], x[i].data());
     }
+    const bool centredPrism = isPrism(type) && distinct(local.data(), table.NumberOfPoints);
     double v = 0.0;
     for (int f = 0; f < table.NumberOfFaces; ++f)
     {
       const int n = table.FaceSize[f];
       const int* face = table.Faces[f];
+      vtkIdType ids[6];
+      for (int k = 0; k < n; ++k)
+      {
+        ids[k] = local[face[k]];
+      }
+      if (centredPrism && n >= 5 && !cornerFanned.count(MakeKey(ids, n)))
+      {
+        double centre[3] = { 0.0, 0.0, 0.0 };
+        for (int k = 0; k < n; ++k)
+        {
+          for (int j = 0; j < 3; ++j)
+          {
+            centre[j] += x[face[k]][j] / n;
+          }
+        }
+        for (int k = 0; k < n; ++k)
+        {
+          v += TetVolume(centre, x[face[(k + 1) % n]].data(), x[face[k]].data(), x[0].data());
+        }
+        continue;
+      }
       const int l = LowestCorner(local.data(), face, n);
       for (int i = 1; i + 1 < n; ++i)
       {

@@ -136,10 +136,11 @@ void TestSingleCells()
     { "hexagonal prism", VTK_HEXAGONAL_PRISM, hexa, VTK_HEXAGONAL_PRISM, 1 },
   };
   // Non-planar versions: lift the last point (a corner of a quad face) by 0.1.
-  // Expected: coned from corner 0 over the faces not containing it.
+  // Expected: coned from corner 0 over the faces not containing it; a prism from its centre, its
+  // two polygons fanned from theirs (three points added: 2 x 5 + 5 x 2 and 2 x 6 + 6 x 2 tetrahedra).
   const std::vector<std::pair<int, vtkIdType>> nonPlanar = { { VTK_HEXAHEDRON, 6 },
-    { VTK_HEXAHEDRON, 6 }, { VTK_WEDGE, 3 }, { VTK_PYRAMID, 2 }, { VTK_PENTAGONAL_PRISM, 9 },
-    { VTK_HEXAGONAL_PRISM, 12 } };
+    { VTK_HEXAHEDRON, 6 }, { VTK_WEDGE, 3 }, { VTK_PYRAMID, 2 }, { VTK_PENTAGONAL_PRISM, 20 },
+    { VTK_HEXAGONAL_PRISM, 24 } };
   for (std::size_t k = 0; k < cases.size(); ++k)
   {
     for (int bent = 0; bent < 2; ++bent)
@@ -182,7 +183,9 @@ void TestSingleCells()
       ZOO_CHECK(run.Filter->GetNumberOfInputCellsOfType(c.Type) == 1, what + ": input type count");
       ZOO_CHECK(run.Filter->GetNumberOfProblemCells() == bent, what + ": problem cells");
       ZOO_CHECK(run.Filter->GetNumberOfCellsSplit() == bent, what + ": cells split");
-      ZOO_CHECK(run.Filter->GetNumberOfPointsAdded() == 0, what + ": no point added");
+      const bool prism = c.Type == VTK_PENTAGONAL_PRISM || c.Type == VTK_HEXAGONAL_PRISM;
+      ZOO_CHECK(run.Filter->GetNumberOfPointsAdded() == (bent && prism ? 3 : 0),
+        what + ": points added " + std::to_string(run.Filter->GetNumberOfPointsAdded()));
       ZOO_CHECK(run.Filter->GetNumberOfInvertedCellsRepaired() == 0, what + ": not inverted");
       ZOO_CHECK(run.Messages->Errors == 0 && run.Messages->Warnings == 0, what + ": no messages");
       CheckVolume(g, out, what);
@@ -554,6 +557,86 @@ void TestSharing()
   ZOO_CHECK(pts[1] == 2 && pts[2] == 3, "sharing: the output's copy is repaired");
 }
 
+// Two pentagonal prisms stacked on a shared pentagon, the top one bent (its top pentagon not
+// planar), so both are split: each from its centre, the three pentagons fanned from centre points,
+// the shared one added once and used by both (conforming), the point data at every added point
+// from the prisms' own interpolation (a linear field exactly).
+void TestPrismFaceCentres()
+{
+  std::vector<double> x;
+  for (int z = 0; z < 3; ++z)
+  {
+    for (int i = 0; i < 5; ++i)
+    {
+      x.insert(x.end(), { std::cos(2 * M_PI * i / 5), std::sin(2 * M_PI * i / 5), 1.0 * z });
+    }
+  }
+  x[3 * 14 + 2] += 0.1;
+  vtkNew<vtkUnstructuredGrid> g = MakeGrid(x);
+  AddCell(g, VTK_PENTAGONAL_PRISM, { 0, 1, 2, 3, 4, 5, 6, 7, 8, 9 });
+  AddCell(g, VTK_PENTAGONAL_PRISM, { 5, 6, 7, 8, 9, 10, 11, 12, 13, 14 });
+  auto field = [](const double* p) { return 1.0 + 2.0 * p[0] - p[1] + 3.0 * p[2]; };
+  vtkNew<vtkDoubleArray> f;
+  f->SetName("f");
+  for (vtkIdType i = 0; i < g->GetNumberOfPoints(); ++i)
+  {
+    f->InsertNextValue(field(g->GetPoint(i)));
+  }
+  g->GetPointData()->SetScalars(f);
+  Run run;
+  vtkUnstructuredGrid* out = run.Execute(g);
+  ZOO_CHECK(run.Filter->GetNumberOfCellsSplit() == 2, "prism centres: both prisms split");
+  ZOO_CHECK(run.Filter->GetNumberOfPointsAdded() == 5,
+    "prism centres: two cell centres and three pentagon centres, got " +
+      std::to_string(run.Filter->GetNumberOfPointsAdded()));
+  ZOO_CHECK(out->GetNumberOfCells() == 40 &&
+      run.Filter->GetNumberOfOutputCellsOfType(VTK_TETRA) == 40,
+    "prism centres: 20 tetrahedra each, got " + std::to_string(out->GetNumberOfCells()));
+  CheckVolume(g, out, "prism centres");
+  Conforming(out, "prism centres");
+  // The shared pentagon's centre: on it (z = 1), the corners' mean, in tetrahedra of both prisms.
+  vtkIdType shared = -1;
+  for (vtkIdType i = g->GetNumberOfPoints(); i < out->GetNumberOfPoints(); ++i)
+  {
+    const double* p = out->GetPoint(i);
+    if (std::fabs(p[2] - 1.0) < 1e-12 && std::hypot(p[0], p[1]) < 1e-12)
+    {
+      shared = i;
+    }
+  }
+  ZOO_CHECK(shared >= 0, "prism centres: the shared pentagon's centre is a point");
+  auto* orig = vtkIdTypeArray::SafeDownCast(out->GetCellData()->GetArray("vtkOriginalCellIds"));
+  std::set<vtkIdType> sides;
+  for (vtkIdType c = 0; orig && shared >= 0 && c < out->GetNumberOfCells(); ++c)
+  {
+    vtkIdType npts = 0;
+    const vtkIdType* pts = nullptr;
+    out->GetCellPoints(c, npts, pts);
+    if (std::find(pts, pts + npts, shared) != pts + npts)
+    {
+      sides.insert(orig->GetValue(c));
+    }
+  }
+  ZOO_CHECK(sides.size() == 2, "prism centres: the shared centre is used by both prisms");
+  // The pentagon centres (z near 0, 1 and 2) exactly; the cell centres by VTK's pentagonal-prism
+  // functions, whose weights at the centre sum to 1 + 1.9e-6 (their constants' precision).
+  vtkDataArray* outF = out->GetPointData()->GetArray("f");
+  double worstFace = 0.0, worstCell = 0.0;
+  for (vtkIdType i = g->GetNumberOfPoints(); outF && i < out->GetNumberOfPoints(); ++i)
+  {
+    const double* p = out->GetPoint(i);
+    const double error = std::fabs(outF->GetComponent(i, 0) - field(p));
+    double& worst = std::fabs(p[2] - std::round(p[2])) < 0.05 ? worstFace : worstCell;
+    worst = std::max(worst, error);
+  }
+  ZOO_CHECK(outF && worstFace < 1e-12,
+    "prism centres: a linear field at the pentagon centres (" + std::to_string(worstFace) + ")");
+  ZOO_CHECK(outF && worstCell < 2e-5,
+    "prism centres: a linear field at the cell centres (" + std::to_string(worstCell) + ")");
+  ZOO_CHECK(run.Messages->Errors == 0 && run.Messages->Warnings == 0,
+    "prism centres: no messages (" + run.Messages->Last + ")");
+}
+
 void TestCentrePoint()
 {
   // A hexahedron whose top face is pushed deep into the cell: not star-shaped from any corner,
@@ -810,6 +893,7 @@ int TestZooCellDecomposition(int, char*[])
   TestSharedFaces();
   TestData();
   TestCentrePoint();
+  TestPrismFaceCentres();
   TestBadInput();
   TestDuplicatePointHash();
   TestQuadPlanarityTest();

@@ -137,3 +137,19 @@ zoo_reference_test(ZooHardwareVertexColorsTetMesh
   PEER_ARGS --projection hardware --fragment-colors off
   CHECKS -DSTATS=ref.json -DEXR=ref.exr -DMIN_PIXELS_HIT=20000 -DPEER=zoo
     -DMAX_RMSE=0.00147 -DMAX_ABS=0.06)
+
+# PentaHexa's 210 pentagonal and hexagonal prisms (42 with a face collapsed), split by the
+# decomposition: each prism from its centre, its pentagons and hexagons fanned from theirs, the
+# rest (the collapsed ones) as polyhedra. The issue's target for the hardware projection is a
+# fifth of vtk-pt's RMSE on every dataset; vtk-pt here (128x128, the default view) 0.00959, max
+# 0.871, so at most 0.0019. Measured (2026-12-15): software RMSE 6.6e-4, max 0.0043; hardware
+# (llvmpipe) the same to 1e-7 (with vertex colours 1.1e-3, max 0.010); the corner fans before gave
+# 3.1e-3, max 0.51. The max bound is a little above what was measured.
+foreach (_projection IN ITEMS Software Hardware)
+  string(TOLOWER "${_projection}" _mode)
+  zoo_reference_test(Zoo${_projection}PentaHexa
+    ARGS --input "${_zoo_ref_data}/PentaHexa.vtk" --size 128x128 --exr ref.exr --stats ref.json
+    PEER_ARGS --projection ${_mode}
+    CHECKS -DSTATS=ref.json -DEXR=ref.exr -DMIN_PIXELS_HIT=3000 -DPEER=zoo
+      -DMAX_RMSE=0.0019 -DMAX_ABS=0.006)
+endforeach ()
