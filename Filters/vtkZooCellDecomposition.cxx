@@ -1075,6 +1075,15 @@ struct FaceCentres
     this->CornersFrom.push_back(static_cast<vtkIdType>(this->Corners.size()));
     this->X.insert(this->X.end(), p, p + 3);
   }
+  // The lateral quads of those prisms kept whole (a pyramid on them from each side's centre):
+  // planar, and had by no split cell but these prisms.
+  std::unordered_set<zoo::FaceKey, zoo::FaceKeyHash> WholeQuads;
+  template <class FaceTable>
+  bool WholeQuad(const vtkIdType* ids, const FaceTable& t, int f) const
+  {
+    return !this->WholeQuads.empty() && t.FaceSize[f] == 4 &&
+      this->WholeQuads.count(FaceKeyOf(ids, t.Faces[f], 4)) > 0;
+  }
   // The centre's point id of face f of a cell of the fixed types, or -1.
   vtkIdType Of(const vtkIdType* ids, const zoo::CellFaceTable& t, int f) const
   {
@@ -1230,8 +1239,9 @@ struct CellSplitter
     s.Whole.assign(table.NumberOfFaces, 0);
     for (int f = 0; f < table.NumberOfFaces; ++f)
     {
-      s.Whole[f] =
-        table.FaceSize[f] == 4 && this->KeptQuads.Contains(QuadSet::Of(ids, table.Faces[f]));
+      s.Whole[f] = table.FaceSize[f] == 4 &&
+        (this->KeptQuads.Contains(QuadSet::Of(ids, table.Faces[f])) ||
+          this->Centres.WholeQuad(ids, table, f));
       r.WholeFaces |= s.Whole[f] && f < 32 ? 1u << f : 0u;
     }
     m.Corners(ids, n, s.X);
@@ -2022,18 +2032,91 @@ int vtkZooCellDecomposition::RequestData(
         }
       }
     }
+    std::vector<vtkIdType> centredPrisms;
     for (vtkIdType c : splitCells)
     {
       const int type = m.Types[c];
       if (type == VTK_PENTAGONAL_PRISM || type == VTK_HEXAGONAL_PRISM)
       {
         const zoo::CellFaceTable& t = *zoo::FaceTableOf(type);
+        bool centred = false;
         for (int f = 0; f < 2; ++f)
         {
           if (!polyhedronFaces.count(FaceKeyOf(m.Ids(c), t.Faces[f], t.FaceSize[f])))
           {
             faceCentres.Add(m, m.Ids(c), t.Faces[f], t.FaceSize[f]);
+            centred = true;
           }
+        }
+        if (centred)
+        {
+          centredPrisms.push_back(c);
+        }
+      }
+    }
+    // Their lateral quads: whole (FaceCentres::WholeQuads) unless another split cell has the
+    // quad (it cuts it along the diagonal) or it is not planar; decided once per quad, from its
+    // corners in one order (from its lowest id towards the lower neighbour), for both sides.
+    std::unordered_set<zoo::FaceKey, zoo::FaceKeyHash> otherQuads;
+    std::size_t next = 0;
+    for (vtkIdType c : splitCells)
+    {
+      if (next < centredPrisms.size() && centredPrisms[next] == c)
+      {
+        ++next;
+        continue;
+      }
+      if (m.Types[c] == VTK_POLYHEDRON)
+      {
+        const zoo::PolyhedronFaceTable& pt = polyhedra.at(c);
+        for (int f = 0; f < pt.NumberOfFaces; ++f)
+        {
+          if (pt.FaceSize[f] == 4)
+          {
+            otherQuads.insert(FaceKeyOf(m.Ids(c), pt.Faces[f], 4));
+          }
+        }
+        continue;
+      }
+      const zoo::CellFaceTable& t = *zoo::FaceTableOf(m.Types[c]);
+      for (int f = 0; f < t.NumberOfFaces; ++f)
+      {
+        if (t.FaceSize[f] == 4)
+        {
+          otherQuads.insert(FaceKeyOf(m.Ids(c), t.Faces[f], 4));
+        }
+      }
+    }
+    std::unordered_set<zoo::FaceKey, zoo::FaceKeyHash> decided;
+    for (vtkIdType c : centredPrisms)
+    {
+      const zoo::CellFaceTable& t = *zoo::FaceTableOf(m.Types[c]);
+      const vtkIdType* ids = m.Ids(c);
+      for (int f = 2; f < t.NumberOfFaces; ++f)
+      {
+        const zoo::FaceKey key = FaceKeyOf(ids, t.Faces[f], 4);
+        if (!decided.insert(key).second || otherQuads.count(key))
+        {
+          continue;
+        }
+        vtkIdType q[4];
+        for (int k = 0; k < 4; ++k)
+        {
+          q[k] = ids[t.Faces[f][k]];
+        }
+        const int lowest = static_cast<int>(std::min_element(q, q + 4) - q);
+        const int step = q[(lowest + 1) % 4] < q[(lowest + 3) % 4] ? 1 : 3;
+        const double* x[4];
+        for (int k = 0; k < 4; ++k)
+        {
+          x[k] = m.P(q[(lowest + step * k) % 4]);
+        }
+        static const int order[4] = { 0, 1, 2, 3 };
+        FacePlane plane;
+        FacePlaneOf(x, order, 4, this->PlanarityTolerance, plane);
+        if (!plane.NonPlanar)
+        {
+          faceCentres.WholeQuads.insert(key);
         }
       }
     }

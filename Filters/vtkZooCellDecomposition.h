@@ -53,9 +53,9 @@
  * Crack-free rule. A quad face is split into two triangles along the diagonal from its corner of
  * lowest global point id; a pentagon or hexagon into a fan from that corner, except those of a
  * split prism that no polyhedron has, which are fanned from a centre point (the corners' mean,
- * shared by the prisms on both sides; the prism is then coned from its own centre: 20 or 24
- * tetrahedra, closer to the prism's own field). Both cells sharing a face see the same ids, so
- * they choose the same diagonal. Which faces are split:
+ * shared by the prisms on both sides; the prism is then coned from its own centre, a pyramid on
+ * each planar side quad no other split cell has: closer to the prism's own field). Both cells
+ * sharing a face see the same ids, so they choose the same diagonal. Which faces are split:
  * - a non-planar quad is always split (both its cells are problem cells and both are split);
  * - a planar quad of a split cell is kept whole when a kept (whole) cell shares it, and split
  *   otherwise (its other side is split too, or it is on the boundary);

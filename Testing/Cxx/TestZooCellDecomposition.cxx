@@ -136,11 +136,13 @@ void TestSingleCells()
     { "hexagonal prism", VTK_HEXAGONAL_PRISM, hexa, VTK_HEXAGONAL_PRISM, 1 },
   };
   // Non-planar versions: lift the last point (a corner of a quad face) by 0.1.
-  // Expected: coned from corner 0 over the faces not containing it; a prism from its centre, its
-  // two polygons fanned from theirs (three points added: 2 x 5 + 5 x 2 and 2 x 6 + 6 x 2 tetrahedra).
+  // Expected: coned from corner 0 over the faces not containing it; a prism (whose top polygon
+  // the lift bends, its side quads staying planar) from its centre, its two polygons fanned from
+  // theirs (three points added), a pyramid on each side quad: 2 x 5 tetrahedra and 5 pyramids, or
+  // 2 x 6 and 6.
   const std::vector<std::pair<int, vtkIdType>> nonPlanar = { { VTK_HEXAHEDRON, 6 },
-    { VTK_HEXAHEDRON, 6 }, { VTK_WEDGE, 3 }, { VTK_PYRAMID, 2 }, { VTK_PENTAGONAL_PRISM, 20 },
-    { VTK_HEXAGONAL_PRISM, 24 } };
+    { VTK_HEXAHEDRON, 6 }, { VTK_WEDGE, 3 }, { VTK_PYRAMID, 2 }, { VTK_PENTAGONAL_PRISM, 15 },
+    { VTK_HEXAGONAL_PRISM, 18 } };
   for (std::size_t k = 0; k < cases.size(); ++k)
   {
     for (int bent = 0; bent < 2; ++bent)
@@ -172,18 +174,28 @@ void TestSingleCells()
       ZOO_CHECK(out->GetNumberOfCells() == c.OutCells,
         what + ": " + std::to_string(out->GetNumberOfCells()) + " cells out, expected " +
           std::to_string(c.OutCells));
-      ZOO_CHECK(run.Filter->GetNumberOfOutputCellsOfType(c.OutType) == c.OutCells,
-        what + ": output type");
-      bool typesRight = true;
+      const bool prism = c.Type == VTK_PENTAGONAL_PRISM || c.Type == VTK_HEXAGONAL_PRISM;
+      // The expected cells by type: all of OutType, but a split prism's pyramids (a third).
+      std::map<int, vtkIdType> expected{ { c.OutType, c.OutCells } };
+      if (bent && prism)
+      {
+        expected[c.OutType] -= c.OutCells / 3;
+        expected[VTK_PYRAMID] = c.OutCells / 3;
+      }
+      std::map<int, vtkIdType> counted, inGrid;
+      for (const auto& e : expected)
+      {
+        counted[e.first] = run.Filter->GetNumberOfOutputCellsOfType(e.first);
+      }
       for (vtkIdType i = 0; i < out->GetNumberOfCells(); ++i)
       {
-        typesRight = typesRight && out->GetCellType(i) == c.OutType;
+        ++inGrid[out->GetCellType(i)];
       }
-      ZOO_CHECK(typesRight, what + ": the output grid's cell types are the counted ones");
+      ZOO_CHECK(counted == expected, what + ": output type");
+      ZOO_CHECK(inGrid == expected, what + ": the output grid's cell types are the counted ones");
       ZOO_CHECK(run.Filter->GetNumberOfInputCellsOfType(c.Type) == 1, what + ": input type count");
       ZOO_CHECK(run.Filter->GetNumberOfProblemCells() == bent, what + ": problem cells");
       ZOO_CHECK(run.Filter->GetNumberOfCellsSplit() == bent, what + ": cells split");
-      const bool prism = c.Type == VTK_PENTAGONAL_PRISM || c.Type == VTK_HEXAGONAL_PRISM;
       ZOO_CHECK(run.Filter->GetNumberOfPointsAdded() == (bent && prism ? 3 : 0),
         what + ": points added " + std::to_string(run.Filter->GetNumberOfPointsAdded()));
       ZOO_CHECK(run.Filter->GetNumberOfInvertedCellsRepaired() == 0, what + ": not inverted");
@@ -589,9 +601,11 @@ void TestPrismFaceCentres()
   ZOO_CHECK(run.Filter->GetNumberOfPointsAdded() == 5,
     "prism centres: two cell centres and three pentagon centres, got " +
       std::to_string(run.Filter->GetNumberOfPointsAdded()));
-  ZOO_CHECK(out->GetNumberOfCells() == 40 &&
-      run.Filter->GetNumberOfOutputCellsOfType(VTK_TETRA) == 40,
-    "prism centres: 20 tetrahedra each, got " + std::to_string(out->GetNumberOfCells()));
+  ZOO_CHECK(out->GetNumberOfCells() == 30 &&
+      run.Filter->GetNumberOfOutputCellsOfType(VTK_TETRA) == 20 &&
+      run.Filter->GetNumberOfOutputCellsOfType(VTK_PYRAMID) == 10,
+    "prism centres: 10 tetrahedra and 5 pyramids each, got " +
+      std::to_string(out->GetNumberOfCells()) + " cells");
   CheckVolume(g, out, "prism centres");
   Conforming(out, "prism centres");
   // The shared pentagon's centre: on it (z = 1), the corners' mean, in tetrahedra of both prisms.
@@ -635,6 +649,49 @@ void TestPrismFaceCentres()
     "prism centres: a linear field at the cell centres (" + std::to_string(worstCell) + ")");
   ZOO_CHECK(run.Messages->Errors == 0 && run.Messages->Warnings == 0,
     "prism centres: no messages (" + run.Messages->Last + ")");
+}
+
+// A split prism's side quad shared with a hexahedron: kept whole when the hexahedron is kept
+// (a pyramid on it from the prism's centre), cut along the diagonal when the hexahedron is split
+// too; conforming, volume kept, either way.
+void TestPrismSideQuads()
+{
+  for (int bentHex = 0; bentHex < 2; ++bentHex)
+  {
+    std::vector<double> x;
+    for (int z = 0; z < 2; ++z)
+    {
+      for (int i = 0; i < 5; ++i)
+      {
+        x.insert(x.end(), { std::cos(2 * M_PI * i / 5), std::sin(2 * M_PI * i / 5), 1.0 * z });
+      }
+    }
+    x[3 * 9 + 2] += 0.1; // the top pentagon bent: the prism is split
+    // The hexahedron outside the side quad (0, 1, 6, 5), one unit out along its normal.
+    const double n[2] = { std::cos(M_PI / 5), std::sin(M_PI / 5) };
+    for (int corner : { 0, 1, 6, 5 })
+    {
+      const double push = (bentHex && corner == 6) ? 1.2 : 1.0; // bends its outer quad
+      x.insert(x.end(), { x[3 * corner] + push * n[0], x[3 * corner + 1] + push * n[1],
+                          x[3 * corner + 2] });
+    }
+    vtkNew<vtkUnstructuredGrid> g = MakeGrid(x);
+    AddCell(g, VTK_PENTAGONAL_PRISM, { 0, 1, 2, 3, 4, 5, 6, 7, 8, 9 });
+    AddCell(g, VTK_HEXAHEDRON, { 0, 10, 11, 1, 5, 13, 12, 6 });
+    Run run;
+    vtkUnstructuredGrid* out = run.Execute(g);
+    const std::string what = bentHex ? "prism beside a split hexahedron" : "prism beside a kept hexahedron";
+    ZOO_CHECK(run.Filter->GetNumberOfCellsSplit() == 1 + bentHex, what + ": cells split");
+    // Kept hexahedron: 5 pyramids (the shared quad's among them) and 10 tetrahedra; split: the
+    // shared quad cut, 2 tetrahedra instead of its pyramid.
+    const vtkIdType pyramids = run.Filter->GetNumberOfOutputCellsOfType(VTK_PYRAMID);
+    ZOO_CHECK(pyramids == (bentHex ? 4 : 5), what + ": pyramids " + std::to_string(pyramids));
+    ZOO_CHECK(run.Filter->GetNumberOfOutputCellsOfType(VTK_HEXAHEDRON) == 1 - bentHex,
+      what + ": the hexahedron kept or split");
+    ZOO_CHECK(run.Filter->GetNumberOfInvertedCellsRepaired() == 0, what + ": not inverted");
+    CheckVolume(g, out, what);
+    Conforming(out, what);
+  }
 }
 
 void TestCentrePoint()
@@ -894,6 +951,7 @@ int TestZooCellDecomposition(int, char*[])
   TestData();
   TestCentrePoint();
   TestPrismFaceCentres();
+  TestPrismSideQuads();
   TestBadInput();
   TestDuplicatePointHash();
   TestQuadPlanarityTest();
