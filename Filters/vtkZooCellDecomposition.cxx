@@ -1014,6 +1014,7 @@ struct SplitResult
   bool Made = true;              // false: dropped (the tetrahedralizer failed)
   bool CentreValid = true;       // false: coned from a centre that does not see every face
   bool Tetrahedralized = false;
+  int KeptFacePyramids = 0; // pyramids on quads a kept cell shares (not a prism's side quads)
   // How a fixed-type cell was coned, enough to cone it again without any test: the apex's local
   // corner (-1: the centre) and the faces kept whole (bit f).
   int Apex = -1;
@@ -1028,6 +1029,7 @@ struct SplitResult
     this->AddedWeights.clear();
     this->Made = this->CentreValid = true;
     this->Tetrahedralized = false;
+    this->KeptFacePyramids = 0;
     this->Apex = -1;
     this->WholeFaces = 0;
   }
@@ -1239,9 +1241,10 @@ struct CellSplitter
     s.Whole.assign(table.NumberOfFaces, 0);
     for (int f = 0; f < table.NumberOfFaces; ++f)
     {
-      s.Whole[f] = table.FaceSize[f] == 4 &&
-        (this->KeptQuads.Contains(QuadSet::Of(ids, table.Faces[f])) ||
-          this->Centres.WholeQuad(ids, table, f));
+      const bool kept =
+        table.FaceSize[f] == 4 && this->KeptQuads.Contains(QuadSet::Of(ids, table.Faces[f]));
+      s.Whole[f] = kept || this->Centres.WholeQuad(ids, table, f);
+      r.KeptFacePyramids += kept ? 1 : 0;
       r.WholeFaces |= s.Whole[f] && f < 32 ? 1u << f : 0u;
     }
     m.Corners(ids, n, s.X);
@@ -2011,6 +2014,7 @@ int vtkZooCellDecomposition::RequestData(
   {
     vtkIdType Tetrahedra = 0;
     vtkIdType Pyramids = 0;
+    vtkIdType KeptFacePyramids = 0;
     vtkIdType InvalidCentres = 0;
   };
   vtkSMPThreadLocal<SplitStatistics> splitStatistics;
@@ -2135,6 +2139,7 @@ int vtkZooCellDecomposition::RequestData(
       statistics.Tetrahedra += child.Type == VTK_TETRA ? 1 : 0;
       statistics.Pyramids += child.Type == VTK_PYRAMID ? 1 : 0;
     }
+    statistics.KeptFacePyramids += r.KeptFacePyramids;
     count.Added = static_cast<std::uint32_t>(r.AddedFrom.size() - 1);
     count.Apex = static_cast<std::int8_t>(r.Apex);
     count.WholeFaces = static_cast<std::uint8_t>(r.WholeFaces);
@@ -2190,7 +2195,7 @@ int vtkZooCellDecomposition::RequestData(
   {
     this->OutputCellsOfType[VTK_TETRA] += statistics.Tetrahedra;
     this->OutputCellsOfType[VTK_PYRAMID] += statistics.Pyramids;
-    this->NumberOfPyramidsOnKeptFaces += statistics.Pyramids;
+    this->NumberOfPyramidsOnKeptFaces += statistics.KeptFacePyramids;
     this->NumberOfInvalidChildren += statistics.InvalidCentres;
   }
   if (tetrahedralizerFailures > 0)

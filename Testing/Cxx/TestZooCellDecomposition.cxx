@@ -606,6 +606,8 @@ void TestPrismFaceCentres()
       run.Filter->GetNumberOfOutputCellsOfType(VTK_PYRAMID) == 10,
     "prism centres: 10 tetrahedra and 5 pyramids each, got " +
       std::to_string(out->GetNumberOfCells()) + " cells");
+  ZOO_CHECK(run.Filter->GetNumberOfPyramidsOnKeptFaces() == 0,
+    "prism centres: side-quad pyramids are not on kept cells' faces");
   CheckVolume(g, out, "prism centres");
   Conforming(out, "prism centres");
   // The shared pentagon's centre: on it (z = 1), the corners' mean, in tetrahedra of both prisms.
@@ -688,6 +690,8 @@ void TestPrismSideQuads()
     ZOO_CHECK(pyramids == (bentHex ? 4 : 5), what + ": pyramids " + std::to_string(pyramids));
     ZOO_CHECK(run.Filter->GetNumberOfOutputCellsOfType(VTK_HEXAHEDRON) == 1 - bentHex,
       what + ": the hexahedron kept or split");
+    ZOO_CHECK(run.Filter->GetNumberOfPyramidsOnKeptFaces() == 1 - bentHex,
+      what + ": the pyramid on the kept hexahedron's quad counted, the side quads' not");
     ZOO_CHECK(run.Filter->GetNumberOfInvertedCellsRepaired() == 0, what + ": not inverted");
     CheckVolume(g, out, what);
     Conforming(out, what);
