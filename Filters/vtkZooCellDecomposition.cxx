@@ -1001,6 +1001,49 @@ bool ChildrenValid(const std::vector<Child>& children, const Coordinates& P, dou
   return true;
 }
 
+// Whether a prism (corner ids `ids`, coordinates from m) is star-shaped from its corners' mean
+// with the faces in `centred` (bit f) fanned from their own corners' mean and the others cut as
+// zoo::ForEachFaceTriangle cuts them: every such tetrahedron from the centre has volume.
+template <class Mesh>
+bool StarShapedFromCentre(const Mesh& m, const vtkIdType* ids, const zoo::CellFaceTable& t,
+  unsigned centred)
+{
+  double centre[3] = { 0.0, 0.0, 0.0 };
+  for (int i = 0; i < t.NumberOfPoints; ++i)
+  {
+    for (int j = 0; j < 3; ++j)
+    {
+      centre[j] += m.P(ids[i])[j] / t.NumberOfPoints;
+    }
+  }
+  bool valid = true;
+  for (int f = 0; f < t.NumberOfFaces && valid; ++f)
+  {
+    const int n = t.FaceSize[f];
+    const int* face = t.Faces[f];
+    if ((centred >> f) & 1u)
+    {
+      double fc[3] = { 0.0, 0.0, 0.0 };
+      for (int k = 0; k < n; ++k)
+      {
+        for (int j = 0; j < 3; ++j)
+        {
+          fc[j] += m.P(ids[face[k]])[j] / n;
+        }
+      }
+      for (int k = 0; k < n && valid; ++k)
+      {
+        valid = zoo::TetVolume(fc, m.P(ids[face[(k + 1) % n]]), m.P(ids[face[k]]), centre) > 0.0;
+      }
+      continue;
+    }
+    zoo::ForEachFaceTriangle(ids, t, f, [&](int a, int b, int c) {
+      valid = valid && zoo::TetVolume(m.P(ids[a]), m.P(ids[c]), m.P(ids[b]), centre) > 0.0;
+    });
+  }
+  return valid;
+}
+
 // What splitting one cell gives: its children, whose ids below zero name the points the split
 // adds (-1 - k for the k-th), and for each added point its coordinates and the input points and
 // weights that interpolate its point data.
@@ -1119,7 +1162,7 @@ struct CellSplitter
     Scratch(const Scratch&) {}
     Scratch& operator=(const Scratch&) { return *this; }
     vtkNew<vtkGenericCell> Cell;
-    vtkNew<vtkIdList> HexIds;
+    vtkNew<vtkIdList> MeanIds;
     std::vector<char> Whole;
     std::vector<std::pair<vtkIdType, int>> Corners;
     std::vector<double> Weights;
@@ -1281,9 +1324,9 @@ struct CellSplitter
 
   // The point a cell is coned from when no corner will do, into p, with the input points
   // (returned) and weights (s.Weights) that interpolate its point data there: its parametric
-  // centre and its own interpolation functions (the corners' mean for a hexahedron); for a
-  // polyhedron the point found when it was classified (else the corners' mean) and its mean
-  // value coordinates.
+  // centre and its own interpolation functions (the corners' mean for a hexahedron or prism);
+  // for a polyhedron the point found when it was classified (else the corners' mean) and its
+  // mean value coordinates.
   vtkIdList* Centre(vtkIdType c, bool polyhedron, Scratch& s, double* p) const
   {
     if (!polyhedron)
@@ -1318,27 +1361,33 @@ struct CellSplitter
   {
     const MeshArrays& m = this->M;
     const vtkIdType* ids = m.Ids(c);
-    if (m.Types[c] == VTK_HEXAHEDRON)
+    const int type = m.Types[c];
+    if (type == VTK_HEXAHEDRON || type == VTK_PENTAGONAL_PRISM || type == VTK_HEXAGONAL_PRISM)
     {
-      s.Weights.assign(8, 0.125);
-      s.HexIds->SetNumberOfIds(8);
-      for (int i = 0; i < 8; ++i)
+      // The corners' mean, weights 1/n: a hexahedron's own interpolation at its parametric
+      // centre, and a prism's up to VTK's functions, whose weights there are 1/n to six digits
+      // only (summing to 1 + 1.9e-6 for the pentagonal prism: a point off by that much of its
+      // distance from the origin).
+      const int n = zoo::FaceTableOf(type)->NumberOfPoints;
+      s.Weights.assign(n, 1.0 / n);
+      s.MeanIds->SetNumberOfIds(n);
+      for (int i = 0; i < n; ++i)
       {
-        s.HexIds->SetId(i, ids[i]);
+        s.MeanIds->SetId(i, ids[i]);
       }
       if (p)
       {
-        m.Corners(ids, 8, s.X);
+        m.Corners(ids, n, s.X);
         p[0] = p[1] = p[2] = 0.0;
-        for (int i = 0; i < 8; ++i)
+        for (int i = 0; i < n; ++i)
         {
           for (int j = 0; j < 3; ++j)
           {
-            p[j] += 0.125 * s.X[i][j];
+            p[j] += s.X[i][j] / n;
           }
         }
       }
-      return s.HexIds;
+      return s.MeanIds;
     }
     if (m.Collapsed(c))
     {
@@ -2019,12 +2068,18 @@ int vtkZooCellDecomposition::RequestData(
   };
   vtkSMPThreadLocal<SplitStatistics> splitStatistics;
   vtkIdType tetrahedralizerFailures = 0;
-  // The split prisms' polygon faces that no polyhedron has get centre points (FaceCentres).
+  // The split prisms' polygon faces that no polyhedron has get centre points (FaceCentres),
+  // unless a prism on the face is not star-shaped from its centre that way (then both of its
+  // polygons keep the corner fan, on both sides, and it is split as before; repeated until no
+  // prism changes, as each such face changes its neighbour's faces).
   FaceCentres faceCentres;
   faceCentres.Base = numPts;
   if (hasPrisms)
   {
-    std::unordered_set<zoo::FaceKey, zoo::FaceKeyHash> polyhedronFaces;
+    auto isPrism = [](int type) {
+      return type == VTK_PENTAGONAL_PRISM || type == VTK_HEXAGONAL_PRISM;
+    };
+    std::unordered_set<zoo::FaceKey, zoo::FaceKeyHash> cornerFanned;
     for (const auto& entry : polyhedra)
     {
       const zoo::PolyhedronFaceTable& pt = entry.second;
@@ -2032,39 +2087,81 @@ int vtkZooCellDecomposition::RequestData(
       {
         if (pt.FaceSize[f] == 5 || pt.FaceSize[f] == 6)
         {
-          polyhedronFaces.insert(FaceKeyOf(m.Ids(entry.first), pt.Faces[f], pt.FaceSize[f]));
+          cornerFanned.insert(FaceKeyOf(m.Ids(entry.first), pt.Faces[f], pt.FaceSize[f]));
         }
       }
     }
     std::vector<vtkIdType> centredPrisms;
     for (vtkIdType c : splitCells)
     {
-      const int type = m.Types[c];
-      if (type == VTK_PENTAGONAL_PRISM || type == VTK_HEXAGONAL_PRISM)
+      if (isPrism(m.Types[c]))
       {
-        const zoo::CellFaceTable& t = *zoo::FaceTableOf(type);
-        bool centred = false;
+        centredPrisms.push_back(c);
+      }
+    }
+    // The polygons (bits 0 and 1) of prism c that are fanned from centres.
+    auto centredFaces = [&](vtkIdType c) {
+      const zoo::CellFaceTable& t = *zoo::FaceTableOf(m.Types[c]);
+      unsigned bits = 0;
+      for (int f = 0; f < 2; ++f)
+      {
+        bits |= cornerFanned.count(FaceKeyOf(m.Ids(c), t.Faces[f], t.FaceSize[f])) ? 0u : 1u << f;
+      }
+      return bits;
+    };
+    for (bool changed = true; changed;)
+    {
+      changed = false;
+      std::vector<vtkIdType> kept;
+      for (vtkIdType c : centredPrisms)
+      {
+        const zoo::CellFaceTable& t = *zoo::FaceTableOf(m.Types[c]);
+        const unsigned bits = centredFaces(c);
+        if (bits && StarShapedFromCentre(m, m.Ids(c), t, bits))
+        {
+          kept.push_back(c);
+          continue;
+        }
         for (int f = 0; f < 2; ++f)
         {
-          if (!polyhedronFaces.count(FaceKeyOf(m.Ids(c), t.Faces[f], t.FaceSize[f])))
-          {
-            faceCentres.Add(m, m.Ids(c), t.Faces[f], t.FaceSize[f]);
-            centred = true;
-          }
+          changed = cornerFanned.insert(FaceKeyOf(m.Ids(c), t.Faces[f], t.FaceSize[f])).second ||
+            changed;
         }
-        if (centred)
+      }
+      centredPrisms.swap(kept);
+    }
+    for (vtkIdType c : centredPrisms)
+    {
+      const zoo::CellFaceTable& t = *zoo::FaceTableOf(m.Types[c]);
+      const unsigned bits = centredFaces(c);
+      for (int f = 0; f < 2; ++f)
+      {
+        if ((bits >> f) & 1u)
         {
-          centredPrisms.push_back(c);
+          faceCentres.Add(m, m.Ids(c), t.Faces[f], t.FaceSize[f]);
         }
       }
     }
-    // Their lateral quads: whole (FaceCentres::WholeQuads) unless another split cell has the
-    // quad (it cuts it along the diagonal) or it is not planar; decided once per quad, from its
+    // Their side quads: whole (FaceCentres::WholeQuads) unless another split cell has the quad
+    // (it cuts it along the diagonal) or it is not planar; decided once per quad, from its
     // corners in one order (from its lowest id towards the lower neighbour), for both sides.
-    std::unordered_set<zoo::FaceKey, zoo::FaceKeyHash> otherQuads;
+    // Only these prisms' quads are held, the other split cells' looked up among them.
+    std::unordered_set<zoo::FaceKey, zoo::FaceKeyHash> sideQuads;
+    for (vtkIdType c : centredPrisms)
+    {
+      const zoo::CellFaceTable& t = *zoo::FaceTableOf(m.Types[c]);
+      for (int f = 2; f < t.NumberOfFaces; ++f)
+      {
+        sideQuads.insert(FaceKeyOf(m.Ids(c), t.Faces[f], 4));
+      }
+    }
     std::size_t next = 0;
     for (vtkIdType c : splitCells)
     {
+      if (sideQuads.empty())
+      {
+        break;
+      }
       if (next < centredPrisms.size() && centredPrisms[next] == c)
       {
         ++next;
@@ -2077,7 +2174,7 @@ int vtkZooCellDecomposition::RequestData(
         {
           if (pt.FaceSize[f] == 4)
           {
-            otherQuads.insert(FaceKeyOf(m.Ids(c), pt.Faces[f], 4));
+            sideQuads.erase(FaceKeyOf(m.Ids(c), pt.Faces[f], 4));
           }
         }
         continue;
@@ -2087,11 +2184,10 @@ int vtkZooCellDecomposition::RequestData(
       {
         if (t.FaceSize[f] == 4)
         {
-          otherQuads.insert(FaceKeyOf(m.Ids(c), t.Faces[f], 4));
+          sideQuads.erase(FaceKeyOf(m.Ids(c), t.Faces[f], 4));
         }
       }
     }
-    std::unordered_set<zoo::FaceKey, zoo::FaceKeyHash> decided;
     for (vtkIdType c : centredPrisms)
     {
       const zoo::CellFaceTable& t = *zoo::FaceTableOf(m.Types[c]);
@@ -2099,9 +2195,9 @@ int vtkZooCellDecomposition::RequestData(
       for (int f = 2; f < t.NumberOfFaces; ++f)
       {
         const zoo::FaceKey key = FaceKeyOf(ids, t.Faces[f], 4);
-        if (!decided.insert(key).second || otherQuads.count(key))
+        if (!sideQuads.erase(key))
         {
-          continue;
+          continue; // another split cell has it, or decided already
         }
         vtkIdType q[4];
         for (int k = 0; k < 4; ++k)

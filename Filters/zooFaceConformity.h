@@ -24,6 +24,7 @@
 
 #include <array>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 namespace zoo
@@ -161,7 +162,9 @@ inline FaceConformityReport CheckFaceConformity(vtkUnstructuredGrid* grid)
 /// vtkZooCellDecomposition triangulates them (its definition of a cell's volume): by the
 /// lowest-global-id rule, except the pentagons and hexagons of the prisms, which are fanned from
 /// their corners' mean unless a polyhedron or a prism with a repeated id has the face (those are
-/// split with their own fans). Other cells are skipped (absolute: the sum of |volume|).
+/// split with their own fans). The filter also corner-fans the polygons of a prism the centre's
+/// fans would turn inside out, and merges duplicate points when asked: the two rules differ only
+/// on polygons that are not planar. Other cells are skipped (absolute: the sum of |volume|).
 /// minCellVolume receives the smallest cell volume when not null.
 inline double GridVolume(
   vtkUnstructuredGrid* grid, double* minCellVolume = nullptr, bool absolute = false)
@@ -190,7 +193,7 @@ inline double GridVolume(
     return true;
   };
   // The polygons fanned from a corner: those of polyhedra and of prisms with a repeated id.
-  std::unordered_map<FaceKey, char, FaceKeyHash> cornerFanned;
+  std::unordered_set<FaceKey, FaceKeyHash> cornerFanned;
   for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c)
   {
     const int type = grid->GetCellType(c);
@@ -206,7 +209,7 @@ inline double GridVolume(
         const vtkIdType n = *stream++;
         if (n == 5 || n == 6)
         {
-          cornerFanned[MakeKey(stream, static_cast<int>(n))] = 1;
+          cornerFanned.insert(MakeKey(stream, static_cast<int>(n)));
         }
         stream += n;
       }
@@ -224,7 +227,7 @@ inline double GridVolume(
           {
             ids[k] = pts[table->Faces[f][k]];
           }
-          cornerFanned[MakeKey(ids, table->FaceSize[f])] = 1;
+          cornerFanned.insert(MakeKey(ids, table->FaceSize[f]));
         }
       }
     }

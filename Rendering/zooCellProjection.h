@@ -7,7 +7,8 @@
 
 #include "zooCellTopology.h"
 
-#include "vtkType.h" // For vtkIdType
+#include "vtkMatrix4x4.h" // For the inverse projection
+#include "vtkType.h"      // For vtkIdType
 
 #include <cmath>
 #include <thread>
@@ -111,7 +112,11 @@ void ParallelFor(int threads, F&& body)
 }
 
 // How a pixel measures distance along its ray: from the eye (perspective) or from the plane of
-// the eye (parallel); both give the segment length as a difference.
+// the eye (parallel); both give the segment length as a difference. The eye and the direction
+// of the rays are the projection's own: the point the composite matrix takes to x = y = w = 0
+// (perspective), or the direction along which only the depth changes (parallel), from the third
+// column of its inverse; a sheared frustum (stereo, off-axis) has them elsewhere than the
+// camera's position and direction, which stand in only for a matrix that cannot be inverted.
 struct RayMeasure
 {
   bool Parallel = false;
@@ -125,6 +130,28 @@ struct RayMeasure
     {
       this->Eye[k] = view.Eye[k];
       this->View[k] = view.ViewDirection[k];
+    }
+    double inverse[16];
+    if (vtkMatrix4x4::Determinant(view.Composite) == 0.0)
+    {
+      return;
+    }
+    vtkMatrix4x4::Invert(view.Composite, inverse);
+    const double column[4] = { inverse[2], inverse[6], inverse[10], inverse[14] };
+    if (!this->Parallel && column[3] != 0.0)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        this->Eye[k] = column[k] / column[3];
+      }
+    }
+    else if (this->Parallel)
+    {
+      const double length = Norm(column);
+      for (int k = 0; length > 0.0 && k < 3; ++k)
+      {
+        this->View[k] = column[k] / length; // towards larger depth: away from the eye
+      }
     }
   }
   double operator()(const double p[3]) const

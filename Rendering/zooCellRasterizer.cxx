@@ -53,7 +53,8 @@ public:
     // would interpolate over huge distances.
     this->Guard = 64.0 * std::max(view.Width, view.Height) + 64.0;
     const double* m = view.Composite;
-    this->EyeW = m[12] * view.Eye[0] + m[13] * view.Eye[1] + m[14] * view.Eye[2] + m[15];
+    const double* eye = this->Measure.Eye;
+    this->EyeW = m[12] * eye[0] + m[13] * eye[1] + m[14] * eye[2] + m[15];
   }
 
   RasterStatistics Run(const vtkIdType* order, vtkIdType n)
@@ -621,7 +622,7 @@ private:
       return;
     }
     const double* m = this->View.Composite;
-    const double* eye = this->View.Eye;
+    const double* eye = this->Measure.Eye;
     ts.RayScale.resize(static_cast<std::size_t>(ts.OwnedRows) * this->View.Width);
     for (int j = 0; j < this->View.Height; ++j)
     {
@@ -631,10 +632,10 @@ private:
       }
       for (int i = 0; i < this->View.Width; ++i)
       {
-        double far[3], d[3];
+        double nearPoint[3], d[3]; // the near plane's point: finite for any far plane
         this->Unproject(2.0 * (i + 0.5) / this->View.Width - 1.0,
-          2.0 * (j + 0.5) / this->View.Height - 1.0, 1.0, far);
-        Sub(far, eye, d);
+          2.0 * (j + 0.5) / this->View.Height - 1.0, -1.0, nearPoint);
+        Sub(nearPoint, eye, d);
         const double dw = m[12] * d[0] + m[13] * d[1] + m[14] * d[2];
         ts.RayScale[this->Local(ts, i, j)] = Norm(d) / dw;
       }

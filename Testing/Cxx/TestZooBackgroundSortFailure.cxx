@@ -163,13 +163,14 @@ int main()
   ZOO_CHECK(first.Errors == 1 && first.Message.find("The background sort failed") != std::string::npos,
     "first allocation failing: one error saying so (" + first.Message + ")");
 
-  // The latest allocation whose failure leaves cells final: they come out first, in order.
+  // The latest allocation whose failure leaves cells final but not all of them: they come out
+  // first, in order. (A failure after the last block, or none at all, hands out every cell.)
   Traversal late;
   long lateIndex = allocations - 1;
   for (; lateIndex > 0; --lateIndex)
   {
     late = Run(sort, lateIndex);
-    if (!late.Order.empty())
+    if (!late.Order.empty() && static_cast<vtkIdType>(late.Order.size()) < n)
     {
       break;
     }

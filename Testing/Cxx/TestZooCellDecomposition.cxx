@@ -634,21 +634,78 @@ void TestPrismFaceCentres()
     }
   }
   ZOO_CHECK(sides.size() == 2, "prism centres: the shared centre is used by both prisms");
-  // The pentagon centres (z near 0, 1 and 2) exactly; the cell centres by VTK's pentagonal-prism
-  // functions, whose weights at the centre sum to 1 + 1.9e-6 (their constants' precision).
+  // The pentagon and cell centres: the corners' means, weights 1/n (VTK's pentagonal-prism
+  // functions give 1/n at the centre to six digits only).
   vtkDataArray* outF = out->GetPointData()->GetArray("f");
-  double worstFace = 0.0, worstCell = 0.0;
+  double worst = 0.0;
   for (vtkIdType i = g->GetNumberOfPoints(); outF && i < out->GetNumberOfPoints(); ++i)
   {
-    const double* p = out->GetPoint(i);
-    const double error = std::fabs(outF->GetComponent(i, 0) - field(p));
-    double& worst = std::fabs(p[2] - std::round(p[2])) < 0.05 ? worstFace : worstCell;
-    worst = std::max(worst, error);
+    worst = std::max(worst, std::fabs(outF->GetComponent(i, 0) - field(out->GetPoint(i))));
   }
-  ZOO_CHECK(outF && worstFace < 1e-12,
-    "prism centres: a linear field at the pentagon centres (" + std::to_string(worstFace) + ")");
-  ZOO_CHECK(outF && worstCell < 2e-5,
-    "prism centres: a linear field at the cell centres (" + std::to_string(worstCell) + ")");
+  ZOO_CHECK(outF && worst < 1e-12,
+    "prism centres: a linear field at the added points (" + std::to_string(worst) + ")");
+  // Both sides fan the shared pentagon alike: only the outer faces are boundary (5 + 5
+  // triangles of the end pentagons, the 10 side quads under the pyramids).
+  const zoo::FaceConformityReport faces = zoo::CheckFaceConformity(out);
+  ZOO_CHECK(faces.BoundaryTriangles == 10 && faces.BoundaryQuads == 10,
+    "prism centres: boundary triangles " + std::to_string(faces.BoundaryTriangles) +
+      ", quads " + std::to_string(faces.BoundaryQuads));
+  // Below a general polyhedron (the same prism as a VTK_POLYHEDRON) the shared pentagon keeps
+  // the corner fan on both sides: the prism's bottom fanned from its centre (5 boundary
+  // triangles), the polyhedron's top (3) and side quads (10) cut from a corner, the prism's
+  // side quads whole.
+  {
+    std::vector<double> y = x;
+    y[3 * 14 + 2] -= 0.1; // the upper cell's top back to flat
+    y[3 * 4 + 2] -= 0.1;  // the lower prism's bottom bent: it is split
+    vtkNew<vtkUnstructuredGrid> h = MakeGrid(y);
+    AddCell(h, VTK_PENTAGONAL_PRISM, { 0, 1, 2, 3, 4, 5, 6, 7, 8, 9 });
+    std::vector<vtkIdType> stream = { 5, 9, 8, 7, 6, 5, 5, 10, 11, 12, 13, 14 };
+    for (vtkIdType k = 0; k < 5; ++k)
+    {
+      stream.insert(stream.end(), { 4, 5 + k, 5 + (k + 1) % 5, 10 + (k + 1) % 5, 10 + k });
+    }
+    const std::vector<vtkIdType> corners = { 5, 6, 7, 8, 9, 10, 11, 12, 13, 14 };
+    h->InsertNextCell(VTK_POLYHEDRON, 10, corners.data(), 7, stream.data());
+    Run beside;
+    vtkUnstructuredGrid* split = beside.Execute(h);
+    const zoo::FaceConformityReport r = zoo::CheckFaceConformity(split);
+    ZOO_CHECK(beside.Filter->GetNumberOfPointsAdded() == 2 &&
+        r.BoundaryTriangles == 18 && r.BoundaryQuads == 5,
+      "prism under a polyhedron: points added " +
+        std::to_string(beside.Filter->GetNumberOfPointsAdded()) + ", boundary triangles " +
+        std::to_string(r.BoundaryTriangles) + ", quads " + std::to_string(r.BoundaryQuads));
+    ZOO_CHECK(beside.Messages->Errors == 0 && beside.Messages->Warnings == 0,
+      "prism under a polyhedron: no messages (" + beside.Messages->Last + ")");
+    Conforming(split, "prism under a polyhedron");
+  }
+  // A prism the centre's fans would turn inside out (its pentagon non-convex, the corners' mean
+  // outside it, the prism star-shaped from a corner): coned from that corner as before, no
+  // point added, no warning.
+  {
+    const double ring[5][2] = { { 0.24, 0.22 }, { 0.25, 0.88 }, { -0.1, -0.94 }, { 0.21, -0.35 },
+      { 0.93, -0.37 } };
+    std::vector<double> y;
+    for (int z = 0; z < 2; ++z)
+    {
+      for (const auto& corner : ring)
+      {
+        y.insert(y.end(), { corner[0], corner[1], 1.0 * z });
+      }
+    }
+    vtkNew<vtkUnstructuredGrid> h = MakeGrid(y);
+    AddCell(h, VTK_PENTAGONAL_PRISM, { 0, 1, 2, 3, 4, 5, 6, 7, 8, 9 });
+    Run concave;
+    vtkUnstructuredGrid* split = concave.Execute(h);
+    ZOO_CHECK(concave.Filter->GetNumberOfCellsSplit() == 1 &&
+        concave.Filter->GetNumberOfPointsAdded() == 0 && split->GetNumberOfCells() == 9,
+      "non-convex prism: coned from a corner, no point added (" +
+        std::to_string(concave.Filter->GetNumberOfPointsAdded()) + ")");
+    ZOO_CHECK(concave.Messages->Warnings == 0, "non-convex prism: no warning (" +
+        concave.Messages->Last + ")");
+    CheckVolume(h, split, "non-convex prism");
+    Conforming(split, "non-convex prism");
+  }
   ZOO_CHECK(run.Messages->Errors == 0 && run.Messages->Warnings == 0,
     "prism centres: no messages (" + run.Messages->Last + ")");
 }
@@ -693,6 +750,14 @@ void TestPrismSideQuads()
     ZOO_CHECK(run.Filter->GetNumberOfPyramidsOnKeptFaces() == 1 - bentHex,
       what + ": the pyramid on the kept hexahedron's quad counted, the side quads' not");
     ZOO_CHECK(run.Filter->GetNumberOfInvertedCellsRepaired() == 0, what + ": not inverted");
+    // The shared quad interior, cut alike or whole on both sides: the boundary is the prism's
+    // two pentagons (5 + 5 triangles) and 4 side quads, and the hexahedron's 5 quads, whole
+    // when it is kept, cut in two when split.
+    const zoo::FaceConformityReport faces = zoo::CheckFaceConformity(out);
+    ZOO_CHECK(faces.BoundaryTriangles == (bentHex ? 20 : 10) &&
+        faces.BoundaryQuads == (bentHex ? 4 : 9),
+      what + ": boundary triangles " + std::to_string(faces.BoundaryTriangles) + ", quads " +
+        std::to_string(faces.BoundaryQuads));
     CheckVolume(g, out, what);
     Conforming(out, what);
   }

@@ -62,14 +62,22 @@ int TestZooCellRasterizer(int, char*[])
     const std::vector<vtkIdType> order = Identity(mesh.NumberOfCells);
     const char* kind = tets ? "tetrahedra" : "hexahedra";
 
-    // Outside the box, perspective and parallel, oblique views.
-    for (bool parallel : { false, true })
+    // Outside the box, perspective and parallel, oblique views; and a sheared perspective
+    // frustum (as stereo and off-axis cameras make), whose rays start elsewhere than the
+    // camera's position: distances along them must be the projection's own.
+    for (int variant = 0; variant < 3; ++variant)
     {
+      const bool parallel = variant == 1;
+      const bool sheared = variant == 2;
       Scene scene;
       scene.Camera->SetFocalPoint(0.6, 0.5, 0.35);
       scene.Camera->SetPosition(3.1, 2.2, 2.7);
       scene.Camera->SetViewUp(0, 0, 1);
       scene.Camera->SetParallelProjection(parallel);
+      if (sheared)
+      {
+        scene.Camera->SetViewShear(0.3, -0.2, 0.5);
+      }
       scene.Camera->SetParallelScale(0.9);
       scene.Camera->SetClippingRange(0.5, 10.0);
       scene.Update(97, 83);
@@ -78,7 +86,8 @@ int TestZooCellRasterizer(int, char*[])
       const zoo::RasterStatistics stats =
         zoo::RasterizeCells(mesh, order.data(), mesh.NumberOfCells, tf, scene.View, settings, rgba);
       const ChordError e = CompareChords(scene, rgba, tau, box.Size, 1e-9);
-      std::cout << kind << (parallel ? " parallel" : " perspective") << ": max error " << e.Max
+      std::cout << kind << (parallel ? " parallel" : (sheared ? " sheared" : " perspective"))
+                << ": max error " << e.Max
                 << " over " << e.Covered << " covered pixels, " << stats.SegmentsIntegrated
                 << " segments\n";
       ZOO_CHECK(e.Covered > 1000, "the box covers the image");
