@@ -8,12 +8,14 @@
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkGenericCell.h"
+#include "vtkHexagonalPrism.h"
 #include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkPentagonalPrism.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyhedron.h"
@@ -1001,19 +1003,51 @@ bool ChildrenValid(const std::vector<Child>& children, const Coordinates& P, dou
   return true;
 }
 
-// Whether a prism (corner ids `ids`, coordinates from m) is star-shaped from its corners' mean
-// with the faces in `centred` (bit f) fanned from their own corners' mean and the others cut as
-// zoo::ForEachFaceTriangle cuts them: every such tetrahedron from the centre has volume.
-template <class Mesh>
-bool StarShapedFromCentre(const Mesh& m, const vtkIdType* ids, const zoo::CellFaceTable& t,
-  unsigned centred)
+// A prism's own interpolation weights at its parametric centre (VTK's functions), made to sum to
+// 1: the pentagonal prism's sum to 1 + 1.9e-6 there (constants of six digits), which would put
+// the centre off by that much of its distance from the origin; the hexagonal prism's weigh
+// corners 0, 3, 6 and 9 alone (zoo-reference's field is VTK's). Symmetric between base and top,
+// so a mirrored prism (base and top swapped) has the same. Returns the number of corners.
+int PrismCentreWeights(int type, double* w)
 {
+  const double centre[3] = { 0.5, 0.5, 0.5 };
+  const int n = type == VTK_PENTAGONAL_PRISM ? 10 : 12;
+  if (type == VTK_PENTAGONAL_PRISM)
+  {
+    vtkPentagonalPrism::InterpolationFunctions(centre, w);
+  }
+  else
+  {
+    vtkHexagonalPrism::InterpolationFunctions(centre, w);
+  }
+  double sum = 0.0;
+  for (int i = 0; i < n; ++i)
+  {
+    sum += w[i];
+  }
+  for (int i = 0; i < n; ++i)
+  {
+    w[i] /= sum;
+  }
+  return n;
+}
+
+// Whether a prism (corner ids `ids`, coordinates from m) is star-shaped from its centre
+// (PrismCentreWeights) with the faces in `centred` (bit f) fanned from their corners' mean and
+// the others cut as zoo::ForEachFaceTriangle cuts them: every such tetrahedron from the centre
+// has volume.
+template <class Mesh>
+bool StarShapedFromCentre(const Mesh& m, int type, const vtkIdType* ids,
+  const zoo::CellFaceTable& t, unsigned centred)
+{
+  double w[12];
+  const int corners = PrismCentreWeights(type, w);
   double centre[3] = { 0.0, 0.0, 0.0 };
-  for (int i = 0; i < t.NumberOfPoints; ++i)
+  for (int i = 0; i < corners; ++i)
   {
     for (int j = 0; j < 3; ++j)
     {
-      centre[j] += m.P(ids[i])[j] / t.NumberOfPoints;
+      centre[j] += w[i] * m.P(ids[i])[j];
     }
   }
   bool valid = true;
@@ -1086,8 +1120,10 @@ struct SplitResult
 };
 
 // The centre points of the polygon faces of split prisms (the faces no polyhedron has): each
-// fanned from its centre, the corners' mean (where the prism's own interpolation puts its
-// parametric centre, with weights 1/n), by both prisms on it. Point ids Base + index.
+// fanned from its centre, the corners' mean with weights 1/n, by both prisms on it (which may
+// interpolate the face differently: VTK's hexagonal prism weighs two opposite corners at a
+// face's parametric centre, and the two prisms need not number the face alike; the mean is the
+// one choice both sides share). Point ids Base + index.
 struct FaceCentres
 {
   vtkIdType Base = 0;
@@ -1162,7 +1198,7 @@ struct CellSplitter
     Scratch(const Scratch&) {}
     Scratch& operator=(const Scratch&) { return *this; }
     vtkNew<vtkGenericCell> Cell;
-    vtkNew<vtkIdList> MeanIds;
+    vtkNew<vtkIdList> CentreIds;
     std::vector<char> Whole;
     std::vector<std::pair<vtkIdType, int>> Corners;
     std::vector<double> Weights;
@@ -1324,9 +1360,9 @@ struct CellSplitter
 
   // The point a cell is coned from when no corner will do, into p, with the input points
   // (returned) and weights (s.Weights) that interpolate its point data there: its parametric
-  // centre and its own interpolation functions (the corners' mean for a hexahedron or prism);
-  // for a polyhedron the point found when it was classified (else the corners' mean) and its
-  // mean value coordinates.
+  // centre and its own interpolation functions (the corners' mean for a hexahedron,
+  // PrismCentreWeights for a prism); for a polyhedron the point found when it was classified
+  // (else the corners' mean) and its mean value coordinates.
   vtkIdList* Centre(vtkIdType c, bool polyhedron, Scratch& s, double* p) const
   {
     if (!polyhedron)
@@ -1362,18 +1398,21 @@ struct CellSplitter
     const MeshArrays& m = this->M;
     const vtkIdType* ids = m.Ids(c);
     const int type = m.Types[c];
-    if (type == VTK_HEXAHEDRON || type == VTK_PENTAGONAL_PRISM || type == VTK_HEXAGONAL_PRISM)
+    const bool prism = type == VTK_PENTAGONAL_PRISM || type == VTK_HEXAGONAL_PRISM;
+    if (type == VTK_HEXAHEDRON || prism)
     {
-      // The corners' mean, weights 1/n: a hexahedron's own interpolation at its parametric
-      // centre, and a prism's up to VTK's functions, whose weights there are 1/n to six digits
-      // only (summing to 1 + 1.9e-6 for the pentagonal prism: a point off by that much of its
-      // distance from the origin).
-      const int n = zoo::FaceTableOf(type)->NumberOfPoints;
+      // The hexahedron's own interpolation at its centre, the corners' mean; a prism's,
+      // PrismCentreWeights.
+      const int n = prism ? zoo::FaceTableOf(type)->NumberOfPoints : 8;
       s.Weights.assign(n, 1.0 / n);
-      s.MeanIds->SetNumberOfIds(n);
+      if (prism)
+      {
+        PrismCentreWeights(type, s.Weights.data());
+      }
+      s.CentreIds->SetNumberOfIds(n);
       for (int i = 0; i < n; ++i)
       {
-        s.MeanIds->SetId(i, ids[i]);
+        s.CentreIds->SetId(i, ids[i]);
       }
       if (p)
       {
@@ -1383,11 +1422,11 @@ struct CellSplitter
         {
           for (int j = 0; j < 3; ++j)
           {
-            p[j] += s.X[i][j] / n;
+            p[j] += s.Weights[i] * s.X[i][j];
           }
         }
       }
-      return s.MeanIds;
+      return s.CentreIds;
     }
     if (m.Collapsed(c))
     {
@@ -2117,7 +2156,7 @@ int vtkZooCellDecomposition::RequestData(
       {
         const zoo::CellFaceTable& t = *zoo::FaceTableOf(m.Types[c]);
         const unsigned bits = centredFaces(c);
-        if (bits && StarShapedFromCentre(m, m.Ids(c), t, bits))
+        if (bits && StarShapedFromCentre(m, m.Types[c], m.Ids(c), t, bits))
         {
           kept.push_back(c);
           continue;
