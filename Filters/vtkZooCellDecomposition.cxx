@@ -1129,7 +1129,8 @@ struct FaceCentres
   vtkIdType Base = 0;
   std::unordered_map<zoo::FaceKey, vtkIdType, zoo::FaceKeyHash> IndexOf;
   std::vector<double> X;             // 3 per centre
-  std::vector<vtkIdType> CornersFrom{ 0 }; // centre j: Corners[CornersFrom[j] .. CornersFrom[j + 1])
+  // Centre j's corners: Corners[CornersFrom[j] .. CornersFrom[j + 1]).
+  std::vector<vtkIdType> CornersFrom{ 0 };
   std::vector<vtkIdType> Corners;
 
   vtkIdType Size() const { return static_cast<vtkIdType>(this->CornersFrom.size()) - 1; }
@@ -1969,7 +1970,8 @@ int vtkZooCellDecomposition::RequestData(
     vtkWarningMacro("Dropped " << this->NumberOfDegenerateCellsDropped << " degenerate cells ("
                                << fewCorners << " with fewer than four distinct corners, "
                                << quadratic.str()
-                               << this->NumberOfDegenerateCellsDropped - fewCorners - quadraticRepeated
+                               << this->NumberOfDegenerateCellsDropped - fewCorners -
+                                    quadraticRepeated
                                << " enclosing no volume (below DegenerateVolumeTolerance) or no "
                                   "closed surface; "
                                   "first: cell "

@@ -37,10 +37,11 @@
  *   degenerate.
  * - Dropped: degenerate cells (fewer than four distinct corners, a quadratic tetrahedron with a
  *   repeated id, or |volume| below DegenerateVolumeTolerance x (bounding-box diagonal)^3), with
- *   one warning giving the count of each and the first such cell, and every other cell type (vertices,
- *   lines, 2D cells, higher-order cells other than the quadratic tetrahedron). A run
- *   that drops unsupported cells issues one warning naming the types and counts: this filter feeds
- *   a volume renderer, for which such cells have no volume (2D, 1D) or no exact linear model.
+ *   one warning giving the count of each and the first such cell, and every other cell type
+ *   (vertices, lines, 2D cells, higher-order cells other than the quadratic tetrahedron). A
+ *   run that drops unsupported cells issues one warning naming the types and counts: this filter
+ *   feeds a volume renderer, for which such cells have no volume (2D, 1D) or no exact linear
+ *   model.
  *
  * Planarity: a quadrilateral face is non-planar when the distance between the lines of its two
  * diagonals exceeds PlanarityTolerance x its longer diagonal; a pentagon or hexagon when a corner

@@ -95,7 +95,7 @@ private:
     std::vector<Sample> Front, Back;
     std::vector<std::uint32_t> FrontStamp, BackStamp;
     std::vector<double> OpaqueT; // per owned pixel; +inf where nothing opaque
-    std::vector<double> RayScale; // perspective, per owned pixel: distance from the eye per unit of w
+    std::vector<double> RayScale; // perspective, per owned pixel: distance per unit of w
     std::uint32_t Stamp = 0;
     int OwnedRows = 0;
     std::vector<std::ptrdiff_t> RowStart; // per image row: its first pixel in the buffers, or -1
@@ -265,7 +265,8 @@ private:
     {
       const vtkIdType cell = order[k + 6];
       const vtkIdType* ids = this->Mesh.Connectivity + this->Mesh.Offsets[cell];
-      const vtkIdType npts = std::min<vtkIdType>(MaxCellPoints, this->Mesh.Offsets[cell + 1] - this->Mesh.Offsets[cell]);
+      const vtkIdType npts = std::min<vtkIdType>(
+        MaxCellPoints, this->Mesh.Offsets[cell + 1] - this->Mesh.Offsets[cell]);
       if (this->Mesh.CellScalars)
       {
         Prefetch(this->Mesh.Scalars + cell);
@@ -436,8 +437,9 @@ private:
       pS = screen.Through(s[a] * iw[0], s[b] * iw[1], s[c] * iw[2]);
       if (parallel)
       {
-        pT = screen.Through(this->Measure(this->Mesh.Points + 3 * ids[a]),
-          this->Measure(this->Mesh.Points + 3 * ids[b]), this->Measure(this->Mesh.Points + 3 * ids[c]));
+        const double* x = this->Mesh.Points;
+        pT = screen.Through(this->Measure(x + 3 * ids[a]), this->Measure(x + 3 * ids[b]),
+          this->Measure(x + 3 * ids[c]));
       }
       ready = true;
     };

@@ -19,7 +19,8 @@ vtk_test_cxx_executable(ZooVolumeFiltersCxxTests filters_tests)
 add_executable(TestZooBackgroundSortFailure TestZooBackgroundSortFailure.cxx)
 target_link_libraries(TestZooBackgroundSortFailure PRIVATE ZooVolume::Filters VTK::CommonCore
   VTK::FiltersCore VTK::FiltersGeneral)
-add_test(NAME ZooVolume::FiltersCxx-TestZooBackgroundSortFailure COMMAND TestZooBackgroundSortFailure)
+add_test(NAME ZooVolume::FiltersCxx-TestZooBackgroundSortFailure
+  COMMAND TestZooBackgroundSortFailure)
 
 # --- ZooVolume::Rendering (headless through OSMesa) ---
 set(_vtk_build_test ZooVolume::Rendering)

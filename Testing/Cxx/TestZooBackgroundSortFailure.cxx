@@ -101,7 +101,8 @@ Traversal Run(vtkZooVisibilitySort* sort, long failAt, bool fresh = true)
   sort->InitTraversal();
   while (vtkIdTypeArray* block = sort->GetNextCells())
   {
-    t.Order.insert(t.Order.end(), block->GetPointer(0), block->GetPointer(0) + block->GetNumberOfTuples());
+    const vtkIdType* ids = block->GetPointer(0);
+    t.Order.insert(t.Order.end(), ids, ids + block->GetNumberOfTuples());
   }
   Armed = false;
   sort->RemoveObserver(e);
@@ -160,7 +161,8 @@ int main()
   // The sort's first allocation failing: nothing to hand out, one error.
   const Traversal first = Run(sort, 0);
   ZOO_CHECK(first.Order.empty(), "first allocation failing: no cells handed out");
-  ZOO_CHECK(first.Errors == 1 && first.Message.find("The background sort failed") != std::string::npos,
+  ZOO_CHECK(first.Errors == 1 &&
+      first.Message.find("The background sort failed") != std::string::npos,
     "first allocation failing: one error saying so (" + first.Message + ")");
 
   // The latest allocation whose failure leaves cells final but not all of them: they come out
@@ -176,7 +178,8 @@ int main()
     }
   }
   ZOO_CHECK(!late.Order.empty() && static_cast<vtkIdType>(late.Order.size()) < n,
-    "a failure mid-sort: some cells handed out, not all (" + std::to_string(late.Order.size()) + ")");
+    "a failure mid-sort: some cells handed out, not all (" + std::to_string(late.Order.size()) +
+      ")");
   ZOO_CHECK(late.Order.size() % vtkZooVisibilitySort::BACKGROUND_BLOCK_CELLS == 0,
     "a failure mid-sort: the cells handed out are the blocks published");
   ZOO_CHECK(IsPrefix(late.Order, reference.Order), "a failure mid-sort: the final cells in order");

@@ -739,7 +739,8 @@ void TestPrismSideQuads()
     AddCell(g, VTK_HEXAHEDRON, { 0, 10, 11, 1, 5, 13, 12, 6 });
     Run run;
     vtkUnstructuredGrid* out = run.Execute(g);
-    const std::string what = bentHex ? "prism beside a split hexahedron" : "prism beside a kept hexahedron";
+    const std::string what =
+      bentHex ? "prism beside a split hexahedron" : "prism beside a kept hexahedron";
     ZOO_CHECK(run.Filter->GetNumberOfCellsSplit() == 1 + bentHex, what + ": cells split");
     // Kept hexahedron: 5 pyramids (the shared quad's among them) and 10 tetrahedra; split: the
     // shared quad cut, 2 tetrahedra instead of its pyramid.

@@ -140,9 +140,9 @@ zoo_reference_test(ZooHardwareVertexColorsTetMesh
 
 # PentaHexa's 210 pentagonal and hexagonal prisms (42 with a face collapsed), split by the
 # decomposition: each prism from its centre, its pentagons and hexagons fanned from theirs, a
-# pyramid on each side quad; the collapsed ones as polyhedra. The issue's target for the hardware projection is a
-# fifth of vtk-pt's RMSE on every dataset; vtk-pt here (128x128, the default view) 0.00959, max
-# 0.871, so at most 0.0019. Measured (2026-12-15): software RMSE 6.6e-4, max 0.0043; hardware
+# pyramid on each side quad; the collapsed ones as polyhedra. The issue's target for the hardware
+# projection is a fifth of vtk-pt's RMSE on every dataset; vtk-pt here (128x128, the default
+# view) 0.00959, max 0.871, so at most 0.0019. Measured (2026-12-15): software RMSE 6.6e-4, max 0.0043; hardware
 # (llvmpipe) the same to 1e-7 (with vertex colours 1.1e-3, max 0.011); the corner fans before gave
 # 3.1e-3, max 0.51. The max bound is a little above what was measured.
 foreach (_projection IN ITEMS Software Hardware)
