@@ -650,6 +650,51 @@ void TestPrismFaceCentres()
   ZOO_CHECK(faces.BoundaryTriangles == 10 && faces.BoundaryQuads == 10,
     "prism centres: boundary triangles " + std::to_string(faces.BoundaryTriangles) +
       ", quads " + std::to_string(faces.BoundaryQuads));
+  // The upper prism given inside out (base and top swapped), and again with its shared pentagon
+  // on duplicate points merged by MergeDuplicatePoints: repaired or merged first, then the same
+  // split (one centre on the shared pentagon, the same boundary) and the same volume.
+  double volume = 0.0;
+  {
+    double smallest = 0.0;
+    volume = zoo::GridVolume(out, &smallest);
+  }
+  for (int variant = 0; variant < 2; ++variant)
+  {
+    const bool merged = variant == 1;
+    std::vector<double> y = x;
+    vtkIdType upper[10] = { 10, 11, 12, 13, 14, 5, 6, 7, 8, 9 }; // inverted
+    if (merged)
+    {
+      for (int k = 0; k < 5; ++k)
+      {
+        y.insert(y.end(), { x[3 * (5 + k)], x[3 * (5 + k) + 1], x[3 * (5 + k) + 2] });
+        upper[k] = 15 + k; // the shared pentagon's duplicates
+        upper[5 + k] = 10 + k;
+      }
+    }
+    vtkNew<vtkUnstructuredGrid> h = MakeGrid(y);
+    AddCell(h, VTK_PENTAGONAL_PRISM, { 0, 1, 2, 3, 4, 5, 6, 7, 8, 9 });
+    AddCell(h, VTK_PENTAGONAL_PRISM, std::vector<vtkIdType>(upper, upper + 10));
+    Run other;
+    other.Filter->SetMergeDuplicatePoints(merged);
+    vtkUnstructuredGrid* split = other.Execute(h);
+    const std::string what = merged ? "prism centres, duplicates merged" : "prism centres, inverted";
+    ZOO_CHECK(other.Filter->GetNumberOfInvertedCellsRepaired() == (merged ? 0 : 1),
+      what + ": inverted cells repaired");
+    ZOO_CHECK(!merged || other.Filter->GetNumberOfDuplicatePoints() == 5, what + ": duplicates");
+    ZOO_CHECK(other.Filter->GetNumberOfPointsAdded() == 5 && split->GetNumberOfCells() == 30,
+      what + ": points added " + std::to_string(other.Filter->GetNumberOfPointsAdded()) +
+        ", cells " + std::to_string(split->GetNumberOfCells()));
+    const zoo::FaceConformityReport r = zoo::CheckFaceConformity(split);
+    ZOO_CHECK(r.BoundaryTriangles == 10 && r.BoundaryQuads == 10,
+      what + ": boundary triangles " + std::to_string(r.BoundaryTriangles) + ", quads " +
+        std::to_string(r.BoundaryQuads));
+    double smallest = 0.0;
+    const double v = zoo::GridVolume(split, &smallest);
+    ZOO_CHECK(std::fabs(v - volume) <= 1e-12 * volume && smallest > 0.0,
+      what + ": the same volume, every cell positive");
+    Conforming(split, what);
+  }
   // Below a general polyhedron (the same prism as a VTK_POLYHEDRON) the shared pentagon keeps
   // the corner fan on both sides: the prism's bottom fanned from its centre (5 boundary
   // triangles), the polyhedron's top (3) and side quads (10) cut from a corner, the prism's
