@@ -713,12 +713,26 @@ struct ClassifyCounts
   vtkIdType NonPlanarQuadFaces = 0;
   vtkIdType Problem = 0;
   vtkIdType NonConvex = 0;
-  std::vector<std::pair<vtkIdType, std::array<vtkIdType, 12>>> Edits; // cells given a new order
-  std::vector<std::pair<vtkIdType, int>> Collapsed; // and how many distinct corners, if collapsed
-  vtkIdType FewCorners = 0;       // dropped: fewer than four distinct corners
+  // A cell given a new order (a voxel as a hexahedron, an inverted cell mirrored, a collapsed
+  // cell on its distinct corners): its ids, and for a collapsed cell how many there are and
+  // whether it was classified as a tetrahedron, pyramid or wedge (else it is a polyhedron).
+  struct Edit
+  {
+    vtkIdType Cell;
+    std::array<vtkIdType, 12> Ids;
+    int CollapsedSize; // 0: not collapsed
+    bool CollapsedToFixed;
+  };
+  std::vector<Edit> Edits;
+  vtkIdType FewCorners = 0;        // dropped: fewer than four distinct corners
   vtkIdType QuadraticRepeated = 0; // dropped: a quadratic tetrahedron with a repeated id
-  vtkIdType CollapsedToFixed = 0; // collapsed cells classified as a tetrahedron, pyramid or wedge
-  std::vector<vtkIdType> Stream;  // scratch: a collapsed cell's faces
+  std::vector<vtkIdType> Stream;   // scratch: a collapsed cell's faces
+
+  void AddEdit(vtkIdType c, const vtkIdType* ids, int n, int collapsedSize, bool toFixed)
+  {
+    this->Edits.push_back(Edit{ c, {}, collapsedSize, toFixed });
+    std::copy(ids, ids + n, this->Edits.back().Ids.begin());
+  }
 };
 
 // Per-cell classification (parallel): normalizes, orients, and decides keep/split/drop. Reads
@@ -812,9 +826,7 @@ struct Classifier
       const int fixed = CollapsedFixedType(counts.Stream, faces, k, fixedIds);
       if (!fixed)
       {
-        counts.Collapsed.emplace_back(c, k);
-        counts.Edits.emplace_back(c, std::array<vtkIdType, 12>());
-        std::copy(distinct, distinct + k, counts.Edits.back().second.begin());
+        counts.AddEdit(c, distinct, k, k, false);
         m.Status[c] = StatusPolyhedron;
         m.Types[c] = VTK_POLYHEDRON;
         return;
@@ -852,13 +864,7 @@ struct Classifier
     }
     if (edited)
     {
-      counts.Edits.emplace_back(c, std::array<vtkIdType, 12>());
-      std::copy(ids, ids + n, counts.Edits.back().second.begin());
-    }
-    if (collapsed)
-    {
-      counts.Collapsed.emplace_back(c, n);
-      ++counts.CollapsedToFixed;
+      counts.AddEdit(c, ids, n, collapsed ? n : 0, collapsed);
     }
     if (quadratic)
     {
@@ -1759,23 +1765,18 @@ int vtkZooCellDecomposition::RequestData(
     this->NumberOfNonPlanarQuadFaces += c.NonPlanarQuadFaces;
     this->NumberOfProblemCells += c.Problem;
     this->NumberOfNonConvexCells += c.NonConvex;
-    for (const auto& edit : c.Edits)
+    for (const ClassifyCounts::Edit& edit : c.Edits)
     {
-      m.EditedCells[edit.first].Ids = edit.second;
-      m.Edited[edit.first] = std::max<unsigned char>(m.Edited[edit.first], 1);
+      MeshArrays::EditedCell& cell = m.EditedCells[edit.Cell];
+      cell.Ids = edit.Ids;
+      cell.Size = edit.CollapsedSize;
+      m.Edited[edit.Cell] = edit.CollapsedSize > 0 ? 2 : 1;
+      this->NumberOfCollapsedCells += edit.CollapsedToFixed ? 1 : 0;
     }
     fewCorners += c.FewCorners;
     quadraticRepeated += c.QuadraticRepeated;
-    this->NumberOfCollapsedCells += c.CollapsedToFixed;
-    for (const auto& collapsed : c.Collapsed)
-    {
-      m.EditedCells[collapsed.first].Size = collapsed.second;
-      m.Edited[collapsed.first] = 2;
-    }
     c.Edits.clear();
     c.Edits.shrink_to_fit();
-    c.Collapsed.clear();
-    c.Collapsed.shrink_to_fit();
   }
   // Polyhedra: read from their face streams and classified here, serially (they need the input's
   // face arrays), then split like any split cell (always: the sort and the projections take the
