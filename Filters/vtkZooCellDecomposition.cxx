@@ -1042,8 +1042,7 @@ int PrismCentreWeights(int type, double* w)
 // (PrismCentreWeights) with the faces in `centred` (bit f) fanned from their corners' mean and
 // the others cut as zoo::ForEachFaceTriangle cuts them: every such tetrahedron from the centre
 // has volume.
-template <class Mesh>
-bool StarShapedFromCentre(const Mesh& m, int type, const vtkIdType* ids,
+bool StarShapedFromCentre(const MeshArrays& m, int type, const vtkIdType* ids,
   const zoo::CellFaceTable& t, unsigned centred)
 {
   double w[12];
@@ -1143,8 +1142,7 @@ struct FaceCentres
   bool Has(vtkIdType id) const { return id >= this->Base && id < this->Base + this->Size(); }
   const double* At(vtkIdType id) const { return this->X.data() + 3 * (id - this->Base); }
   // Adds face f of cell `ids` (with corner coordinates from m) unless it is there.
-  template <class Mesh>
-  void Add(const Mesh& m, const vtkIdType* ids, const int* face, int n)
+  void Add(const MeshArrays& m, const vtkIdType* ids, const int* face, int n)
   {
     const auto inserted = this->IndexOf.emplace(FaceKeyOf(ids, face, n), this->Size());
     if (!inserted.second)

@@ -71,6 +71,7 @@ struct vtkZooProjectedCellMapper::vtkInternals
   // once per window.
   vtkRenderWindow* RendererOf = nullptr;
   std::string Renderer;
+  bool RendererIsCPU = false; // IsCPURasterizer(Renderer), with it
 
   // The cells drawn (the decomposition's output, or a presorted input) and what was derived
   // from them, with the times they were derived at.
@@ -575,10 +576,11 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
         in.Renderer = reinterpret_cast<const char*>(name);
       }
     }
+    in.RendererIsCPU = IsCPURasterizer(in.Renderer.c_str());
   }
   const bool wantHardware = this->ProjectionMode == PROJECTION_HARDWARE ||
     (this->ProjectionMode == PROJECTION_AUTO && openGLWindow &&
-      !IsCPURasterizer(in.Renderer.c_str()));
+      !in.RendererIsCPU);
 
   // 4. The order: sorted again only when the cells, the view (the projection's x, y and w rows:
   // the depth range does not change the order), the volume's matrix, the viewport or the sort

@@ -138,6 +138,30 @@ void Fail(const std::string& message)
   std::exit(1);
 }
 
+std::string JsonQuoted(const std::string& text)
+{
+  std::string out = "\"";
+  for (const unsigned char ch : text)
+  {
+    if (ch == '"' || ch == '\\')
+    {
+      out += '\\';
+      out += static_cast<char>(ch);
+    }
+    else if (ch < 0x20)
+    {
+      char code[8];
+      std::snprintf(code, sizeof(code), "\\u%04x", ch);
+      out += code;
+    }
+    else
+    {
+      out += static_cast<char>(ch);
+    }
+  }
+  return out + "\"";
+}
+
 void Warn(const std::string& message)
 {
   std::cerr << ProgramName << ": warning: " << message << std::endl;

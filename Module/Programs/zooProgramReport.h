@@ -41,6 +41,10 @@ void FlushVTKWarnings();
 // From now on a fatal signal prints "crashed (fatal signal) while <stage>" as the program's error.
 void ReportCrashesAs(const std::string& stage);
 
+// `text` as a JSON string, quotes included (", \ and control characters escaped), for the
+// programs that write their JSON by hand.
+std::string JsonQuoted(const std::string& text);
+
 // The peak resident set size of the process so far, in MiB (0 if unknown).
 double PeakRSSMegabytes();
 

@@ -35,37 +35,13 @@ struct Digest
     this->Value = (this->Value ^ values.size()) * 1099511628211ull;
   }
 };
-
-// `text` as a JSON string's contents.
-std::string JsonEscaped(const std::string& text)
-{
-  std::string out;
-  for (const unsigned char ch : text)
-  {
-    if (ch == '"' || ch == '\\')
-    {
-      out += '\\';
-      out += static_cast<char>(ch);
-    }
-    else if (ch < 0x20)
-    {
-      char code[8];
-      std::snprintf(code, sizeof(code), "\\u%04x", ch);
-      out += code;
-    }
-    else
-    {
-      out += static_cast<char>(ch);
-    }
-  }
-  return out;
-}
 }
 
 int main(int argc, char* argv[])
 {
   zoo::SetProgramName("ZooAdjacencyBench");
-  if (argc != 2)
+  zoo::CaptureVTKMessages(); // a reader's errors reach ReadMeshInput's check
+  if (argc != 2 || argv[1][0] == '\0')
   {
     zoo::Fail("usage: ZooAdjacencyBench MESH.vtu|MESH.vtk");
   }
@@ -91,12 +67,12 @@ int main(int argc, char* argv[])
   {
     digest.Add(*array);
   }
-  std::printf("{\"input\": \"%s\", \"cells\": %lld, \"interior_faces\": %lld, "
+  std::printf("{\"input\": %s, \"cells\": %lld, \"interior_faces\": %lld, "
               "\"exterior_faces\": %lld, \"unsupported_cells\": %lld, "
               "\"non_manifold_faces\": %lld, \"degenerate_faces\": %lld, "
               "\"same_orientation_pairs\": %lld, \"build_s\": %.3f, \"build_peak_mb\": %.1f, "
               "\"build_peak_exact\": %s, \"adjacency_bytes\": %zu, \"digest\": \"%016llx\"}\n",
-    JsonEscaped(input.Path).c_str(), static_cast<long long>(adjacency.NumberOfCells),
+    zoo::JsonQuoted(input.Path).c_str(), static_cast<long long>(adjacency.NumberOfCells),
     static_cast<long long>(adjacency.GetNumberOfInteriorFaces()),
     static_cast<long long>(adjacency.GetNumberOfExteriorFaces()),
     static_cast<long long>(adjacency.UnsupportedCells),

@@ -63,12 +63,7 @@
 namespace
 {
 const char* Program = "ZooDecompositionBench";
-
-[[noreturn]] void Fail(const std::string& message)
-{
-  std::fprintf(stderr, "%s: error: %s\n", Program, message.c_str());
-  std::exit(1);
-}
+using zoo::Fail;
 
 std::string TypeName(int type)
 {
@@ -321,19 +316,6 @@ vtkSmartPointer<vtkUnstructuredGrid> ReadMesh(const std::string& path)
   return grid;
 }
 
-std::string JsonString(const std::string& s)
-{
-  std::string out = "\"";
-  for (char ch : s)
-  {
-    if (ch == '"' || ch == '\\')
-    {
-      out += '\\';
-    }
-    out += ch;
-  }
-  return out + "\"";
-}
 
 std::string JsonMap(const std::map<std::string, long long>& m)
 {
@@ -342,7 +324,7 @@ std::string JsonMap(const std::map<std::string, long long>& m)
   bool first = true;
   for (const auto& entry : m)
   {
-    os << (first ? "" : ", ") << JsonString(entry.first) << ": " << entry.second;
+    os << (first ? "" : ", ") << zoo::JsonQuoted(entry.first) << ": " << entry.second;
     first = false;
   }
   os << "}";
@@ -359,6 +341,7 @@ void Usage()
 
 int main(int argc, char* argv[])
 {
+  zoo::SetProgramName(Program);
   std::string filterName, input, jsonPath;
   long long generate = 0;
   double warp = 0.02, wavelength = 16.0, tolerance = 1e-3;
@@ -495,10 +478,10 @@ int main(int argc, char* argv[])
   }
   json.precision(6);
   json << "{\n";
-  json << " \"filter\": " << JsonString(filterName) << ",\n";
-  json << " \"input\": " << JsonString(generate > 0 ? "generated-hex" : input) << ",\n";
-  json << " \"vtk_version\": " << JsonString(vtkVersion::GetVTKVersion()) << ",\n";
-  json << " \"smp_backend\": " << JsonString(vtkSMPTools::GetBackend()) << ",\n";
+  json << " \"filter\": " << zoo::JsonQuoted(filterName) << ",\n";
+  json << " \"input\": " << zoo::JsonQuoted(generate > 0 ? "generated-hex" : input) << ",\n";
+  json << " \"vtk_version\": " << zoo::JsonQuoted(vtkVersion::GetVTKVersion()) << ",\n";
+  json << " \"smp_backend\": " << zoo::JsonQuoted(vtkSMPTools::GetBackend()) << ",\n";
   json << " \"smp_threads\": " << vtkSMPTools::GetEstimatedNumberOfThreads() << ",\n";
   json << " \"input_seconds\": " << inputSeconds << ",\n";
   json << " \"input_cells\": " << inputCells << ",\n";

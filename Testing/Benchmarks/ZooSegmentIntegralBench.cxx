@@ -114,7 +114,11 @@ int main(int argc, char* argv[])
   for (int i = 1; i < argc; ++i)
   {
     const std::string arg = argv[i];
-    if ((arg == "--inputs" || arg == "--repeats") && i + 1 < argc)
+    if ((arg == "--inputs" || arg == "--repeats") && i + 1 == argc)
+    {
+      Usage((arg + " needs a value").c_str());
+    }
+    if (arg == "--inputs" || arg == "--repeats")
     {
       char* end = nullptr;
       const long value = std::strtol(argv[++i], &end, 10);

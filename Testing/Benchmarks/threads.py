@@ -15,7 +15,6 @@ import argparse
 import json
 import os
 import platform
-import subprocess
 import sys
 import time
 
@@ -23,6 +22,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, HERE)
 from peers import DATASETS, dataset_path, only_list  # noqa: E402  (one list of datasets)
+from accuracy import error_line, run as run_program  # noqa: E402  (no DISPLAY, error lines)
 
 DEFAULT_ONLY = "lox_post_tet6.vtu,bluntfin_hex.vtu,heating_coil_fluid_mixed.vtu"
 
@@ -43,9 +43,11 @@ def main():
     except ValueError:
         sys.exit("threads.py: error: --threads wants comma-separated integers, not '%s'"
                  % args.threads)
-    if not counts or min(counts) < 1:
-        sys.exit("threads.py: error: --threads wants counts of at least 1")
+    if not counts or min(counts) < 1 or len(set(counts)) != len(counts):
+        sys.exit("threads.py: error: --threads wants distinct counts of at least 1")
     projections = [p for p in args.projections.split(",") if p]
+    if not projections or len(set(projections)) != len(projections):
+        sys.exit("threads.py: error: --projections wants software and/or hardware, once each")
     for p in projections:
         if p not in ("software", "hardware"):
             sys.exit("threads.py: error: unknown projection '%s' (software, hardware)" % p)
@@ -54,7 +56,8 @@ def main():
     chosen = only_list(DATASETS, args.only)
     os.makedirs(args.out, exist_ok=True)
     render = os.path.join(ROOT, "build", "bin", "zoo-render")
-    env = {k: v for k, v in os.environ.items() if k != "DISPLAY"}
+    if not os.access(render, os.X_OK):
+        sys.exit("threads.py: error: no %s (build first: bash Module/Scripts/setup.sh)" % render)
 
     results = []
     for name, array in chosen:
@@ -66,15 +69,14 @@ def main():
                 for t in (counts if repeat % 2 == 0 else list(reversed(counts))):
                     stats = os.path.join(args.out, "%s-%s-%d.json" % (
                         os.path.splitext(name)[0], projection, t))
-                    run = subprocess.run(
+                    run = run_program(
                         [render, "--input", path, "--array", array, "--mapper", "zoo",
                          "--projection", projection, "--threads", str(t), "--size", args.size,
                          "--frames", str(args.frames), "--output", "", "--exr", "",
-                         "--stats", stats], capture_output=True, text=True, env=env)
+                         "--stats", stats])
                     if run.returncode != 0:
-                        lines = [l for l in run.stderr.splitlines() if "error" in l]
                         sys.exit("threads.py: error: %s %s %d threads: %s" % (
-                            name, projection, t, lines[-1] if lines else "exit %d" % run.returncode))
+                            name, projection, t, error_line(run)))
                     with open(stats) as f:
                         s = json.load(f)
                     runs[t].append(s["median_frame_s"])
