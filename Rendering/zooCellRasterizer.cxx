@@ -477,8 +477,8 @@ private:
     // difference from the row's term are each monotone under rounding), so it holds on a
     // half-line of pixels and the covered pixels are the intersection of three: found from the
     // line's crossing as a guess, then settled with the test itself, so the span is exactly
-    // the pixels the test covers one by one. Boxes narrower than 7 pixels test every pixel.
-    const bool spans = i1 - i0 >= 6;
+    // the pixels the test covers one by one. Narrower boxes test every pixel.
+    const bool spans = i1 - i0 + 1 >= this->Settings.MinimumSpanWidth;
     double slope[3] = { 0.0, 0.0, 0.0 }; // dx/dy of each edge, for the guess
     for (int e = 0; spans && e < 3; ++e)
     {

@@ -41,6 +41,10 @@ struct RasterSettings
   int Threads = 1;
   // Rows are dealt to the threads in stripes of this many, round robin (load balance).
   int StripeRows = 8;
+  // A triangle whose box is at least this many pixels wide is scanned by spans (its covered
+  // pixels found per row from the edges' crossings, the same pixels as the one-by-one test);
+  // narrower ones test every pixel. The tests set it beyond the image to compare the two.
+  int MinimumSpanWidth = 7;
   // Called on the calling thread between cells (every 1024): Abort returning true stops every
   // thread (the image is then partial); Progress gets the fraction of the cells done.
   std::function<bool()> Abort;

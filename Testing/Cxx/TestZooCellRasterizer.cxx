@@ -3,7 +3,8 @@
 // diagonals of the lowest-id rule) under a constant extinction, where each pixel's opacity must be
 // 1 - exp(-tau L) with L the chord of its ray through the box. A crack or a pixel covered twice
 // at a shared edge shows as a chord of the wrong length. Also: the camera inside the box (cells
-// clipped at the near plane), opaque geometry cutting the rays, NaN scalars, and threads.
+// clipped at the near plane), opaque geometry cutting the rays, NaN scalars, threads, and wide
+// triangles scanned by spans giving the image of the pixel-by-pixel test bit for bit.
 #include "zooCellRasterizer.h"
 #include "zooSegmentIntegral.h"
 #include "zooTestBoxScene.h"
@@ -16,6 +17,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -163,6 +165,93 @@ int TestZooCellRasterizer(int, char*[])
       ZOO_CHECK(e.Covered > 64 * 40, "inside the box every ray has a chord");
       ZOO_CHECK(e.Bad == 0, std::string(kind) + ": inside the box each opacity is that of its chord (max error " +
           std::to_string(e.Max) + ")");
+    }
+  }
+
+  // Scanning wide triangles by spans covers exactly the pixels the one-by-one test covers: a box
+  // of tetrahedra with its points moved off the grid (edges of every slope) and a scalar ramp,
+  // from outside (perspective, parallel) and from inside, gives the same image bit for bit
+  // either way.
+  {
+    BoxMesh box = MakeBox(4, 4, 4, true, 0.25);
+    std::uint32_t seed = 12345;
+    auto jitter = [&seed]() {
+      seed = seed * 1664525u + 1013904223u;
+      return (static_cast<double>(seed >> 8) / 16777216.0 - 0.5) * 0.05; // +-0.1 of a cell
+    };
+    for (std::size_t p = 0; p < box.Scalars.size(); ++p)
+    {
+      double* x = &box.Points[3 * p];
+      for (int k = 0; k < 3; ++k)
+      {
+        const bool onBoundary = x[k] == 0.0 || std::abs(x[k] - 1.0) < 1e-12;
+        x[k] += onBoundary ? 0.0 : jitter();
+      }
+      box.Scalars[p] = x[0] * 0.7 + x[1] * 0.2 + x[2] * 0.1;
+    }
+    zoo::LinearTransferFunction ramp;
+    ramp.Values = { 0.0, 0.3, 0.6, 1.0 };
+    ramp.Red = { 0.1, 0.9, 0.2, 1.0 };
+    ramp.Green = { 0.2, 0.4, 0.8, 0.1 };
+    ramp.Blue = { 0.9, 0.1, 0.5, 0.3 };
+    ramp.Extinction = { 0.5, 3.0, 1.0, 6.0 };
+    // And the box unmoved, seen head-on in parallel projection with its grid lines and the
+    // tetrahedra's diagonals through pixel centres (1/100 of the box a pixel, the focal point
+    // half a pixel off): every tie of the edge test, where a span's end guessed from the edge's
+    // crossing must be settled by the test itself.
+    const BoxMesh grid = MakeBox(4, 4, 4, true, 0.25);
+    for (int variant = 0; variant < 4; ++variant)
+    {
+      const zoo::RasterMesh mesh = variant < 3 ? box.View() : grid.View();
+      const std::vector<vtkIdType> order = Identity(mesh.NumberOfCells);
+      Scene scene;
+      if (variant == 3)
+      {
+        scene.Camera->SetFocalPoint(0.495, 0.495, 0.5);
+        scene.Camera->SetPosition(0.495, 0.495, 5.0);
+        scene.Camera->SetViewUp(0, 1, 0);
+        scene.Camera->SetParallelProjection(true);
+        scene.Camera->SetParallelScale(0.64);
+        scene.Camera->SetClippingRange(1.0, 10.0);
+      }
+      else if (variant < 2)
+      {
+        scene.Camera->SetFocalPoint(0.5, 0.45, 0.5);
+        scene.Camera->SetPosition(2.3, -1.4, 1.9);
+        scene.Camera->SetParallelProjection(variant == 1);
+        scene.Camera->SetParallelScale(0.8);
+        scene.Camera->SetClippingRange(0.5, 10.0);
+      }
+      else
+      {
+        scene.Camera->SetPosition(0.41, 0.37, 0.52);
+        scene.Camera->SetFocalPoint(1.2, 0.9, 0.7);
+        scene.Camera->SetViewAngle(70.0);
+        scene.Camera->SetClippingRange(0.01, 10.0);
+      }
+      if (variant < 3)
+      {
+        scene.Camera->SetViewUp(0, 0, 1);
+      }
+      const int width = variant < 3 ? 160 : 128, height = variant < 3 ? 120 : 128;
+      scene.Update(width, height);
+      zoo::RasterSettings settings;
+      std::vector<double> spans, pixels;
+      zoo::RasterizeCells(mesh, order.data(), mesh.NumberOfCells, ramp, scene.View, settings, spans);
+      settings.MinimumSpanWidth = std::numeric_limits<int>::max();
+      zoo::RasterizeCells(mesh, order.data(), mesh.NumberOfCells, ramp, scene.View, settings, pixels);
+      int covered = 0;
+      for (std::size_t p = 3; p < spans.size(); p += 4)
+      {
+        covered += spans[p] > 0.0 ? 1 : 0;
+      }
+      std::cout << (variant < 3 ? "jittered" : "grid-aligned") << " tetrahedra, view " << variant
+                << ": " << covered
+                << " covered pixels, spans and pixel-by-pixel "
+                << (spans == pixels ? "identical" : "differ") << "\n";
+      ZOO_CHECK(covered > width * height / 4, "the box covers the image");
+      ZOO_CHECK(spans == pixels, "spans cover exactly the pixels the one-by-one test covers (view " +
+          std::to_string(variant) + ")");
     }
   }
 
