@@ -165,14 +165,14 @@ struct Limits
     Real(0.98 * 0.6931471805599453 * std::numeric_limits<Real>::max_exponent);
 };
 
-// Series orders of the thin-segment series by s = a + c (truncation error < eps / 5 up to each
-// bound, measured at 40 digits on a + c = bound, over 101 splits of s into a and c). Above 0.5,
-// where thick cells spend most of their time, the tiers are a quarter wide (one order each
-// instead of two to four); the last keeps order 19 although 18 measured 0.17 eps there.
+// Series orders of the thin-segment series by s = a + c: the smallest whose truncation error is
+// below eps / 5 of both Front and Back up to each bound (Testing/Python/test_segment_series.py
+// measures it at 60 digits and asserts these tables). Above 0.5, where thick cells spend most of
+// their time, the tiers are a quarter wide (one order each instead of two to four).
 constexpr double kSeriesBound[] = { 1e-6, 1e-4, 1e-3, 1e-2, 0.05, 0.1, 0.25, 0.5, 0.75, 1.0,
   1.25, 1.5, 1.75, 2.0 };
-constexpr int kSeriesOrderDouble[] = { 3, 4, 5, 6, 8, 9, 11, 12, 14, 15, 16, 17, 18, 19 };
-constexpr int kSeriesOrderFloat[] = { 2, 2, 3, 3, 4, 5, 6, 7, 8, 9, 9, 10, 11, 11 };
+constexpr int kSeriesOrderDouble[] = { 3, 4, 5, 6, 8, 9, 10, 12, 13, 14, 15, 16, 17, 18 };
+constexpr int kSeriesOrderFloat[] = { 2, 2, 3, 3, 4, 5, 6, 7, 8, 8, 9, 10, 10, 11 };
 constexpr int kSeriesTiers = 14;
 // The series is used for a + c <= kSeriesMax, on two pieces up to twice that, the closed forms
 // above.
@@ -332,13 +332,32 @@ inline Real SeriesOfOrder(Real a, Real c)
   return f;
 }
 
+// 1 - exp(-depth) and exp(-depth) for depth >= 0 with one transcendental: below ln 2 the
+// opacity from expm1 and the transmittance 1 - opacity (>= 1/2, so the difference is exact to an
+// ulp), above it the transmittance from exp and 1 - it (< 1/2, likewise).
+template <typename Real>
+inline void OpacityOfDepth(Real depth, Real& opacity, Real& transmittance)
+{
+  if (depth < Real(0.69314718055994530942))
+  {
+    opacity = -std::expm1(-depth);
+    transmittance = 1 - opacity;
+  }
+  else
+  {
+    transmittance = std::exp(-depth);
+    opacity = 1 - transmittance;
+  }
+}
+
 // Front and Back of a thin segment (a + c <= kSeriesMax) whose opacity 1 - zeta is `opacity`:
 // Front by its power series in a and c, whose coefficients were derived exactly (Front = sum_n
 // (-1)^(n+1)/n! int E^n); its leading term (2a + c)/6 is positive and dominates, so the sum keeps
 // relative accuracy however thin the segment. The order is the smallest whose truncation error
-// is below eps/5 for the a + c at hand (kSeriesBound). Back = opacity - Front (Front + Back =
-// 1 - zeta exactly): Back is at least 0.27 of the opacity up to a + c = 2 (measured at 40
-// digits), so the difference loses at most a few ulps, and one series is evaluated instead of two.
+// is below eps/5 of Front and Back for the a + c at hand (kSeriesBound). Back = opacity - Front
+// (Front + Back = 1 - zeta exactly): Back is at least 0.269 of the opacity up to a + c = 2
+// (test_segment_series.py), so the difference loses at most a few ulps, and one series is
+// evaluated instead of two.
 template <typename Real>
 inline void SeriesWeights(Real a, Real c, Real opacity, Real& front, Real& back)
 {
@@ -361,6 +380,7 @@ inline void SeriesWeights(Real a, Real c, Real opacity, Real& front, Real& back)
     case 10: front = SeriesOfOrder<10>(a, c); break;
     case 11: front = SeriesOfOrder<11>(a, c); break;
     case 12: front = SeriesOfOrder<12>(a, c); break;
+    case 13: front = SeriesOfOrder<13>(a, c); break;
     case 14: front = SeriesOfOrder<14>(a, c); break;
     case 15: front = SeriesOfOrder<15>(a, c); break;
     case 16: front = SeriesOfOrder<16>(a, c); break;
@@ -425,19 +445,8 @@ SegmentWeights<Real> LinearSegmentWeights(Real a, Real c)
   // the depth itself, so the rounding of a + c would cost up to depth * eps (6e-14 at depth 560).
   const Real half = s / 2;
   const Real halfLo = ((a - (s - (s - a))) + (c - (s - a))) / 2;
-  // One transcendental: below ln 2 the opacity from expm1 and e = 1 - opacity (e >= 1/2, so
-  // the difference is exact to an ulp), above it e from exp and 1 - e (e < 1/2, likewise).
   Real e, opacity;
-  if (half < Real(0.69314718055994530942))
-  {
-    opacity = -std::expm1(-half);
-    e = 1 - opacity;
-  }
-  else
-  {
-    e = std::exp(-half);
-    opacity = 1 - e;
-  }
+  OpacityOfDepth(half, opacity, e);
   w.Transmittance = e - e * halfLo;
   w.Opacity = opacity + e * halfLo;
   if (s <= Real(kSeriesMax))
@@ -458,9 +467,11 @@ SegmentWeights<Real> LinearSegmentWeights(Real a, Real c)
     const Real tau0 = a * y0 + c * x0;
     Real front1, back1, front2, back2;
     const Real a1 = a * x0, c1 = tau0 * x0, a2 = tau0 * y0, c2 = c * y0;
-    SeriesWeights(a1, c1, -std::expm1(-(a1 + c1) / 2), front1, back1);
-    SeriesWeights(a2, c2, -std::expm1(-(a2 + c2) / 2), front2, back2);
-    const Real zeta1 = std::exp(-(a1 + c1) / 2);
+    Real opacity1, zeta1, opacity2, zeta2; // zeta2 is not needed: zeta = zeta1 zeta2 is known
+    OpacityOfDepth((a1 + c1) / 2, opacity1, zeta1);
+    OpacityOfDepth((a2 + c2) / 2, opacity2, zeta2);
+    SeriesWeights(a1, c1, opacity1, front1, back1);
+    SeriesWeights(a2, c2, opacity2, front2, back2);
     const Real middle = back1 + zeta1 * front2; // the weight of C_0
     w.Front = front1 + y0 * middle;
     w.Back = x0 * middle + zeta1 * back2;

@@ -50,9 +50,9 @@ std::pair<double, double> Split(std::mt19937_64& rng, double lo, double hi)
 const InputClass kClasses[] = {
   { "a + c in 1e-4 .. 1e-2 (low-order series)",
     [](std::mt19937_64& r) { return Split(r, 1e-4, 1e-2); } },
-  { "a + c in 0.1 .. 1 (series, orders 11 to 15)",
+  { "a + c in 0.1 .. 1 (series, orders 10 to 14)",
     [](std::mt19937_64& r) { return Split(r, 0.1, 1.0); } },
-  { "a + c in 1 .. 2 (series, orders 16 to 19)",
+  { "a + c in 1 .. 2 (series, orders 15 to 18)",
     [](std::mt19937_64& r) { return Split(r, 1.0, 2.0); } },
   { "a + c in 2 .. 4 (two pieces of the series)",
     [](std::mt19937_64& r) { return Split(r, 2.0, 4.0); } },

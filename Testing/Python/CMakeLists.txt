@@ -30,3 +30,6 @@ zoo_add_python_test(slab_accuracy test_slab_accuracy.py
 zoo_add_python_test(cell_decomposition test_cell_decomposition.py)
 zoo_add_python_test(visibility_sort test_visibility_sort.py)
 zoo_add_python_test(projected_cell_mapper test_projected_cell_mapper.py ENVIRONMENT "DISPLAY=")
+# The segment integral's constants and bounds rederived at 60 digits (standard library only).
+zoo_add_python_test(segment_series test_segment_series.py
+  ENVIRONMENT "ZOO_SEGMENT_HEADER=${CMAKE_CURRENT_SOURCE_DIR}/../../Rendering/zooSegmentIntegral.h")
