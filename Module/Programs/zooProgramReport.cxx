@@ -225,14 +225,22 @@ void ReportCrashesAs(const std::string& stage)
   }
 }
 
+namespace
+{
+// The process's peak as it stood at the last ResetRSSHighWater: the reset lowers the kernel's
+// high-water mark, and with it what getrusage reports, so the peak so far is kept here.
+double PeakAtLastReset = 0.0;
+}
+
 double PeakRSSMegabytes()
 {
+  double peak = std::max(PeakAtLastReset, RSSHighWaterMegabytes());
   struct rusage usage;
-  if (getrusage(RUSAGE_SELF, &usage) != 0)
+  if (getrusage(RUSAGE_SELF, &usage) == 0)
   {
-    return 0.0;
+    peak = std::max(peak, static_cast<double>(usage.ru_maxrss) / 1024.0); // KiB on Linux
   }
-  return static_cast<double>(usage.ru_maxrss) / 1024.0; // ru_maxrss is in KiB on Linux
+  return peak;
 }
 
 double CurrentRSSMegabytes()
@@ -262,6 +270,7 @@ double RSSHighWaterMegabytes()
 
 bool ResetRSSHighWater()
 {
+  PeakAtLastReset = PeakRSSMegabytes();
   {
     std::ofstream clear("/proc/self/clear_refs");
     if (!clear || !(clear << "5" << std::flush))

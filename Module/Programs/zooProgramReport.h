@@ -45,14 +45,15 @@ void ReportCrashesAs(const std::string& stage);
 // programs that write their JSON by hand.
 std::string JsonQuoted(const std::string& text);
 
-// The peak resident set size of the process so far, in MiB (0 if unknown).
+// The peak resident set size of the process so far, in MiB (0 if unknown), resets of the
+// high-water mark (ResetRSSHighWater) included.
 double PeakRSSMegabytes();
 
 // The resident set size now, in MiB (-1 if unknown).
 double CurrentRSSMegabytes();
 
 // The resident set's high-water mark (Linux's VmHWM), in MiB (-1 if unknown): the same as
-// PeakRSSMegabytes until ResetRSSHighWater lowers it.
+// PeakRSSMegabytes until ResetRSSHighWater lowers it; after a reset, the peak since.
 double RSSHighWaterMegabytes();
 
 // Resets the high-water mark to the resident set now (Linux >= 4.0, /proc/self/clear_refs), so

@@ -215,7 +215,6 @@ struct ZooRenderFrames
   // from it) and its peak during the renders (exact where the kernel lets the high-water mark be
   // reset, else the process's peak so far): the difference is what rendering added.
   double RSSBeforeMB = -1.0;
-  double PeakBeforeMB = 0.0; // the peak before the reset (reading the input may exceed the renders)
   double RenderPeakRSSMB = -1.0;
   bool RenderPeakExact = false;
   double NonBackground = 0.0;
@@ -309,7 +308,6 @@ void RenderFrames(
   const ZooRenderOptions& options, const ZooRenderView& view, ZooRenderFrames& frames)
 {
   zoo::ReportCrashesAs("rendering with " + options.Mapper);
-  frames.PeakBeforeMB = zoo::PeakRSSMegabytes();
   frames.RenderPeakExact = zoo::ResetRSSHighWater();
   frames.RSSBeforeMB = zoo::CurrentRSSMegabytes();
   // VTK 9.1's vtkOpenGLProjectedTetrahedraMapper sets up its vertex attributes only once its index
@@ -453,10 +451,7 @@ void WriteStats(const ZooRenderOptions& options, const ZooRenderInput& input,
   {
     stats["frame_s"].append(s);
   }
-  // getrusage's peak is the kernel's high-water mark, which the reset lowered (and which it
-  // updates lazily, VmHWM not): the largest of the three is the process's peak.
-  stats["peak_rss_mb"] = std::max(
-    { frames.PeakBeforeMB, zoo::PeakRSSMegabytes(), zoo::RSSHighWaterMegabytes() });
+  stats["peak_rss_mb"] = zoo::PeakRSSMegabytes(); // the reset before the frames included
   stats["rss_before_render_mb"] = frames.RSSBeforeMB;
   stats["render_peak_rss_mb"] = frames.RenderPeakRSSMB;
   stats["render_peak_rss_exact"] = frames.RenderPeakExact;

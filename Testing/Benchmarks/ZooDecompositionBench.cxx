@@ -523,9 +523,7 @@ int main(int argc, char* argv[])
   json << " \"filter_peak_rss_mb\": " << filterPeak << ",\n";
   json << " \"filter_peak_exact\": " << (exactPeak ? "true" : "false") << ",\n";
   json << " \"filter_extra_peak_mb\": " << (filterPeak - rssBeforeFilter) << ",\n";
-  // The process's peak: the reset above lowered the kernel's high-water mark.
-  json << " \"peak_rss_mb\": "
-       << std::max({ maxRssAfterInput, zoo::PeakRSSMegabytes(), zoo::RSSHighWaterMegabytes() });
+  json << " \"peak_rss_mb\": " << zoo::PeakRSSMegabytes(); // the reset above included
   if (filterName == "zoo")
   {
     json << ",\n \"zoo\": " << zooStats.str();

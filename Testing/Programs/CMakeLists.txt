@@ -372,3 +372,9 @@ add_test(NAME ZooVolume::Programs-zoo-render-DropInSortRemovesOrderErrors
     -P "${CMAKE_CURRENT_SOURCE_DIR}/DropInSortRemovesErrors.cmake")
 set_tests_properties(ZooVolume::Programs-zoo-render-DropInSortRemovesOrderErrors PROPERTIES
   ENVIRONMENT "DISPLAY=")
+
+# zooProgramReport: the process's peak memory across a reset of the high-water mark.
+add_executable(TestZooPeakRSS TestZooPeakRSS.cxx)
+target_link_libraries(TestZooPeakRSS PRIVATE zooPrograms)
+add_test(NAME ZooVolume::Programs-PeakRSSAcrossReset COMMAND TestZooPeakRSS)
+set_tests_properties(ZooVolume::Programs-PeakRSSAcrossReset PROPERTIES SKIP_RETURN_CODE 77)

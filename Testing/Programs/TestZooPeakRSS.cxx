@@ -1,0 +1,58 @@
+// zooProgramReport's memory figures across a reset of the high-water mark: after a block of
+// 96 MiB is touched and freed and the mark is reset, PeakRSSMegabytes still reports the
+// process's peak so far (the block included), while RSSHighWaterMegabytes reports only what
+// followed the reset. Exit 77 (skipped) where the kernel cannot reset the mark.
+#include "zooProgramReport.h"
+
+#include <cstdio>
+#include <cstdlib>
+
+int main()
+{
+  const std::size_t bytes = std::size_t(96) << 20;
+  {
+    // malloc serves a block this large by mmap, so free gives it back to the system.
+    char* block = static_cast<char*>(std::malloc(bytes));
+    if (!block)
+    {
+      std::puts("TestZooPeakRSS: could not allocate 96 MiB");
+      return 1;
+    }
+    // Every page written through a volatile pointer, so that the compiler keeps the block.
+    volatile char* pages = block;
+    for (std::size_t i = 0; i < bytes; i += 4096)
+    {
+      pages[i] = 1;
+    }
+    std::printf("with the block: resident %.1f MiB, high-water %.1f MiB\n",
+      zoo::CurrentRSSMegabytes(), zoo::RSSHighWaterMegabytes());
+    std::free(block);
+  }
+  const double peakWithBlock = zoo::PeakRSSMegabytes();
+  if (!zoo::ResetRSSHighWater())
+  {
+    std::puts("TestZooPeakRSS: the high-water mark cannot be reset here: skipped");
+    return 77;
+  }
+  const double afterReset = zoo::RSSHighWaterMegabytes();
+  const double peak = zoo::PeakRSSMegabytes();
+  std::printf("peak before the reset %.1f MiB; after it: high-water %.1f MiB, peak %.1f MiB\n",
+    peakWithBlock, afterReset, peak);
+  int failures = 0;
+  if (!(peakWithBlock >= 96.0))
+  {
+    std::puts("FAILED: the peak includes the 96 MiB block");
+    ++failures;
+  }
+  if (!(afterReset >= 0.0 && afterReset < peakWithBlock - 64.0))
+  {
+    std::puts("FAILED: after the reset the high-water mark is that of what follows");
+    ++failures;
+  }
+  if (!(peak >= peakWithBlock))
+  {
+    std::puts("FAILED: PeakRSSMegabytes is the process's peak so far, the reset included");
+    ++failures;
+  }
+  return failures == 0 ? 0 : 1;
+}
