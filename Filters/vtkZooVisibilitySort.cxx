@@ -890,19 +890,21 @@ void vtkZooVisibilitySort::InitTraversal()
   in.AToB.resize(numInterior);
   PointReader points(this->Input);
   vtkSMPTools::For(0, numInterior, [&](vtkIdType begin, vtkIdType end) {
+    zoo::CellFaceReader reader(this->Input);
     for (vtkIdType f = begin; f < end; ++f)
     {
       double p0[3], p1[3], p2[3], u[3], v[3], n[3], w[3];
-      points.Get(adj.InteriorPlane[3 * f], p0);
-      points.Get(adj.InteriorPlane[3 * f + 1], p1);
-      points.Get(adj.InteriorPlane[3 * f + 2], p2);
-      const Index fourth = adj.InteriorPlaneFourth.empty() ? -1 : adj.InteriorPlaneFourth[f];
-      if (fourth >= 0)
+      vtkIdType corners[4];
+      const int count = zoo::InteriorPlaneCorners(adj, reader, static_cast<Index>(f), corners);
+      points.Get(corners[0], p0);
+      points.Get(corners[1], p1);
+      points.Get(corners[2], p2);
+      if (count == 4)
       {
         // A quad: its Newell normal (the cross product of the diagonals), through the corners'
         // mean.
         double p3[3], centre[3];
-        points.Get(fourth, p3);
+        points.Get(corners[3], p3);
         const double* quad[4] = { p0, p1, p2, p3 };
         zoo::PolygonPlane(quad, 4, n, centre);
         std::copy(centre, centre + 3, p0);

@@ -7,8 +7,9 @@
 // - ForEachCellFace(grid, f): calls f(cellId, ids, n) for every face of every supported cell;
 //   returns the number of unsupported cells.
 // - FaceKey / MakeKey / FaceKeyHash: the face identity (size, then the sorted ids).
-// - FaceAdjacency / BuildFaceAdjacency: interior faces (two cells) with the three corners that
-//   span their plane, oriented out of the first cell; per cell the list of its interior faces;
+// - FaceAdjacency / BuildFaceAdjacency: interior faces (two cells) with, in one byte, which face
+//   of the first cell each is and which of its corners span its plane (InteriorPlaneCorners reads
+//   them back, oriented out of the first cell); per cell the list of its interior faces;
 //   exterior faces (one cell, including both sides of a duplicated-point seam) with their cell
 //   and all their corners; faces of more than two cells (non-manifold) become exterior faces of
 //   each of their cells and are counted. 32-bit indices: BuildFaceAdjacency refuses meshes of
@@ -95,15 +96,24 @@ public:
   {
     auto* grid = vtkUnstructuredGrid::SafeDownCast(data);
     this->Cells = grid ? grid->GetCells() : nullptr;
+    this->Shared = this->Cells && this->Cells->IsStorageShareable();
   }
 
   const CellFaceTable* Read(vtkIdType c)
   {
     vtkIdType npts;
     const vtkIdType* pts;
-    if (this->Cells)
+    if (this->Cells && this->Shared)
     {
       this->Cells->GetCellAtId(c, npts, pts);
+    }
+    else if (this->Cells)
+    {
+      // A copy (32-bit storage): the in-place call would go through the array's one scratch
+      // list, which readers on several threads would share.
+      this->Cells->GetCellAtId(c, this->List);
+      npts = this->List->GetNumberOfIds();
+      pts = this->List->GetPointer(0);
     }
     else
     {
@@ -141,6 +151,7 @@ public:
 private:
   vtkDataSet* Data;
   vtkCellArray* Cells = nullptr;
+  bool Shared = false; // the cell array's ids can be read in place (64-bit storage)
   vtkNew<vtkIdList> List;
   std::array<vtkIdType, 12> Local;
   const CellFaceTable* Table = nullptr;
@@ -182,17 +193,16 @@ struct FaceAdjacency
   using Index = std::int32_t;
 
   vtkIdType NumberOfCells = 0;
-  // Interior face i: cells InteriorCells[2i] (A) and InteriorCells[2i+1] (B). Its plane: the
-  // corners InteriorPlane[3i..3i+2], normal (p1 - p0) x (p2 - p0) out of A into B: for a
-  // triangle its corners, for a larger polygon the three spanning its largest triangle. A quad
-  // has its first three corners there (A's outward winding) and the fourth in
-  // InteriorPlaneFourth[i]: its plane is the mean plane, normal the cross product of the
-  // diagonals (p2 - p0) x (p3 - p1) through the four corners' mean, not the plane of three of
-  // them (they differ on a slightly non-planar quad). InteriorPlaneFourth is empty when the mesh
-  // has no interior quad, else -1 for the faces that are not quads.
+  // Interior face i: cells InteriorCells[2i] (A) and InteriorCells[2i+1] (B), and InteriorFace[i]
+  // = k + 8 t: it is face k of A (A's outward winding, out of A into B), and for a pentagon or
+  // hexagon t numbers the corner triple (i < j < l in lexicographic order) that spans its largest
+  // triangle, 0 otherwise. Its plane (InteriorPlaneCorners): a triangle's corners or that triple,
+  // normal (p1 - p0) x (p2 - p0); a quad's four corners, the mean plane, normal the cross product
+  // of the diagonals (p2 - p0) x (p3 - p1) through the corners' mean, not the plane of three of
+  // them (they differ on a slightly non-planar quad). One byte instead of the corners' ids: the
+  // ids are read again from A's cell (k < 8 and t < 20 for every linear zoo cell).
   std::vector<Index> InteriorCells;
-  std::vector<Index> InteriorPlane;
-  std::vector<Index> InteriorPlaneFourth;
+  std::vector<std::uint8_t> InteriorFace;
   // Cell c's interior faces: CellFaces[CellOffsets[c] .. CellOffsets[c + 1]).
   std::vector<Index> CellOffsets;
   std::vector<Index> CellFaces;
@@ -221,16 +231,23 @@ struct FaceAdjacency
   /// Bytes held by the adjacency (capacity of its arrays).
   std::size_t MemoryBytes() const
   {
-    return sizeof(Index) *
-      (this->InteriorCells.capacity() + this->InteriorPlane.capacity() +
-        this->InteriorPlaneFourth.capacity() +
-        this->CellOffsets.capacity() + this->CellFaces.capacity() + this->ExteriorCell.capacity() +
-        this->ExteriorOffsets.capacity() + this->ExteriorPoints.capacity());
+    return this->InteriorFace.capacity() +
+      sizeof(Index) *
+      (this->InteriorCells.capacity() + this->CellOffsets.capacity() + this->CellFaces.capacity() +
+        this->ExteriorCell.capacity() + this->ExteriorOffsets.capacity() +
+        this->ExteriorPoints.capacity());
   }
 };
 
 namespace detail
 {
+// The corner triples (i < j < l) of a polygon of up to six corners in lexicographic order: the
+// t-th is kTriples[t] (for n corners the first C(n, 3) of them are the ones within range).
+constexpr int kTriples[20][3] = { { 0, 1, 2 }, { 0, 1, 3 }, { 0, 1, 4 }, { 0, 1, 5 }, { 0, 2, 3 },
+  { 0, 2, 4 }, { 0, 2, 5 }, { 0, 3, 4 }, { 0, 3, 5 }, { 0, 4, 5 }, { 1, 2, 3 }, { 1, 2, 4 },
+  { 1, 2, 5 }, { 1, 3, 4 }, { 1, 3, 5 }, { 1, 4, 5 }, { 2, 3, 4 }, { 2, 3, 5 }, { 2, 4, 5 },
+  { 3, 4, 5 } };
+
 // +1 or -1: the direction in which the cycle leaves its lowest id.
 inline int CycleOrientation(const vtkIdType* ids, int n)
 {
@@ -348,7 +365,6 @@ inline void BuildFaceAdjacency(vtkDataSet* data, FaceAdjacency& adj)
   std::vector<std::uint8_t> isHead(static_cast<std::size_t>(numUses), 0);
   vtkIdType numInterior = 0;
   vtkIdType numExteriorPoints = 0;
-  bool interiorQuad = false;
   {
     // A use's key within its bucket: the size and the sorted corners (32-bit: the point ids
     // were checked below 2^31), then the use, so that equal faces sort together in use order.
@@ -404,8 +420,10 @@ inline void BuildFaceAdjacency(vtkDataSet* data, FaceAdjacency& adj)
         const int n = local[first].N;
         if (count == 2)
         {
+          // The first use of an interior face: marked 2, linked forward to the second.
+          isHead[local[first].Use] = 2;
+          next[local[first].Use] = local[first + 1].Use;
           ++numInterior;
-          interiorQuad = interiorQuad || n == 4;
         }
         else
         {
@@ -418,13 +436,11 @@ inline void BuildFaceAdjacency(vtkDataSet* data, FaceAdjacency& adj)
   bucket = std::vector<Index>();
   bucketOffsets = std::vector<Index>();
 
-  // Pass 4: classify the faces in the order of their heads (a deterministic face order).
+  // Pass 4: classify the faces in use order, an interior face at its first use (so interior
+  // faces come in the order of their cell A, which the sort's per-view pass reads in that order),
+  // an exterior one at its last (its head).
   adj.InteriorCells.reserve(2 * static_cast<std::size_t>(numInterior));
-  adj.InteriorPlane.reserve(3 * static_cast<std::size_t>(numInterior));
-  if (interiorQuad)
-  {
-    adj.InteriorPlaneFourth.reserve(static_cast<std::size_t>(numInterior));
-  }
+  adj.InteriorFace.reserve(static_cast<std::size_t>(numInterior));
   adj.ExteriorCell.reserve(static_cast<std::size_t>(numUses - 2 * numInterior));
   adj.ExteriorOffsets.reserve(static_cast<std::size_t>(numUses - 2 * numInterior) + 1);
   adj.ExteriorOffsets.push_back(0);
@@ -433,12 +449,13 @@ inline void BuildFaceAdjacency(vtkDataSet* data, FaceAdjacency& adj)
   double x[6][3];
   for (Index h = 0; h < numUses; ++h)
   {
-    if (!isHead[h])
+    if (isHead[h] == 0 || (isHead[h] == 1 && next[h] >= 0 && isHead[next[h]] == 2))
     {
-      continue;
+      continue; // not a head, or the second use of an interior face (taken at its first)
     }
-    if (next[h] < 0 || next[next[h]] >= 0)
+    if (isHead[h] == 1)
     {
+      // One use, or three or more (non-manifold): exterior faces of each of their cells.
       adj.NonManifoldFaces += next[h] >= 0 ? 1 : 0;
       for (Index u = h; u >= 0; u = next[u])
       {
@@ -453,8 +470,8 @@ inline void BuildFaceAdjacency(vtkDataSet* data, FaceAdjacency& adj)
       }
       continue;
     }
-    const Index a = next[h]; // the earlier use
-    const Index b = h;
+    const Index a = h; // the first use
+    const Index b = next[h];
     vtkIdType ids[6], other[6];
     const int n = readUse(a, ids);
     readUse(b, other);
@@ -468,27 +485,24 @@ inline void BuildFaceAdjacency(vtkDataSet* data, FaceAdjacency& adj)
     {
       data->GetPoint(ids[i], x[i]);
     }
-    int best[3] = { 0, 1, 2 };
+    int best = 0; // the triple, as numbered in detail::kTriples
     double bestArea = -1.0;
-    for (int i = 0; i < n; ++i)
+    for (int t = 0; t < 20; ++t)
     {
-      for (int j = i + 1; j < n; ++j)
+      const int* q = detail::kTriples[t];
+      if (q[2] >= n)
       {
-        for (int k = j + 1; k < n; ++k)
-        {
-          double u[3], v[3], w[3];
-          Sub(x[j], x[i], u);
-          Sub(x[k], x[i], v);
-          Cross(u, v, w);
-          const double area = Dot(w, w);
-          if (area > bestArea)
-          {
-            bestArea = area;
-            best[0] = i;
-            best[1] = j;
-            best[2] = k;
-          }
-        }
+        continue;
+      }
+      double u[3], v[3], w[3];
+      Sub(x[q[1]], x[q[0]], u);
+      Sub(x[q[2]], x[q[0]], v);
+      Cross(u, v, w);
+      const double area = Dot(w, w);
+      if (area > bestArea)
+      {
+        bestArea = area;
+        best = t;
       }
     }
     double e[3];
@@ -500,14 +514,7 @@ inline void BuildFaceAdjacency(vtkDataSet* data, FaceAdjacency& adj)
     }
     adj.InteriorCells.push_back(useCell[a]);
     adj.InteriorCells.push_back(useCell[b]);
-    for (int i = 0; i < 3; ++i)
-    {
-      adj.InteriorPlane.push_back(static_cast<Index>(ids[n == 4 ? i : best[i]]));
-    }
-    if (interiorQuad)
-    {
-      adj.InteriorPlaneFourth.push_back(n == 4 ? static_cast<Index>(ids[3]) : -1);
-    }
+    adj.InteriorFace.push_back(static_cast<std::uint8_t>(useFace[a] + 8 * (n > 4 ? best : 0)));
     ++degree[useCell[a]];
     ++degree[useCell[b]];
   }
@@ -529,6 +536,30 @@ inline void BuildFaceAdjacency(vtkDataSet* data, FaceAdjacency& adj)
     adj.CellFaces[fill[adj.InteriorCells[2 * i]]++] = i;
     adj.CellFaces[fill[adj.InteriorCells[2 * i + 1]]++] = i;
   }
+}
+
+/// The corners that give interior face f its plane (see FaceAdjacency::InteriorFace), read from
+/// its cell A through `reader` (one per thread; on the dataset the adjacency was built from):
+/// returns 4 with a quad's corners in A's outward winding, else 3 with a triangle's corners or
+/// the triple spanning a larger polygon's largest triangle, in that winding.
+inline int InteriorPlaneCorners(
+  const FaceAdjacency& adj, CellFaceReader& reader, FaceAdjacency::Index f, vtkIdType corners[4])
+{
+  const int code = adj.InteriorFace[f];
+  reader.Read(adj.InteriorCells[2 * static_cast<std::size_t>(f)]);
+  vtkIdType ids[6];
+  const int n = reader.Face(code % 8, ids);
+  if (n == 4)
+  {
+    std::copy(ids, ids + 4, corners);
+    return 4;
+  }
+  const int* q = detail::kTriples[code / 8];
+  for (int i = 0; i < 3; ++i)
+  {
+    corners[i] = ids[q[i]];
+  }
+  return 3;
 }
 }
 

@@ -61,9 +61,28 @@ int main(int argc, char* argv[])
   }
 
   Digest digest;
-  for (const auto* array : { &adjacency.InteriorCells, &adjacency.InteriorPlane,
-         &adjacency.InteriorPlaneFourth, &adjacency.CellOffsets, &adjacency.CellFaces,
-         &adjacency.ExteriorCell, &adjacency.ExteriorOffsets, &adjacency.ExteriorPoints })
+  // The interior faces' plane corners as ids, three per face and a quad's fourth (-1 for the
+  // others, none when no face is a quad): what the one byte per face stands for.
+  std::vector<zoo::FaceAdjacency::Index> plane, fourth;
+  {
+    zoo::CellFaceReader reader(input.Grid);
+    bool quad = false;
+    for (zoo::FaceAdjacency::Index f = 0; f < adjacency.GetNumberOfInteriorFaces(); ++f)
+    {
+      vtkIdType corners[4];
+      const int n = zoo::InteriorPlaneCorners(adjacency, reader, f, corners);
+      plane.insert(plane.end(), corners, corners + 3);
+      fourth.push_back(n == 4 ? static_cast<zoo::FaceAdjacency::Index>(corners[3]) : -1);
+      quad = quad || n == 4;
+    }
+    if (!quad)
+    {
+      fourth.clear();
+    }
+  }
+  for (const auto* array : { &adjacency.InteriorCells, &plane, &fourth, &adjacency.CellOffsets,
+         &adjacency.CellFaces, &adjacency.ExteriorCell, &adjacency.ExteriorOffsets,
+         &adjacency.ExteriorPoints })
   {
     digest.Add(*array);
   }
