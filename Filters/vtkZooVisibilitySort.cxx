@@ -1093,6 +1093,12 @@ vtkIdTypeArray* vtkZooVisibilitySort::GetNextCells()
 }
 
 //------------------------------------------------------------------------------
+vtkIdTypeArray* vtkZooVisibilitySort::GetOrder()
+{
+  return this->Internals->Order;
+}
+
+//------------------------------------------------------------------------------
 vtkIdType vtkZooVisibilitySort::GetAdjacencyMemoryBytes()
 {
   return static_cast<vtkIdType>(this->Internals->Adjacency.MemoryBytes());

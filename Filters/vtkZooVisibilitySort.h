@@ -70,6 +70,15 @@ public:
   void InitTraversal() override;
   vtkIdTypeArray* GetNextCells() override;
 
+  /**
+   * The whole order of the last traversal (one id per cell, in the direction asked for), of
+   * which GetNextCells' blocks are the consecutive pieces; read-only, valid until the next
+   * InitTraversal. With the sort in the background only what GetNextCells has handed out is
+   * final. For a caller that keeps the whole order (vtkZooProjectedCellMapper) instead of a
+   * copy of the blocks.
+   */
+  vtkIdTypeArray* GetOrder();
+
   enum SortModes
   {
     Mpvo = 0,

@@ -94,20 +94,26 @@ struct vtkZooProjectedCellMapper::vtkInternals
   zoo::LinearTransferFunction TransferFunction;
   unsigned long TransferFunctionVersion = 0; // counts the rebuilds of TransferFunction
 
-  std::vector<vtkIdType> Order;
+  // The order the projection reads, OrderAt[0 .. OrderCount): the exact sort's own array
+  // (vtkZooVisibilitySort::GetOrder, valid until its next traversal, which only a new order
+  // starts), not a copy of it; for the centre sort and a presorted input, OwnOrder.
+  std::vector<vtkIdType> OwnOrder;
+  const vtkIdType* OrderAt = nullptr;
+  vtkIdType OrderCount = 0;
   // A sort still running in the background (OverlapSortAndProjection): the projection takes its
   // blocks through EnsureOrder as it reaches them; WaitedSeconds counts the time it waited.
   vtkZooVisibilitySort* PendingSort = nullptr;
   double WaitedSeconds = 0.0;
-  // Makes Order hold at least `count` cells (all that remain when count exceeds them).
+  // Makes OrderCount at least `count` (all that remain when count exceeds them): the blocks the
+  // background sort hands out are the consecutive pieces of OrderAt.
   void EnsureOrder(vtkIdType count)
   {
-    if (!this->PendingSort || static_cast<vtkIdType>(this->Order.size()) >= count)
+    if (!this->PendingSort || this->OrderCount >= count)
     {
       return;
     }
     const auto start = std::chrono::steady_clock::now();
-    while (static_cast<vtkIdType>(this->Order.size()) < count)
+    while (this->OrderCount < count)
     {
       vtkIdTypeArray* block = this->PendingSort->GetNextCells();
       if (!block)
@@ -115,8 +121,7 @@ struct vtkZooProjectedCellMapper::vtkInternals
         this->PendingSort = nullptr;
         break;
       }
-      const vtkIdType* ids = block->GetPointer(0);
-      this->Order.insert(this->Order.end(), ids, ids + block->GetNumberOfTuples());
+      this->OrderCount += block->GetNumberOfTuples();
     }
     this->WaitedSeconds +=
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -175,19 +180,19 @@ zoo::FanStatistics vtkZooProjectedCellMapper::vtkInternals::ProjectHardware(
   // can start as soon as the sort has made one more step final.
   const vtkIdType blockCells = vtkZooVisibilitySort::BACKGROUND_BLOCK_CELLS;
   // The whole order, or (a sort in the background) the cells it will hand out.
-  const vtkIdType n = in.PendingSort ? mesh.NumberOfCells : static_cast<vtkIdType>(in.Order.size());
+  const vtkIdType n = in.PendingSort ? mesh.NumberOfCells : in.OrderCount;
   std::vector<std::vector<zoo::FanVertex>> blocks(threads);
   std::vector<zoo::FanStatistics> stats(threads);
   vtkRenderWindow* window = ren->GetRenderWindow();
   for (vtkIdType start = 0; start < n; start += blockCells * threads)
   {
     in.EnsureOrder(std::min(n, start + blockCells * threads));
-    const vtkIdType available = static_cast<vtkIdType>(in.Order.size());
+    const vtkIdType available = in.OrderCount;
     auto build = [&](int t) {
       const vtkIdType begin = std::min(available, start + t * blockCells);
       const vtkIdType end = std::min(available, begin + blockCells);
       blocks[t].clear();
-      zoo::BuildCellFans(mesh, projected, in.TransferFunction, view, settings, in.Order.data(),
+      zoo::BuildCellFans(mesh, projected, in.TransferFunction, view, settings, in.OrderAt,
         begin, end, blocks[t], stats[t]);
     };
     zoo::ParallelFor(threads, build);
@@ -598,11 +603,12 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   key.Height = height;
   key.SortMode = this->SortMode;
   const bool reuseOrder = !in.Presorted && in.LastOrderKey == key &&
-    static_cast<vtkIdType>(in.Order.size()) == cells->GetNumberOfCells();
+    in.OrderCount == cells->GetNumberOfCells();
   if (!reuseOrder)
   {
-    in.Order.clear();
-    in.Order.reserve(cells->GetNumberOfCells());
+    in.OwnOrder = std::vector<vtkIdType>();
+    in.OrderAt = nullptr;
+    in.OrderCount = 0;
   }
   in.LastOrderKey = key;
   if (reuseOrder)
@@ -612,6 +618,7 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   else if (in.Presorted)
   {
     const vtkIdType nc = cells->GetNumberOfCells();
+    in.OwnOrder.reserve(nc);
     for (vtkIdType i = 0; i < nc; ++i)
     {
       const vtkIdType id = presorted->GetValue(i);
@@ -622,8 +629,10 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
         this->InvokeEvent(vtkCommand::VolumeMapperRenderEndEvent, nullptr);
         return;
       }
-      in.Order.push_back(id);
+      in.OwnOrder.push_back(id);
     }
+    in.OrderAt = in.OwnOrder.data();
+    in.OrderCount = nc;
   }
   else
   {
@@ -654,13 +663,25 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     sort->InitTraversal();
     in.PendingSort = overlap ? in.Sort.GetPointer() : nullptr;
     in.WaitedSeconds = 0.0;
-    if (!overlap)
+    if (sort == in.Sort.GetPointer())
     {
+      // The exact sort's own order, read where it lies; its blocks only count it in.
+      in.OrderAt = in.Sort->GetOrder()->GetPointer(0);
+      while (vtkIdTypeArray* block = overlap ? nullptr : sort->GetNextCells())
+      {
+        in.OrderCount += block->GetNumberOfTuples();
+      }
+    }
+    else
+    {
+      in.OwnOrder.reserve(cells->GetNumberOfCells());
       while (vtkIdTypeArray* block = sort->GetNextCells())
       {
         const vtkIdType* ids = block->GetPointer(0);
-        in.Order.insert(in.Order.end(), ids, ids + block->GetNumberOfTuples());
+        in.OwnOrder.insert(in.OwnOrder.end(), ids, ids + block->GetNumberOfTuples());
       }
+      in.OrderAt = in.OwnOrder.data();
+      in.OrderCount = static_cast<vtkIdType>(in.OwnOrder.size());
     }
   }
   this->SortSeconds = reuseOrder ? 0.0 : SecondsSince(sortStart);
@@ -748,8 +769,8 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       this->InvokeEvent(vtkCommand::VolumeMapperRenderProgressEvent, &fraction);
     };
     in.FinishOrder(); // a hardware projection that fell back: the whole order first
-    const zoo::RasterStatistics stats = zoo::RasterizeCells(mesh, in.Order.data(),
-      static_cast<vtkIdType>(in.Order.size()), in.TransferFunction, view, settings, in.Image);
+    const zoo::RasterStatistics stats = zoo::RasterizeCells(mesh, in.OrderAt, in.OrderCount,
+      in.TransferFunction, view, settings, in.Image);
     this->NumberOfCellsDrawn = stats.CellsDrawn;
     this->NumberOfCellsTraced = stats.CellsTraced;
     this->NumberOfTransparentCells = stats.CellsTransparent;
