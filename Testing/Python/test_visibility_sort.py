@@ -2,7 +2,7 @@
 """vtkZooVisibilitySortFilter and vtkZooVisibilitySort from Python: a reader, the decomposition
 and the sort filter in one pipeline, the field-data array VisibilityOrder read back (every cell
 once), a camera move re-sorting, and the sort driven directly through InitTraversal/GetNextCells
-giving the same order."""
+giving the same order, which GetOrder then holds whole."""
 import os
 import unittest
 
@@ -71,6 +71,17 @@ class VisibilitySortTest(unittest.TestCase):
             self.assertLessEqual(block.GetNumberOfTuples(), 1000)
             order.extend(block.GetValue(i) for i in range(block.GetNumberOfTuples()))
         self.assertEqual(order, self.order(sort.GetOutput()))
+        # GetOrder: the whole order the blocks were pieces of, back to front, and front to back
+        # its reverse.
+        whole = direct.GetOrder()
+        self.assertEqual([whole.GetValue(i) for i in range(whole.GetNumberOfTuples())], order)
+        direct.SetDirectionToFrontToBack()
+        direct.InitTraversal()
+        while direct.GetNextCells() is not None:
+            pass
+        whole = direct.GetOrder()
+        self.assertEqual([whole.GetValue(i) for i in range(whole.GetNumberOfTuples())],
+                         order[::-1])
         self.assertEqual(direct.GetLastSortMode(), zoovolume.vtkZooVisibilitySort.Sxmpvo)
         self.assertLess(direct.GetAdjacencyMemoryBytes(),
                         100 * decomposition.GetOutput().GetNumberOfCells())
