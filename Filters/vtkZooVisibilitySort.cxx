@@ -816,6 +816,7 @@ void vtkZooVisibilitySort::InitTraversal()
   {
     vtkErrorMacro("no input to sort");
     in.Order->SetNumberOfTuples(0);
+    in.Order->Modified();
     in.Produced.store(0, std::memory_order_release);
     in.SortedInput = nullptr;
     return;
@@ -832,6 +833,7 @@ void vtkZooVisibilitySort::InitTraversal()
     return; // nothing changed since the last sort
   }
   const auto start = std::chrono::steady_clock::now();
+  in.Order->Modified(); // a new order: a consumer holding GetOrder's array sees it changed
   in.SortedInput = this->Input;
   in.SortedCameraTime = cameraTime;
   in.SortedModelTime = modelTime;
@@ -896,6 +898,11 @@ void vtkZooVisibilitySort::InitTraversal()
       double p0[3], p1[3], p2[3], u[3], v[3], n[3], w[3];
       vtkIdType corners[4];
       const int count = zoo::InteriorPlaneCorners(adj, reader, static_cast<Index>(f), corners);
+      if (count == 0)
+      {
+        in.AToB[f] = adj.InteriorCells[2 * f] < adj.InteriorCells[2 * f + 1] ? 1 : 0; // as a tie
+        continue;
+      }
       points.Get(corners[0], p0);
       points.Get(corners[1], p1);
       points.Get(corners[2], p2);

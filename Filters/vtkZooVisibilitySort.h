@@ -75,7 +75,8 @@ public:
    * which GetNextCells' blocks are the consecutive pieces; read-only, valid until the next
    * InitTraversal. With the sort in the background only what GetNextCells has handed out is
    * final. For a caller that keeps the whole order (vtkZooProjectedCellMapper) instead of a
-   * copy of the blocks.
+   * copy of the blocks. Its MTime changes whenever a traversal makes a new order (not when it
+   * hands out the same one again).
    */
   vtkIdTypeArray* GetOrder();
 

@@ -84,7 +84,8 @@ inline const CellFaceTable* GetCellCorners(
 }
 
 /// Reads the faces of the cells of a dataset one cell at a time: Read(c) takes cell c's corners
-/// (from a vtkUnstructuredGrid's cell array in place, else through GetCellPoints) and returns its
+/// (from a vtkUnstructuredGrid's cell array, in place when it stores vtkIdType ids and copied
+/// otherwise, else through GetCellPoints; one reader per thread) and returns its
 /// face table, nullptr when it is not a 3D linear zoo cell (then nothing else is usable); Face(k,
 /// ids) gives face k of the cell last read in outward winding (voxels as hexahedra, quadratic
 /// tetrahedra by their corner faces) and returns its number of corners.
@@ -242,7 +243,7 @@ struct FaceAdjacency
 namespace detail
 {
 // The corner triples (i < j < l) of a polygon of up to six corners in lexicographic order: the
-// t-th is kTriples[t] (for n corners the first C(n, 3) of them are the ones within range).
+// t-th is kTriples[t]; for n corners the ones with l < n, in the same order.
 constexpr int kTriples[20][3] = { { 0, 1, 2 }, { 0, 1, 3 }, { 0, 1, 4 }, { 0, 1, 5 }, { 0, 2, 3 },
   { 0, 2, 4 }, { 0, 2, 5 }, { 0, 3, 4 }, { 0, 3, 5 }, { 0, 4, 5 }, { 1, 2, 3 }, { 1, 2, 4 },
   { 1, 2, 5 }, { 1, 3, 4 }, { 1, 3, 5 }, { 1, 4, 5 }, { 2, 3, 4 }, { 2, 3, 5 }, { 2, 4, 5 },
@@ -267,7 +268,8 @@ inline int CycleOrientation(const vtkIdType* ids, int n)
 ///
 /// Without a hash table of face keys: every face use (numbered in cell order) is filed under its
 /// smallest corner id (a counting sort), the few uses under one point are sorted by their keys,
-/// and the uses of one face are chained from the latest back. A use is its cell and local face
+/// and the uses of one face are chained (an interior face's two both ways, the uses of any other
+/// from the latest back). A use is its cell and local face
 /// (5 bytes; its corners are read again from the cell when needed), so the build holds about 14
 /// bytes per face use besides its output, where a table of keys held over 80.
 inline void BuildFaceAdjacency(vtkDataSet* data, FaceAdjacency& adj)
@@ -360,7 +362,8 @@ inline void BuildFaceAdjacency(vtkDataSet* data, FaceAdjacency& adj)
   };
 
   // Pass 3: the uses of one face are those of one bucket with the same key; chained from the
-  // latest (the head) back, in increasing use order, as a table keyed by face would chain them.
+  // latest (the head, isHead 1) back, in increasing use order, as a table keyed by face would
+  // chain them; the first of an interior face's two is marked 2 and linked forward as well.
   std::vector<Index> next(static_cast<std::size_t>(numUses), -1);
   std::vector<std::uint8_t> isHead(static_cast<std::size_t>(numUses), 0);
   vtkIdType numInterior = 0;
@@ -541,12 +544,16 @@ inline void BuildFaceAdjacency(vtkDataSet* data, FaceAdjacency& adj)
 /// The corners that give interior face f its plane (see FaceAdjacency::InteriorFace), read from
 /// its cell A through `reader` (one per thread; on the dataset the adjacency was built from):
 /// returns 4 with a quad's corners in A's outward winding, else 3 with a triangle's corners or
-/// the triple spanning a larger polygon's largest triangle, in that winding.
+/// the triple spanning a larger polygon's largest triangle, in that winding; 0 (no corners) if A
+/// is not a 3D linear zoo cell any more (its cells edited without a new MTime).
 inline int InteriorPlaneCorners(
   const FaceAdjacency& adj, CellFaceReader& reader, FaceAdjacency::Index f, vtkIdType corners[4])
 {
   const int code = adj.InteriorFace[f];
-  reader.Read(adj.InteriorCells[2 * static_cast<std::size_t>(f)]);
+  if (!reader.Read(adj.InteriorCells[2 * static_cast<std::size_t>(f)]))
+  {
+    return 0; // the cell is no longer the one the adjacency was built from
+  }
   vtkIdType ids[6];
   const int n = reader.Face(code % 8, ids);
   if (n == 4)

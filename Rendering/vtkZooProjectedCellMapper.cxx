@@ -100,6 +100,9 @@ struct vtkZooProjectedCellMapper::vtkInternals
   std::vector<vtkIdType> OwnOrder;
   const vtkIdType* OrderAt = nullptr;
   vtkIdType OrderCount = 0;
+  // The exact sort's order array's MTime when OrderAt was taken from it (0: OwnOrder's): a
+  // traversal from elsewhere (GetVisibilitySort) that makes a new order changes it.
+  vtkMTimeType ExactOrderTime = 0;
   // A sort still running in the background (OverlapSortAndProjection): the projection takes its
   // blocks through EnsureOrder as it reaches them; WaitedSeconds counts the time it waited.
   vtkZooVisibilitySort* PendingSort = nullptr;
@@ -603,12 +606,14 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   key.Height = height;
   key.SortMode = this->SortMode;
   const bool reuseOrder = !in.Presorted && in.LastOrderKey == key &&
-    in.OrderCount == cells->GetNumberOfCells();
+    in.OrderCount == cells->GetNumberOfCells() &&
+    (in.ExactOrderTime == 0 || in.ExactOrderTime == in.Sort->GetOrder()->GetMTime());
   if (!reuseOrder)
   {
     in.OwnOrder = std::vector<vtkIdType>();
     in.OrderAt = nullptr;
     in.OrderCount = 0;
+    in.ExactOrderTime = 0;
   }
   in.LastOrderKey = key;
   if (reuseOrder)
@@ -667,6 +672,7 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     {
       // The exact sort's own order, read where it lies; its blocks only count it in.
       in.OrderAt = in.Sort->GetOrder()->GetPointer(0);
+      in.ExactOrderTime = in.Sort->GetOrder()->GetMTime();
       while (vtkIdTypeArray* block = overlap ? nullptr : sort->GetNextCells())
       {
         in.OrderCount += block->GetNumberOfTuples();

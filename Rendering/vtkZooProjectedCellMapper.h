@@ -190,7 +190,9 @@ public:
   vtkZooCellDecomposition* GetDecomposition();
 
   /**
-   * The exact sort (to read its statistics: cycles, SXMPVO edges, adjacency).
+   * The exact sort (to read its statistics: cycles, SXMPVO edges, adjacency). The mapper draws
+   * from the sort's own order array: a traversal run on it from outside makes the next render
+   * sort again.
    */
   vtkZooVisibilitySort* GetVisibilitySort();
 

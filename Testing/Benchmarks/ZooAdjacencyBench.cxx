@@ -69,7 +69,7 @@ int main(int argc, char* argv[])
     bool quad = false;
     for (zoo::FaceAdjacency::Index f = 0; f < adjacency.GetNumberOfInteriorFaces(); ++f)
     {
-      vtkIdType corners[4];
+      vtkIdType corners[4] = { -1, -1, -1, -1 };
       const int n = zoo::InteriorPlaneCorners(adjacency, reader, f, corners);
       plane.insert(plane.end(), corners, corners + 3);
       fourth.push_back(n == 4 ? static_cast<zoo::FaceAdjacency::Index>(corners[3]) : -1);

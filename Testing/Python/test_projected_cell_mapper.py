@@ -109,6 +109,26 @@ class ProjectedCellMapperTest(unittest.TestCase):
                            0.2, "the window image is blank")
         self.check_against(shown, "test_projected_cell_mapper.png", 1.0 / 255 + 1e-9)
 
+    def test_order_survives_an_outside_traversal(self):
+        # The mapper draws from its exact sort's own order array: a traversal run on that sort
+        # from outside, for another camera, must make the next render sort again rather than
+        # draw the other view's order.
+        mapper, window = self.render()
+        first = vtk.vtkImageData()
+        first.DeepCopy(mapper.GetFloatImage())
+        sort = mapper.GetVisibilitySort()
+        other = vtk.vtkCamera()
+        other.DeepCopy(sort.GetCamera())
+        other.Azimuth(180)
+        sort.SetCamera(other)
+        sort.InitTraversal()
+        while sort.GetNextCells() is not None:
+            pass
+        window.Render()
+        self.assertGreater(
+            zoovolume.vtkZooRenderCapture.NonBackgroundFraction(mapper.GetFloatImage(), 1e-4), 0.2)
+        self.assertEqual(compare(mapper.GetFloatImage(), first).GetMaxAbsError(), 0.0)
+
     def test_auto_projection_follows_the_renderer(self):
         # The default: software where OpenGL runs on the CPU (OSMesa's llvmpipe), hardware on a
         # GPU, and the same image as the projection it chose.
