@@ -673,9 +673,12 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       // The exact sort's own order, read where it lies; its blocks only count it in.
       in.OrderAt = in.Sort->GetOrder()->GetPointer(0);
       in.ExactOrderTime = in.Sort->GetOrder()->GetMTime();
-      while (vtkIdTypeArray* block = overlap ? nullptr : sort->GetNextCells())
+      if (!overlap)
       {
-        in.OrderCount += block->GetNumberOfTuples();
+        while (vtkIdTypeArray* block = sort->GetNextCells())
+        {
+          in.OrderCount += block->GetNumberOfTuples();
+        }
       }
     }
     else
