@@ -392,6 +392,146 @@ inline void SeriesWeights(Real a, Real c, Real opacity, Real& front, Real& back)
 }
 } // namespace segment_detail
 
+// --- Thin segments by the batch: the software projection's fast path -------------------------
+//
+// Every segment of a projected cell has a + c <= sMax, a bound the cell gives before its pixels
+// are integrated (twice its largest extinction times its diameter). For such segments Front is
+// the series of one order N and the opacity the Taylor polynomial of one degree K, both chosen
+// once per cell: straight-line code that the compiler unrolls and vectorizes over a row of pixels.
+//
+// Truncation (Documents/segment-integral.md, "Thin segments by the batch"): for fixed x,
+// 1 - exp(-E) and its Taylor polynomial of degree N differ by at most E^(N+1)/(N+1)!, and
+// 0 <= E(x) <= E(1) = s/2, so |Front - series| <= (s/2)^N int E / (N+1)! with int E = (2a + c)/6.
+// Front >= exp(-s/2) (2a + c)/6 (as 1 - exp(-E) >= E exp(-E)); Back >= 0.269 Opacity for s <= 2
+// (test_segment_series.py) and Opacity >= (s/2) exp(-s/2), (2a + c)/6 <= s/3. Relative to Front
+// and to Back the truncation is therefore at most 2.48 exp(s/2) (s/2)^N / (N+1)!.
+constexpr int kThinMaxOrder = 12;
+constexpr double kThinMaxDepth = segment_detail::kSeriesMax; // a + c: the series' own domain
+// Degrees of the opacity polynomial, the least taken whose relative truncation at the cell's
+// largest depth is below 2^-52.
+constexpr int kThinOpacityDegrees[] = { 5, 8, 11, 14, 18 };
+constexpr int kThinOpacityDegreeCount = 5;
+
+// The bound above on the relative truncation of Front and Back by the series of `order`, for
+// every segment with a + c <= sMax <= kThinMaxDepth.
+inline double ThinSeriesRelativeBound(double sMax, int order)
+{
+  const double half = sMax / 2;
+  double bound = 2.48 * std::exp(half);
+  for (int k = 1; k <= order; ++k)
+  {
+    bound *= half / (k + 1);
+  }
+  return bound;
+}
+
+// The least series order <= kThinMaxOrder whose bound is at most relativeTolerance for depths up
+// to sMax, or -1 (none, or sMax beyond kThinMaxDepth or not a number).
+inline int ThinSeriesOrder(double sMax, double relativeTolerance)
+{
+  if (!(sMax >= 0 && sMax <= kThinMaxDepth) || !(relativeTolerance > 0))
+  {
+    return -1;
+  }
+  for (int order = 1; order <= kThinMaxOrder; ++order)
+  {
+    if (ThinSeriesRelativeBound(sMax, order) <= relativeTolerance)
+    {
+      return order;
+    }
+  }
+  return -1;
+}
+
+// Index into kThinOpacityDegrees of the least degree K with m^K exp(m) / (K+1)! <= 2^-52 at
+// m = sMax / 2 (the relative truncation of 1 - exp(-m), as 1 - exp(-m) >= m exp(-m)); -1 beyond
+// kThinMaxDepth.
+inline int ThinOpacityDegreeIndex(double sMax)
+{
+  if (!(sMax >= 0 && sMax <= kThinMaxDepth))
+  {
+    return -1;
+  }
+  const double m = sMax / 2;
+  for (int i = 0; i < kThinOpacityDegreeCount; ++i)
+  {
+    const int degree = kThinOpacityDegrees[i];
+    double bound = std::exp(m);
+    for (int k = 1; k <= degree; ++k)
+    {
+      bound *= m / k;
+    }
+    if (bound / (degree + 1) <= std::ldexp(1.0, -52))
+    {
+      return i;
+    }
+  }
+  return -1;
+}
+
+// The largest depth s <= kThinMaxDepth at which the series of `order` still meets
+// relativeTolerance (ThinSeriesRelativeBound grows with s), or -1 if it does not even at s = 0;
+// found by bisection, to be computed once per tolerance.
+inline double ThinSeriesDepthLimit(int order, double relativeTolerance)
+{
+  if (!(relativeTolerance > 0) || order < 1)
+  {
+    return -1;
+  }
+  if (ThinSeriesRelativeBound(kThinMaxDepth, order) <= relativeTolerance)
+  {
+    return kThinMaxDepth;
+  }
+  double lo = 0, hi = kThinMaxDepth; // bound(lo) <= tolerance < bound(hi)
+  for (int k = 0; k < 60; ++k)
+  {
+    const double mid = 0.5 * (lo + hi);
+    (ThinSeriesRelativeBound(mid, order) <= relativeTolerance ? lo : hi) = mid;
+  }
+  return lo;
+}
+
+// The largest depth s <= kThinMaxDepth at which opacity degree index i is still within 2^-52
+// (ThinOpacityDegreeIndex), by bisection.
+inline double ThinOpacityDepthLimit(int index)
+{
+  double lo = 0, hi = kThinMaxDepth;
+  if (ThinOpacityDegreeIndex(hi) >= 0 && ThinOpacityDegreeIndex(hi) <= index)
+  {
+    return hi;
+  }
+  for (int k = 0; k < 60; ++k)
+  {
+    const double mid = 0.5 * (lo + hi);
+    (ThinOpacityDegreeIndex(mid) <= index ? lo : hi) = mid;
+  }
+  return lo;
+}
+
+// 1 - exp(-m) for 0 <= m <= 1 by its Taylor polynomial of degree K, nested as
+// m (1 - m/2 (1 - m/3 (...))): every factor is in [1/2, 1], so it keeps relative accuracy.
+template <int K>
+inline double ThinOpacity(double m)
+{
+  double p = 1.0;
+  for (int k = K; k >= 2; --k)
+  {
+    p = 1.0 - (m * (1.0 / k)) * p;
+  }
+  return m * p;
+}
+
+// Front, Back and Opacity of a segment with a + c within the bound its cell chose N and K for:
+// Front by the series of order N, Opacity by the polynomial of degree K, Back = Opacity - Front.
+// Branch-free (a, c >= 0 and finite).
+template <int N, int K>
+inline void ThinSegmentWeights(double a, double c, double& front, double& back, double& opacity)
+{
+  opacity = ThinOpacity<K>((a + c) * 0.5);
+  front = segment_detail::SeriesOfOrder<N>(a, c);
+  back = opacity - front;
+}
+
 // exp(x^2) erfc(x) for all real x, relative error ~1e-15 (see Documents/segment-integral.md);
 // +inf only where the value exceeds the double range (x below about -26.6).
 inline double Erfcx(double x)
@@ -549,6 +689,78 @@ struct LinearTransferFunction
     extinction = this->Extinction[i];
   }
 };
+
+// The transfer function over one cell's scalar range [lo, hi]. Where no breakpoint lies strictly
+// inside the range (the common case in a fine mesh), colour and extinction are affine in the
+// scalar there: value = value at Base + (s - Base) slope, Base the piece's first breakpoint (the
+// difference first, so that a range far from 0 keeps its digits). Otherwise Linear is false and
+// the segments must be split at the breakpoints (IntegrateLinearSegment).
+struct CellTransfer
+{
+  bool Linear = false;
+  double Base = 0.0;
+  double Rgb[3] = { 0.0, 0.0, 0.0 };
+  double RgbSlope[3] = { 0.0, 0.0, 0.0 };
+  double Extinction = 0.0;
+  double ExtinctionSlope = 0.0;
+  double ExtinctionMax = 0.0; // the largest extinction over [lo, hi] (Linear only)
+
+  void Evaluate(double s, double rgb[3], double& extinction) const
+  {
+    const double d = s - this->Base;
+    for (int k = 0; k < 3; ++k)
+    {
+      rgb[k] = this->Rgb[k] + d * this->RgbSlope[k];
+    }
+    extinction = std::max(0.0, this->Extinction + d * this->ExtinctionSlope);
+  }
+};
+
+// The piece of `tf` over [lo, hi] (lo <= hi): affine where no breakpoint lies strictly inside,
+// constant beyond the ends (as LinearTransferFunction::Evaluate).
+inline CellTransfer TransferOver(const LinearTransferFunction& tf, double lo, double hi)
+{
+  CellTransfer t;
+  const std::vector<double>& v = tf.Values;
+  const std::size_t n = v.size();
+  t.Base = lo;
+  if (n == 0)
+  {
+    t.Linear = true; // black and transparent
+    return t;
+  }
+  // The first breakpoint above lo; one below hi lies strictly inside.
+  const std::size_t i = std::upper_bound(v.begin(), v.end(), lo) - v.begin();
+  if (i < n && v[i] < hi)
+  {
+    return t;
+  }
+  t.Linear = true;
+  if (i == 0 || i == n)
+  {
+    // Beyond an end: constant.
+    tf.At(i == 0 ? 0 : n - 1, t.Rgb, t.Extinction);
+  }
+  else
+  {
+    double rgb[3], tau;
+    tf.At(i - 1, t.Rgb, t.Extinction);
+    tf.At(i, rgb, tau);
+    const double span = v[i] - v[i - 1];
+    t.Base = v[i - 1];
+    for (int k = 0; k < 3; ++k)
+    {
+      t.RgbSlope[k] = (rgb[k] - t.Rgb[k]) / span;
+    }
+    t.ExtinctionSlope = (tau - t.Extinction) / span;
+  }
+  double tauLo, tauHi, rgb[3];
+  t.Evaluate(lo, rgb, tauLo);
+  t.Evaluate(hi, rgb, tauHi);
+  t.ExtinctionMax = std::max(tauLo, tauHi);
+  return t;
+}
+
 
 // The emission-absorption integral over one ray segment of `length` along which the scalar goes
 // linearly from sFront (the end nearest the eye) to sBack: the segment is split at every

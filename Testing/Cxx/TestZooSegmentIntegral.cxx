@@ -701,8 +701,118 @@ void TestPsiTable()
   ZOO_CHECK(std::fabs(zoo::PsiFromTable(table, n, 0, 0) - 1) < 1e-7);
 }
 
+// --- Thin segments by the batch (the software projection's fast path) ---
+// The series of each order N against the exact weights over a + c in [0, 2] and 21 splits into a
+// and c: the error relative to Front and to Back within ThinSeriesRelativeBound (the proved
+// bound) and so within any tolerance at depths up to ThinSeriesDepthLimit; the opacity
+// polynomial of each degree within 2^-52 relative (plus rounding) up to its depth limit.
+template <int N, int K>
+void CheckThin(double& worstRatio, double& worstOpacity)
+{
+  const int degreeIndex = static_cast<int>(
+    std::find(std::begin(zoo::kThinOpacityDegrees), std::end(zoo::kThinOpacityDegrees), K) -
+    std::begin(zoo::kThinOpacityDegrees));
+  const double opacityLimit = zoo::ThinOpacityDepthLimit(degreeIndex);
+  for (int i = 0; i <= 400; ++i)
+  {
+    // Depths spread over [0, 2], denser near 0: 0, 2 * 10^(-8 + 8 i/400).
+    const double s = i == 0 ? 0.0 : 2.0 * std::pow(10.0, -8.0 + 8.0 * i / 400.0);
+    for (int k = 0; k <= 20; ++k)
+    {
+      const double a = s * k / 20.0, c = s - a;
+      double front, back, opacity;
+      zoo::ThinSegmentWeights<N, K>(a, c, front, back, opacity);
+      const zoo::SegmentWeights<double> exact = zoo::LinearSegmentWeights<double>(a, c);
+      if (s == 0.0)
+      {
+        ZOO_CHECK(front == 0.0 && back == 0.0 && opacity == 0.0, "thin weights of an empty segment");
+        continue;
+      }
+      if (s <= opacityLimit)
+      {
+        const double e = std::fabs(opacity - exact.Opacity) / exact.Opacity;
+        worstOpacity = std::max(worstOpacity, e);
+        ZOO_CHECK(e <= std::ldexp(1.0, -52) + 4e-16,
+          "ThinOpacity<" + std::to_string(K) + "> at a + c = " + Sci(s) + ": " + Sci(e));
+      }
+      if (K != zoo::kThinOpacityDegrees[zoo::kThinOpacityDegreeCount - 1])
+      {
+        continue; // the series is checked once per order, with the exact opacity
+      }
+      const double bound = zoo::ThinSeriesRelativeBound(s, N);
+      // The rounding of the double evaluation (a few ulps of the larger weight) beside the bound.
+      const double slack = 1e-14;
+      const double ef = exact.Front > 0 ? std::fabs(front - exact.Front) / exact.Front : 0.0;
+      const double eb = exact.Back > 0 ? std::fabs(back - exact.Back) / exact.Back : 0.0;
+      const double ratio = std::max(ef, eb) / (bound + slack);
+      worstRatio = std::max(worstRatio, ratio);
+      ZOO_CHECK(ratio <= 1.0, "ThinSegmentWeights<" + std::to_string(N) + "> at a = " + Sci(a) +
+          ", c = " + Sci(c) + ": error " + Sci(std::max(ef, eb)) + " above its bound " +
+          Sci(bound));
+    }
+  }
+}
+
+template <int N>
+void CheckThinOrder(double& worstRatio, double& worstOpacity)
+{
+  static_assert(zoo::kThinOpacityDegreeCount == 5, "one call per degree");
+  CheckThin<N, zoo::kThinOpacityDegrees[0]>(worstRatio, worstOpacity);
+  CheckThin<N, zoo::kThinOpacityDegrees[1]>(worstRatio, worstOpacity);
+  CheckThin<N, zoo::kThinOpacityDegrees[2]>(worstRatio, worstOpacity);
+  CheckThin<N, zoo::kThinOpacityDegrees[3]>(worstRatio, worstOpacity);
+  CheckThin<N, zoo::kThinOpacityDegrees[4]>(worstRatio, worstOpacity);
+}
+
+void TestThinSegments()
+{
+  double worstRatio = 0, worstOpacity = 0;
+  CheckThinOrder<1>(worstRatio, worstOpacity);
+  CheckThinOrder<2>(worstRatio, worstOpacity);
+  CheckThinOrder<3>(worstRatio, worstOpacity);
+  CheckThinOrder<4>(worstRatio, worstOpacity);
+  CheckThinOrder<5>(worstRatio, worstOpacity);
+  CheckThinOrder<6>(worstRatio, worstOpacity);
+  CheckThinOrder<7>(worstRatio, worstOpacity);
+  CheckThinOrder<8>(worstRatio, worstOpacity);
+  CheckThinOrder<9>(worstRatio, worstOpacity);
+  CheckThinOrder<10>(worstRatio, worstOpacity);
+  CheckThinOrder<11>(worstRatio, worstOpacity);
+  CheckThinOrder<12>(worstRatio, worstOpacity);
+  static_assert(zoo::kThinMaxOrder == 12, "every order checked");
+  std::printf("Thin series: largest error / bound %.3f; thin opacity largest relative error %.2e\n",
+    worstRatio, worstOpacity);
+  // The bound is not vacuous: the worst case comes within a factor of 20 of it.
+  ZOO_CHECK(worstRatio > 0.05, "the thin series' bound is close to what it bounds");
+
+  // The depth limits: the bound holds at each, they grow with the order, and the last order and
+  // degree reach the series' whole domain at the default budget.
+  for (double r : { 5e-7, 5e-5, 5e-3 })
+  {
+    double previous = -1;
+    for (int order = 1; order <= zoo::kThinMaxOrder; ++order)
+    {
+      const double limit = zoo::ThinSeriesDepthLimit(order, r);
+      ZOO_CHECK(limit >= previous, "depth limits grow with the order");
+      ZOO_CHECK(limit < 0 || zoo::ThinSeriesRelativeBound(limit, order) <= r,
+        "the bound holds at the depth limit");
+      ZOO_CHECK(zoo::ThinSeriesOrder(limit, r) <= order, "ThinSeriesOrder agrees with the limit");
+      previous = limit;
+    }
+    ZOO_CHECK(zoo::ThinSeriesDepthLimit(zoo::kThinMaxOrder, r) == zoo::kThinMaxDepth,
+      "the highest order covers a + c up to 2 at tolerance " + Sci(r));
+  }
+  ZOO_CHECK(zoo::ThinSeriesDepthLimit(3, 0.0) < 0 && zoo::ThinSeriesOrder(0.5, 0.0) < 0,
+    "no thin series for a zero tolerance");
+  ZOO_CHECK(zoo::ThinSeriesOrder(2.5, 1e-3) < 0 && zoo::ThinOpacityDegreeIndex(2.5) < 0,
+    "no thin series beyond a + c = 2");
+  ZOO_CHECK(zoo::ThinOpacityDepthLimit(zoo::kThinOpacityDegreeCount - 1) == zoo::kThinMaxDepth,
+    "the highest opacity degree covers a + c up to 2");
+}
+
 int TestZooSegmentIntegral(int, char*[])
 {
+  TestThinSegments();
   TestPsiTable();
   TestSpecialFunctions();
   TestWeights();
