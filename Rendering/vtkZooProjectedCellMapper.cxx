@@ -378,7 +378,7 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 {
   vtkInternals& in = *this->Internals;
   this->NumberOfCellsDrawn = this->NumberOfCellsTraced = this->NumberOfTransparentCells = 0;
-  this->NumberOfCulledCells = this->NumberOfSegments = 0;
+  this->NumberOfCulledCells = this->NumberOfSegments = this->NumberOfThinSegments = 0;
   this->DecompositionSeconds = this->SortSeconds = this->ProjectionSeconds = 0.0;
   this->TimeToDraw = 0.0;
   if (!ren || !vol)
@@ -773,6 +773,7 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     zoo::RasterSettings settings;
     settings.Threads = this->NumberOfThreads;
+    settings.Tolerance = this->IntegrationTolerance;
     settings.Abort = [renderWindow] { return renderWindow && renderWindow->CheckAbortStatus(); };
     settings.Progress = [this](double fraction) {
       this->InvokeEvent(vtkCommand::VolumeMapperRenderProgressEvent, &fraction);
@@ -785,6 +786,7 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     this->NumberOfTransparentCells = stats.CellsTransparent;
     this->NumberOfCulledCells = stats.CellsCulled;
     this->NumberOfSegments = stats.SegmentsIntegrated;
+    this->NumberOfThinSegments = stats.SegmentsThin;
     if (stats.CellsUndrawable > 0)
     {
       vtkErrorMacro(<< stats.CellsUndrawable << " cells of types without faces reached the projection");
@@ -837,6 +839,7 @@ void vtkZooProjectedCellMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "UseDepthBuffer: " << (this->UseDepthBuffer ? "On" : "Off") << "\n";
   os << indent << "FragmentColors: " << (this->FragmentColors ? "On" : "Off") << "\n";
+  os << indent << "IntegrationTolerance: " << this->IntegrationTolerance << "\n";
   os << indent << "OverlapSortAndProjection: " << (this->OverlapSortAndProjection ? "On" : "Off")
      << "\n";
   os << indent << "NumberOfCellsDrawn: " << this->NumberOfCellsDrawn << "\n";
@@ -844,6 +847,7 @@ void vtkZooProjectedCellMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfTransparentCells: " << this->NumberOfTransparentCells << "\n";
   os << indent << "NumberOfCulledCells: " << this->NumberOfCulledCells << "\n";
   os << indent << "NumberOfSegments: " << this->NumberOfSegments << "\n";
+  os << indent << "NumberOfThinSegments: " << this->NumberOfThinSegments << "\n";
   os << indent << "DecompositionSeconds: " << this->DecompositionSeconds << "\n";
   os << indent << "SortSeconds: " << this->SortSeconds << "\n";
   os << indent << "ProjectionSeconds: " << this->ProjectionSeconds << "\n";

@@ -184,6 +184,21 @@ public:
   vtkBooleanMacro(FragmentColors, bool);
   ///@}
 
+  ///@{
+  /**
+   * Software projection: the largest error per channel of the premultiplied float image that
+   * may be traded for speed, absolute, where the transfer function's colours are at most 1
+   * (default 1e-6; larger colours scale it). Half goes to the thin-segment series, whose order
+   * each row of each cell chooses so that its truncation stays below that share of each
+   * segment's colour (the colours along a ray sum to at most the largest colour), half to rays
+   * whose transmittance has fallen below the other share, which take no more segments (the
+   * cells are composited front to back). 0: every segment by the exact integral and every ray
+   * to its end. Documents/segment-integral.md gives the proof, TestZooCellRasterizer checks it.
+   */
+  vtkSetClampMacro(IntegrationTolerance, double, 0.0, 1.0);
+  vtkGetMacro(IntegrationTolerance, double);
+  ///@}
+
   /**
    * The decomposition filter run on the input (to set its options, or read its statistics).
    */
@@ -223,6 +238,7 @@ public:
   vtkGetMacro(NumberOfTransparentCells, vtkIdType);
   vtkGetMacro(NumberOfCulledCells, vtkIdType);
   vtkGetMacro(NumberOfSegments, vtkIdType);
+  vtkGetMacro(NumberOfThinSegments, vtkIdType); // software: of the segments, by the thin series
   vtkGetMacro(DecompositionSeconds, double);
   vtkGetMacro(SortSeconds, double);
   vtkGetMacro(ProjectionSeconds, double);
@@ -239,11 +255,13 @@ protected:
   bool UseDepthBuffer = true;
   bool OverlapSortAndProjection = true;
   bool FragmentColors = true;
+  double IntegrationTolerance = 1e-6;
   vtkIdType NumberOfCellsDrawn = 0;
   vtkIdType NumberOfCellsTraced = 0;
   vtkIdType NumberOfTransparentCells = 0;
   vtkIdType NumberOfCulledCells = 0;
   vtkIdType NumberOfSegments = 0;
+  vtkIdType NumberOfThinSegments = 0;
   double DecompositionSeconds = 0.0;
   double SortSeconds = 0.0;
   double ProjectionSeconds = 0.0;

@@ -10,6 +10,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 
 namespace zoo
@@ -17,6 +18,7 @@ namespace zoo
 namespace
 {
 constexpr int MaxCellPoints = 12;
+constexpr int MaxCellTriangles = 32; // 8 faces of up to 6 corners: at most 4 triangles each
 
 // A hint to fetch the cache line at p; the cells come in visibility order, so their types, ids,
 // scalars and projected corners are scattered over memory and each would otherwise be a miss.
@@ -35,6 +37,122 @@ struct Sample
   double T;
   double S;
 };
+
+// One triangle of a cell's faces, set up for scan conversion.
+struct ScanTriangleSetUp
+{
+  struct Edge
+  {
+    double X0, Y0, DX, DY;
+    double Slope;   // dx/dy, for the guess of a span's end
+    bool Inclusive; // a pixel exactly on the edge counts as left of its fixed direction
+    bool Reversed;  // the triangle runs the edge against its fixed direction
+  };
+  Edge Edges[3];
+  int Corner[3];   // the cell's corners a, b, c
+  int I0, I1, J0, J1; // the pixels of the cell's box it may cover
+  bool Spans;      // wide enough to be scanned by spans
+  bool Ready;      // the planes below are set up (at the first row it covers)
+  Plane2 InvW, SW, T; // 1/w, scalar/w and (parallel) the distance, affine on the screen
+
+  // Whether pixel centre (x, y) is on the triangle's side of edge e, as the triangle runs it
+  // (the one test of coverage: a pixel is covered when all three hold, front face, or none,
+  // back face).
+  static bool Inside(const Edge& e, double x, double y)
+  {
+    const double value = e.DX * (y - e.Y0) - e.DY * (x - e.X0);
+    const bool onLeft = value > 0.0 || (value == 0.0 && e.Inclusive);
+    return onLeft != e.Reversed;
+  }
+};
+
+// The inputs of one row of a cell's pixels, [lo, hi] of the row buffers: per pixel the scalar at
+// entry and exit and the length between them (0 where the cell does not integrate the pixel);
+// the thread's image planes offset so that the row buffer's index is theirs too.
+struct RowJob
+{
+  const double* __restrict SFront;
+  const double* __restrict SBack;
+  const double* __restrict Length;
+  const double* __restrict DepthFront; // a = extinction at entry x length (linear cells)
+  const double* __restrict DepthBack;  // c, likewise at exit
+  double* __restrict Red;
+  double* __restrict Green;
+  double* __restrict Blue;
+  double* __restrict Alpha;
+  double* __restrict Transmittance;
+  const CellTransfer* Transfer;
+};
+
+// Thin cells: each pixel's segment by the fixed series of order N and opacity polynomial of
+// degree K (ThinSegmentWeights), composited front to back; straight-line code over the row, so
+// that the compiler vectorizes it. A pixel of length 0 adds exactly nothing (a = c = 0 gives
+// Front = Back = Opacity = 0). Returns the segments integrated.
+template <int N, int K>
+vtkIdType ThinRow(const RowJob& job, int lo, int hi)
+{
+  const CellTransfer& t = *job.Transfer;
+  const double base = t.Base;
+  const double r0 = t.Rgb[0], g0 = t.Rgb[1], b0 = t.Rgb[2];
+  const double rSlope = t.RgbSlope[0], gSlope = t.RgbSlope[1], bSlope = t.RgbSlope[2];
+  vtkIdType segments = 0;
+  for (int i = lo; i <= hi; ++i)
+  {
+    const double length = job.Length[i];
+    const double sf = job.SFront[i] - base;
+    const double sb = job.SBack[i] - base;
+    const double a = job.DepthFront[i];
+    const double c = job.DepthBack[i];
+    double front, back, opacity;
+    ThinSegmentWeights<N, K>(a, c, front, back, opacity);
+    const double trans = job.Transmittance[i];
+    const double wf = trans * front, wb = trans * back;
+    job.Red[i] += wf * (r0 + sf * rSlope) + wb * (r0 + sb * rSlope);
+    job.Green[i] += wf * (g0 + sf * gSlope) + wb * (g0 + sb * gSlope);
+    job.Blue[i] += wf * (b0 + sf * bSlope) + wb * (b0 + sb * bSlope);
+    job.Alpha[i] += trans * opacity;
+    job.Transmittance[i] = trans * (1.0 - opacity);
+    segments += length > 0.0 ? 1 : 0;
+  }
+  return segments;
+}
+
+using RowKernel = vtkIdType (*)(const RowJob&, int, int);
+
+template <int N>
+RowKernel ThinRowOfDegree(int degreeIndex)
+{
+  static_assert(kThinOpacityDegreeCount == 5, "one case per opacity degree");
+  switch (degreeIndex)
+  {
+    case 0: return &ThinRow<N, kThinOpacityDegrees[0]>;
+    case 1: return &ThinRow<N, kThinOpacityDegrees[1]>;
+    case 2: return &ThinRow<N, kThinOpacityDegrees[2]>;
+    case 3: return &ThinRow<N, kThinOpacityDegrees[3]>;
+    default: return &ThinRow<N, kThinOpacityDegrees[4]>;
+  }
+}
+
+// The thin kernel of series order N (1 .. kThinMaxOrder) and opacity degree index K.
+RowKernel ThinRowKernel(int order, int degreeIndex)
+{
+  static_assert(kThinMaxOrder == 12, "one case per series order");
+  switch (order)
+  {
+    case 1: return ThinRowOfDegree<1>(degreeIndex);
+    case 2: return ThinRowOfDegree<2>(degreeIndex);
+    case 3: return ThinRowOfDegree<3>(degreeIndex);
+    case 4: return ThinRowOfDegree<4>(degreeIndex);
+    case 5: return ThinRowOfDegree<5>(degreeIndex);
+    case 6: return ThinRowOfDegree<6>(degreeIndex);
+    case 7: return ThinRowOfDegree<7>(degreeIndex);
+    case 8: return ThinRowOfDegree<8>(degreeIndex);
+    case 9: return ThinRowOfDegree<9>(degreeIndex);
+    case 10: return ThinRowOfDegree<10>(degreeIndex);
+    case 11: return ThinRowOfDegree<11>(degreeIndex);
+    default: return ThinRowOfDegree<12>(degreeIndex);
+  }
+}
 
 class Projector
 {
@@ -55,6 +173,21 @@ public:
     const double* m = view.Composite;
     const double* eye = this->Measure.Eye;
     this->EyeW = m[12] * eye[0] + m[13] * eye[1] + m[14] * eye[2] + m[15];
+    // The tolerance, an absolute bound per channel, is shared half and half between the
+    // thin-segment series (relative to each segment's colour, whose sum over a ray is at most
+    // the largest colour) and stopping rays whose transmittance is below the rest.
+    const ImageErrorBudget budget = BudgetOf(tf, settings.Tolerance);
+    this->SeriesTolerance = budget.SeriesRelative;
+    this->StopTransmittance = budget.StopTransmittance;
+    this->ThinDepthLimit[0] = -1.0;
+    for (int order = 1; order <= kThinMaxOrder; ++order)
+    {
+      this->ThinDepthLimit[order] = ThinSeriesDepthLimit(order, this->SeriesTolerance);
+    }
+    for (int k = 0; k < kThinOpacityDegreeCount; ++k)
+    {
+      this->OpacityDepthLimit[k] = ThinOpacityDepthLimit(k);
+    }
   }
 
   RasterStatistics Run(const vtkIdType* order, vtkIdType n)
@@ -68,6 +201,7 @@ public:
     for (int t = 1; t < threads; ++t)
     {
       total.SegmentsIntegrated += stats[t].SegmentsIntegrated;
+      total.SegmentsThin += stats[t].SegmentsThin;
     }
     return total;
   }
@@ -92,14 +226,20 @@ private:
   {
     int Index = 0;
     int Count = 1;
-    std::vector<Sample> Front, Back;
-    std::vector<std::uint32_t> FrontStamp, BackStamp;
-    std::vector<double> OpaqueT; // per owned pixel; +inf where nothing opaque
+    // The composite of the owned pixels, front to back: premultiplied colour and opacity so far
+    // and the transmittance left.
+    std::vector<double> Red, Green, Blue, Alpha, Transmittance;
+    std::vector<double> OpaqueT;  // per owned pixel; +inf where nothing opaque
     std::vector<double> RayScale; // perspective, per owned pixel: distance per unit of w
-    std::uint32_t Stamp = 0;
     int OwnedRows = 0;
     std::vector<std::ptrdiff_t> RowStart; // per image row: its first pixel in the buffers, or -1
     std::vector<int> NextOwned;           // per image row: the first owned row at or after it
+    // One row of the current cell, indexed from its box's first column: what its front and back
+    // faces give (1/w, scalar/w and, parallel, the distance), whether they cover the pixel, and
+    // the segment's samples.
+    std::vector<double> FrontInvW, FrontSW, FrontT, BackInvW, BackSW, BackT;
+    std::vector<unsigned char> FrontSet, BackSet;
+    std::vector<double> SFront, SBack, Length, DepthFront, DepthBack;
   };
 
   bool Owns(const ThreadState& ts, int row) const { return ts.RowStart[row] >= 0; }
@@ -140,18 +280,32 @@ private:
       ts.NextOwned[j] = ts.RowStart[j] >= 0 ? j : ts.NextOwned[j + 1];
     }
     const std::size_t pixels = static_cast<std::size_t>(ts.OwnedRows) * this->View.Width;
-    ts.Front.resize(pixels);
-    ts.Back.resize(pixels);
-    ts.FrontStamp.assign(pixels, 0);
-    ts.BackStamp.assign(pixels, 0);
+    ts.Red.assign(pixels, 0.0);
+    ts.Green.assign(pixels, 0.0);
+    ts.Blue.assign(pixels, 0.0);
+    ts.Alpha.assign(pixels, 0.0);
+    ts.Transmittance.assign(pixels, 1.0);
+    // Finite values to start with: a row's kernels read every pixel between its first and last
+    // covered one, and where the cell covers none they only carry length 0.
+    const std::size_t width = static_cast<std::size_t>(this->View.Width);
+    for (auto* row : { &ts.FrontInvW, &ts.FrontSW, &ts.FrontT, &ts.BackInvW, &ts.BackSW, &ts.BackT,
+           &ts.SFront, &ts.SBack, &ts.Length, &ts.DepthFront, &ts.DepthBack })
+    {
+      row->assign(width, 1.0);
+    }
+    ts.FrontSet.assign(width, 0);
+    ts.BackSet.assign(width, 0);
     this->PrepareOpaque(ts);
     this->PrepareRayScale(ts);
 
+    // Front to back (the order is back to front): a ray whose transmittance falls to the stop
+    // takes no more segments.
     const bool countCells = index == 0;
-    for (vtkIdType k = 0; k < n; ++k)
+    for (vtkIdType done = 0; done < n; ++done)
     {
-      this->PrefetchAhead(order, k, n);
-      if ((k & 1023) == 0)
+      const vtkIdType k = n - 1 - done;
+      this->PrefetchAhead(order, k);
+      if ((done & 1023) == 0)
       {
         if (index == 0)
         {
@@ -161,7 +315,7 @@ private:
           }
           if (this->Settings.Progress)
           {
-            this->Settings.Progress(static_cast<double>(k) / n);
+            this->Settings.Progress(static_cast<double>(done) / n);
           }
         }
         if (this->Aborted)
@@ -228,42 +382,58 @@ private:
       {
         continue; // another thread's rows
       }
-      if (++ts.Stamp == 0) // wrapped: clear the stamps once every 2^32 cells
-      {
-        std::fill(ts.FrontStamp.begin(), ts.FrontStamp.end(), 0);
-        std::fill(ts.BackStamp.begin(), ts.BackStamp.end(), 0);
-        ts.Stamp = 1;
-      }
       if (scan)
       {
-        this->ScanConvert(ts, ids, table, s, box);
-        stats.SegmentsIntegrated += this->Composite(ts, box);
+        this->DrawCell(ts, ids, table, s, box, stats);
       }
       else
       {
         stats.SegmentsIntegrated += this->Trace(ts, ids, table, s, box);
       }
     }
+    this->WriteImage(ts);
   }
 
-  // Fetches ahead in stages what the cells further on in `order` need, each stage reading what an
-  // earlier one fetched: the type and offsets 24 cells ahead, the ids 12 ahead, the scalars and
-  // projected corners 6 ahead.
-  void PrefetchAhead(const vtkIdType* order, vtkIdType k, vtkIdType n) const
+  // The thread's composite over what the image held (behind the cells), into the image.
+  void WriteImage(const ThreadState& ts)
   {
-    if (k + 24 < n)
+    for (int j = 0; j < this->View.Height; ++j)
     {
-      const vtkIdType cell = order[k + 24];
+      if (!this->Owns(ts, j))
+      {
+        continue;
+      }
+      double* out = this->Image.data() + 4 * static_cast<std::size_t>(j) * this->View.Width;
+      const std::size_t at = this->Local(ts, 0, j);
+      for (int i = 0; i < this->View.Width; ++i, out += 4)
+      {
+        const double t = ts.Transmittance[at + i];
+        out[0] = ts.Red[at + i] + t * out[0];
+        out[1] = ts.Green[at + i] + t * out[1];
+        out[2] = ts.Blue[at + i] + t * out[2];
+        out[3] = ts.Alpha[at + i] + t * out[3];
+      }
+    }
+  }
+
+  // Fetches ahead in stages what the cells further on (down `order`) need, each stage reading
+  // what an earlier one fetched: the type and offsets 24 cells ahead, the ids 12 ahead, the
+  // scalars and corners (projected and in the world) 6 ahead.
+  void PrefetchAhead(const vtkIdType* order, vtkIdType k) const
+  {
+    if (k >= 24)
+    {
+      const vtkIdType cell = order[k - 24];
       Prefetch(this->Mesh.Types + cell);
       Prefetch(this->Mesh.Offsets + cell);
     }
-    if (k + 12 < n)
+    if (k >= 12)
     {
-      Prefetch(this->Mesh.Connectivity + this->Mesh.Offsets[order[k + 12]]);
+      Prefetch(this->Mesh.Connectivity + this->Mesh.Offsets[order[k - 12]]);
     }
-    if (k + 6 < n)
+    if (k >= 6)
     {
-      const vtkIdType cell = order[k + 6];
+      const vtkIdType cell = order[k - 6];
       const vtkIdType* ids = this->Mesh.Connectivity + this->Mesh.Offsets[cell];
       const vtkIdType npts = std::min<vtkIdType>(
         MaxCellPoints, this->Mesh.Offsets[cell + 1] - this->Mesh.Offsets[cell]);
@@ -365,26 +535,120 @@ private:
     return true;
   }
 
-  void ScanConvert(ThreadState& ts, const vtkIdType* ids, const CellFaceTable& table,
-    const double* s, const int box[4])
+  // Scan-converts a cell whose corners all project inside the guard band, row by row: its face
+  // triangles fill the row's front and back buffers, then the row's segments are integrated and
+  // composited.
+  void DrawCell(ThreadState& ts, const vtkIdType* ids, const CellFaceTable& table, const double* s,
+    const int box[4], RasterStatistics& stats)
   {
+    double sMin = s[0], sMax = s[0];
+    for (int v = 1; v < table.NumberOfPoints; ++v)
+    {
+      sMin = std::min(sMin, s[v]);
+      sMax = std::max(sMax, s[v]);
+    }
+    const CellTransfer transfer = TransferOver(this->TF, sMin, sMax);
+    if (transfer.Linear && !(transfer.ExtinctionMax > 0.0))
+    {
+      return; // no extinction anywhere in the cell: it adds nothing to any ray
+    }
+    ScanTriangleSetUp triangles[MaxCellTriangles];
+    int count = 0;
     for (int f = 0; f < table.NumberOfFaces; ++f)
     {
       ForEachFaceTriangle(ids, table, f, [&](int a, int b, int c) {
-        this->ScanTriangle(ts, ids, s, a, b, c, box);
+        if (count < MaxCellTriangles && this->SetUpTriangle(ids, a, b, c, box, triangles[count]))
+        {
+          ++count;
+        }
       });
+    }
+    if (count == 0)
+    {
+      return;
+    }
+    const int x0 = box[0];
+    const int width = box[1] - box[0] + 1;
+    for (int j = ts.NextOwned[box[2]]; j <= box[3]; j = ts.NextOwned[j + 1])
+    {
+      std::memset(ts.FrontSet.data(), 0, width);
+      std::memset(ts.BackSet.data(), 0, width);
+      int lo = width, hi = -1; // the row's pixels any triangle covers, from x0
+      for (int t = 0; t < count; ++t)
+      {
+        ScanTriangleSetUp& tri = triangles[t];
+        if (j < tri.J0 || j > tri.J1)
+        {
+          continue;
+        }
+        int frontLo, frontHi, backLo, backHi;
+        this->RowSpans(tri, j, frontLo, frontHi, backLo, backHi);
+        if (frontLo <= frontHi)
+        {
+          this->Fill(ts, tri, ids, s, j, x0, frontLo, frontHi, true);
+          lo = std::min(lo, frontLo - x0);
+          hi = std::max(hi, frontHi - x0);
+        }
+        if (backLo <= backHi)
+        {
+          this->Fill(ts, tri, ids, s, j, x0, backLo, backHi, false);
+          lo = std::min(lo, backLo - x0);
+          hi = std::max(hi, backHi - x0);
+        }
+      }
+      if (lo > hi)
+      {
+        continue;
+      }
+      const std::size_t at = this->Local(ts, x0, j);
+      const double depth = this->RowSamples(ts, at, lo, hi, transfer);
+      RowJob job{ ts.SFront.data(), ts.SBack.data(), ts.Length.data(), ts.DepthFront.data(),
+        ts.DepthBack.data(), ts.Red.data() + at, ts.Green.data() + at, ts.Blue.data() + at,
+        ts.Alpha.data() + at, ts.Transmittance.data() + at, &transfer };
+      // The row's kernel: the least series order and opacity degree its deepest segment allows
+      // (the exact integral where none does, or the cell is split at breakpoints).
+      RowKernel thin = nullptr;
+      if (transfer.Linear && depth <= this->ThinDepthLimit[kThinMaxOrder])
+      {
+        int order = 1;
+        while (depth > this->ThinDepthLimit[order])
+        {
+          ++order;
+        }
+        int degree = 0;
+        while (depth > this->OpacityDepthLimit[degree])
+        {
+          ++degree;
+        }
+        thin = ThinRowKernel(order, degree);
+      }
+      if (transfer.Linear && depth == 0.0)
+      {
+        continue; // no extinction along any of the row's segments: they add nothing
+      }
+      if (thin)
+      {
+        const vtkIdType segments = thin(job, lo, hi);
+        stats.SegmentsIntegrated += segments;
+        stats.SegmentsThin += segments;
+      }
+      else
+      {
+        stats.SegmentsIntegrated += this->ExactRow(job, lo, hi);
+      }
     }
   }
 
   static bool TopLeft(double dx, double dy) { return dy < 0.0 || (dy == 0.0 && dx > 0.0); }
 
-  // Scan-converts triangle (a, b, c) of a face (outward order) at the pixel centres of `box`.
-  // Each edge function is evaluated with the edge's corners in a fixed order (lower point id
-  // first), so the two triangles sharing an edge get bit-identical values and decide a pixel on it
-  // the same way (top-left rule on that fixed direction). A pixel left of all three directed edges
-  // sees the triangle turned towards the eye (front), right of all three turned away (back).
-  void ScanTriangle(ThreadState& ts, const vtkIdType* ids, const double* s, int a, int b, int c,
-    const int box[4])
+  // Sets up triangle (a, b, c) of a face (outward order) for the pixel centres of `box`; false
+  // when it has no area on the screen or covers no pixel of the box. Each edge function is
+  // evaluated with the edge's corners in a fixed order (lower point id first), so the two
+  // triangles sharing an edge get bit-identical values and decide a pixel on it the same way
+  // (top-left rule on that fixed direction). A pixel left of all three directed edges sees the
+  // triangle turned towards the eye (front), right of all three turned away (back).
+  bool SetUpTriangle(const vtkIdType* ids, int a, int b, int c, const int box[4],
+    ScanTriangleSetUp& tri) const
   {
     const int corner[3] = { a, b, c };
     const ProjectedPoint* q[3] = { &this->Projected[ids[a]], &this->Projected[ids[b]],
@@ -392,27 +656,21 @@ private:
     const ScreenTriangle screen(q[0]->X, q[0]->Y, q[1]->X, q[1]->Y, q[2]->X, q[2]->Y);
     if (!screen.Valid())
     {
-      return;
+      return false;
     }
     const double minX = std::min({ q[0]->X, q[1]->X, q[2]->X });
     const double maxX = std::max({ q[0]->X, q[1]->X, q[2]->X });
     const double minY = std::min({ q[0]->Y, q[1]->Y, q[2]->Y });
     const double maxY = std::max({ q[0]->Y, q[1]->Y, q[2]->Y });
-    const int i0 = std::max(box[0], static_cast<int>(std::ceil(minX - 0.5)));
-    const int i1 = std::min(box[1], static_cast<int>(std::floor(maxX - 0.5)));
-    const int j0 = std::max(box[2], static_cast<int>(std::ceil(minY - 0.5)));
-    const int j1 = std::min(box[3], static_cast<int>(std::floor(maxY - 0.5)));
-    if (i0 > i1 || j0 > j1)
+    tri.I0 = std::max(box[0], static_cast<int>(std::ceil(minX - 0.5)));
+    tri.I1 = std::min(box[1], static_cast<int>(std::floor(maxX - 0.5)));
+    tri.J0 = std::max(box[2], static_cast<int>(std::ceil(minY - 0.5)));
+    tri.J1 = std::min(box[3], static_cast<int>(std::floor(maxY - 0.5)));
+    if (tri.I0 > tri.I1 || tri.J0 > tri.J1)
     {
-      return;
+      return false;
     }
-    struct Edge
-    {
-      double X0, Y0, DX, DY;
-      bool Inclusive; // a pixel exactly on the edge counts as left of its fixed direction
-      bool Reversed;  // the triangle runs the edge against its fixed direction
-    };
-    Edge edges[3];
+    tri.Spans = tri.I1 - tri.I0 + 1 >= this->Settings.MinimumSpanWidth;
     for (int e = 0; e < 3; ++e)
     {
       int u = e, v = (e + 1) % 3;
@@ -422,166 +680,298 @@ private:
         std::swap(u, v);
       }
       const double dx = q[v]->X - q[u]->X, dy = q[v]->Y - q[u]->Y;
-      edges[e] = { q[u]->X, q[u]->Y, dx, dy, TopLeft(dx, dy), reversed };
+      tri.Edges[e] = { q[u]->X, q[u]->Y, dx, dy, dy != 0.0 ? dx / dy : 0.0, TopLeft(dx, dy),
+        reversed };
     }
-    // Perspective-correct interpolation: 1/w and value/w are affine in the pixel position. Set
-    // up at the first pixel covered (most triangles of a fine mesh cover none). The distance
-    // along the ray comes from w (perspective: w - w(eye) grows in proportion to it along each
-    // ray, by the pixel's RayScale) or is itself affine (parallel).
-    Plane2 pInvW, pS, pT;
-    bool ready = false;
-    const bool parallel = this->View.Parallel;
-    auto setUp = [&]() {
-      const double iw[3] = { q[0]->InvW, q[1]->InvW, q[2]->InvW };
-      pInvW = screen.Through(iw[0], iw[1], iw[2]);
-      pS = screen.Through(s[a] * iw[0], s[b] * iw[1], s[c] * iw[2]);
-      if (parallel)
-      {
-        const double* x = this->Mesh.Points;
-        pT = screen.Through(this->Measure(x + 3 * ids[a]), this->Measure(x + 3 * ids[b]),
-          this->Measure(x + 3 * ids[c]));
-      }
-      ready = true;
-    };
-    // Whether pixel centre (x, y) is on the triangle's side of edge e, as the triangle runs it
-    // (the one test of coverage: a pixel is covered when all three hold, front face, or none,
-    // back face).
-    auto inside = [](const Edge& e, double x, double y) {
-      const double value = e.DX * (y - e.Y0) - e.DY * (x - e.X0);
-      const bool onLeft = value > 0.0 || (value == 0.0 && e.Inclusive);
-      return onLeft != e.Reversed;
-    };
-    auto enter = [&](int i, int j, bool front) {
-      const double x = i + 0.5, y = j + 0.5;
-      if (!ready)
-      {
-        setUp();
-      }
-      const std::size_t at = this->Local(ts, i, j);
-      const double w = 1.0 / pInvW(x, y);
-      const Sample sample{ parallel ? pT(x, y) : (w - this->EyeW) * ts.RayScale[at], pS(x, y) * w };
-      std::vector<Sample>& buffer = front ? ts.Front : ts.Back;
-      std::uint32_t& stamp = front ? ts.FrontStamp[at] : ts.BackStamp[at];
-      if (stamp != ts.Stamp)
-      {
-        stamp = ts.Stamp;
-        buffer[at] = sample;
-      }
-      else if (front ? sample.T < buffer[at].T : sample.T > buffer[at].T)
-      {
-        // A second face turned the same way (a slightly non-convex cell): keep the outermost.
-        buffer[at] = sample;
-      }
-    };
-    // Along a row each edge's test is monotone in x (x - X0, its product with DY and the
-    // difference from the row's term are each monotone under rounding), so it holds on a
-    // half-line of pixels and the covered pixels are the intersection of three: found from the
-    // line's crossing as a guess, then settled with the test itself, so the span is exactly
-    // the pixels the test covers one by one. Narrower boxes test every pixel.
-    const bool spans = i1 - i0 + 1 >= this->Settings.MinimumSpanWidth;
-    double slope[3] = { 0.0, 0.0, 0.0 }; // dx/dy of each edge, for the guess
-    for (int e = 0; spans && e < 3; ++e)
+    for (int k = 0; k < 3; ++k)
     {
-      slope[e] = edges[e].DY != 0.0 ? edges[e].DX / edges[e].DY : 0.0;
+      tri.Corner[k] = corner[k];
     }
-    for (int j = j0; j <= j1; ++j)
+    tri.Ready = false;
+    return true;
+  }
+
+  // Perspective-correct interpolation: 1/w and value/w are affine in the pixel position; the
+  // distance along the ray comes from w (perspective: w - w(eye) grows in proportion to it along
+  // each ray, by the pixel's RayScale) or is itself affine (parallel). Set up at the first row
+  // the triangle covers (most triangles of a fine mesh cover none).
+  void SetUpPlanes(ScanTriangleSetUp& tri, const vtkIdType* ids, const double* s) const
+  {
+    const int a = tri.Corner[0], b = tri.Corner[1], c = tri.Corner[2];
+    const ProjectedPoint& qa = this->Projected[ids[a]];
+    const ProjectedPoint& qb = this->Projected[ids[b]];
+    const ProjectedPoint& qc = this->Projected[ids[c]];
+    const ScreenTriangle screen(qa.X, qa.Y, qb.X, qb.Y, qc.X, qc.Y);
+    tri.InvW = screen.Through(qa.InvW, qb.InvW, qc.InvW);
+    tri.SW = screen.Through(s[a] * qa.InvW, s[b] * qb.InvW, s[c] * qc.InvW);
+    if (this->View.Parallel)
     {
-      if (!this->Owns(ts, j))
+      const double* x = this->Mesh.Points;
+      tri.T = screen.Through(this->Measure(x + 3 * ids[a]), this->Measure(x + 3 * ids[b]),
+        this->Measure(x + 3 * ids[c]));
+    }
+    tri.Ready = true;
+  }
+
+  // The pixels of row j the triangle covers turned towards the eye, [frontLo, frontHi], and
+  // turned away, [backLo, backHi] (empty when lo > hi). Along a row each edge's test is monotone
+  // in x (x - X0, its product with DY and the difference from the row's term are each monotone
+  // under rounding), so it holds on a half-line of pixels and the covered pixels are the
+  // intersection of three. Wide triangles find each half-line's end from the line's crossing
+  // as a guess, then settle it with the test itself; narrow ones test every pixel. Either way
+  // the pixels are exactly those the test covers one by one.
+  void RowSpans(const ScanTriangleSetUp& tri, int j, int& frontLo, int& frontHi, int& backLo,
+    int& backHi) const
+  {
+    const int i0 = tri.I0, i1 = tri.I1;
+    const double y = j + 0.5;
+    frontLo = backLo = i1 + 1;
+    frontHi = backHi = i0 - 1;
+    if (!tri.Spans)
+    {
+      for (int i = i0; i <= i1; ++i)
       {
+        const double x = i + 0.5;
+        int left = 0;
+        for (const auto& e : tri.Edges)
+        {
+          left += ScanTriangleSetUp::Inside(e, x, y) ? 1 : 0;
+        }
+        if (left == 3)
+        {
+          frontLo = std::min(frontLo, i);
+          frontHi = i;
+        }
+        else if (left == 0)
+        {
+          backLo = std::min(backLo, i);
+          backHi = i;
+        }
+      }
+      return;
+    }
+    // [frontLo, frontHi]: every edge's test holds; [backLo, backHi]: none does.
+    frontLo = backLo = i0;
+    frontHi = backHi = i1;
+    for (int e = 0; e < 3; ++e)
+    {
+      const ScanTriangleSetUp::Edge& edge = tri.Edges[e];
+      const bool first = ScanTriangleSetUp::Inside(edge, i0 + 0.5, y);
+      const bool last = ScanTriangleSetUp::Inside(edge, i1 + 0.5, y);
+      if (first == last)
+      {
+        // Monotone: the same all along the row.
+        if (first)
+        {
+          backLo = i1 + 1;
+        }
+        else
+        {
+          frontLo = i1 + 1;
+        }
         continue;
       }
-      const double y = j + 0.5;
-      if (!spans)
+      // k: the last pixel where the test has the value it has at i0.
+      double guess = edge.X0 + (y - edge.Y0) * edge.Slope - 0.5;
+      if (!(guess > i0))
       {
-        for (int i = i0; i <= i1; ++i)
-        {
-          const double x = i + 0.5;
-          int left = 0;
-          for (const Edge& e : edges)
-          {
-            left += inside(e, x, y) ? 1 : 0;
-          }
-          if (left == 0 || left == 3)
-          {
-            enter(i, j, left == 3);
-          }
-        }
-        continue;
+        guess = i0;
       }
-      // [frontLo, frontHi]: every edge's test holds; [backLo, backHi]: none does.
-      int frontLo = i0, frontHi = i1, backLo = i0, backHi = i1;
-      for (int e = 0; e < 3; ++e)
+      if (!(guess < i1 - 1))
       {
-        const Edge& edge = edges[e];
-        const bool first = inside(edge, i0 + 0.5, y);
-        const bool last = inside(edge, i1 + 0.5, y);
-        if (first == last)
-        {
-          // Monotone: the same all along the row.
-          if (first)
-          {
-            backLo = i1 + 1;
-          }
-          else
-          {
-            frontLo = i1 + 1;
-          }
-          continue;
-        }
-        // k: the last pixel where the test has the value it has at i0.
-        double guess = edge.X0 + (y - edge.Y0) * slope[e] - 0.5;
-        if (!(guess > i0))
-        {
-          guess = i0;
-        }
-        if (!(guess < i1 - 1))
-        {
-          guess = i1 - 1;
-        }
-        int k = static_cast<int>(guess);
-        while (k + 1 < i1 && inside(edge, k + 1.5, y) == first)
-        {
-          ++k;
-        }
-        while (k > i0 && inside(edge, k + 0.5, y) != first)
-        {
-          --k;
-        }
-        // Holds on [i0, k] and fails on [k + 1, i1], or the other way round.
-        int& lo = first ? backLo : frontLo;
-        int& hi = first ? frontHi : backHi;
-        lo = std::max(lo, k + 1);
-        hi = std::min(hi, k);
+        guess = i1 - 1;
       }
-      for (int i = frontLo; i <= frontHi; ++i)
+      int k = static_cast<int>(guess);
+      while (k + 1 < i1 && ScanTriangleSetUp::Inside(edge, k + 1.5, y) == first)
       {
-        enter(i, j, true);
+        ++k;
       }
-      for (int i = backLo; i <= backHi; ++i)
+      while (k > i0 && ScanTriangleSetUp::Inside(edge, k + 0.5, y) != first)
       {
-        enter(i, j, false);
+        --k;
       }
+      // Holds on [i0, k] and fails on [k + 1, i1], or the other way round.
+      int& lo = first ? backLo : frontLo;
+      int& hi = first ? frontHi : backHi;
+      lo = std::max(lo, k + 1);
+      hi = std::min(hi, k);
     }
   }
 
-  // Integrates every pixel of the box that the current cell's front and back faces both cover.
-  vtkIdType Composite(ThreadState& ts, const int box[4])
+  // Writes the triangle's values over pixels [lo, hi] of row j into the front or back buffers
+  // (indexed from x0). A pixel a face turned the same way already covers (a slightly non-convex
+  // cell) keeps the outermost of the two: the nearer front, the farther back.
+  void Fill(ThreadState& ts, ScanTriangleSetUp& tri, const vtkIdType* ids, const double* s, int j,
+    int x0, int lo, int hi, bool front)
   {
-    vtkIdType segments = 0;
-    for (int j = box[2]; j <= box[3]; ++j)
+    if (!tri.Ready)
     {
-      if (!this->Owns(ts, j))
+      this->SetUpPlanes(tri, ids, s);
+    }
+    const double y = j + 0.5;
+    const double invW0 = tri.InvW.C + tri.InvW.Y * y, invWX = tri.InvW.X;
+    const double sw0 = tri.SW.C + tri.SW.Y * y, swX = tri.SW.X;
+    const double t0 = tri.T.C + tri.T.Y * y, tX = tri.T.X;
+    const bool parallel = this->View.Parallel;
+    double* __restrict invW = (front ? ts.FrontInvW : ts.BackInvW).data() - x0;
+    double* __restrict sw = (front ? ts.FrontSW : ts.BackSW).data() - x0;
+    double* __restrict dist = (front ? ts.FrontT : ts.BackT).data() - x0;
+    unsigned char* __restrict set = (front ? ts.FrontSet : ts.BackSet).data() - x0;
+    bool overlap = false;
+    for (int i = lo; i <= hi; ++i)
+    {
+      overlap = overlap || set[i] != 0;
+    }
+    if (!overlap)
+    {
+      for (int i = lo; i <= hi; ++i)
+      {
+        const double x = i + 0.5;
+        invW[i] = invW0 + invWX * x;
+        sw[i] = sw0 + swX * x;
+        set[i] = 1;
+      }
+      if (parallel)
+      {
+        for (int i = lo; i <= hi; ++i)
+        {
+          dist[i] = t0 + tX * (i + 0.5);
+        }
+      }
+      return;
+    }
+    const double* rayScale = parallel ? nullptr : ts.RayScale.data() + this->Local(ts, 0, j);
+    auto distance = [&](double iw, double t, int i) {
+      return parallel ? t : (1.0 / iw - this->EyeW) * rayScale[i];
+    };
+    for (int i = lo; i <= hi; ++i)
+    {
+      const double x = i + 0.5;
+      const double iw = invW0 + invWX * x;
+      const double t = parallel ? t0 + tX * x : 0.0;
+      if (set[i])
+      {
+        const double mine = distance(iw, t, i);
+        const double theirs = distance(invW[i], dist[i], i);
+        if (front ? !(mine < theirs) : !(mine > theirs))
+        {
+          continue;
+        }
+      }
+      invW[i] = iw;
+      sw[i] = sw0 + swX * x;
+      dist[i] = t;
+      set[i] = 1;
+    }
+  }
+
+  // The row's segments, [lo, hi] from the box's first column (at: its first pixel in the
+  // thread's buffers): the scalar at entry and exit and the length between them, cut at opaque
+  // geometry, and for a linear cell the optical depths a and c at its ends. Where the cell does
+  // not integrate a pixel (not covered front and back, nothing left of the segment, or the
+  // pixel's transmittance at the stop) the length and depths are 0 and the scalars the piece's
+  // base, so that the kernels need not test. Returns the largest a + c (0 for a cell that is not
+  // linear).
+  double RowSamples(ThreadState& ts, std::size_t at, int lo, int hi, const CellTransfer& transfer)
+  {
+    const bool parallel = this->View.Parallel;
+    const double eyeW = this->EyeW;
+    const double stop = this->StopTransmittance;
+    const double base = transfer.Base;
+    const double tau0 = transfer.Extinction, tauSlope = transfer.ExtinctionSlope;
+    const double* __restrict rayScale = parallel ? nullptr : ts.RayScale.data() + at;
+    const double* __restrict opaque = ts.OpaqueT.empty() ? nullptr : ts.OpaqueT.data() + at;
+    const double* __restrict trans = ts.Transmittance.data() + at;
+    const double* __restrict fInvW = ts.FrontInvW.data();
+    const double* __restrict fSW = ts.FrontSW.data();
+    const double* __restrict fT = ts.FrontT.data();
+    const double* __restrict bInvW = ts.BackInvW.data();
+    const double* __restrict bSW = ts.BackSW.data();
+    const double* __restrict bT = ts.BackT.data();
+    const unsigned char* __restrict fSet = ts.FrontSet.data();
+    const unsigned char* __restrict bSet = ts.BackSet.data();
+    double* __restrict sFront = ts.SFront.data();
+    double* __restrict sBack = ts.SBack.data();
+    double* __restrict length = ts.Length.data();
+    double* __restrict depthFront = ts.DepthFront.data();
+    double* __restrict depthBack = ts.DepthBack.data();
+    double deepest = 0.0;
+    for (int i = lo; i <= hi; ++i)
+    {
+      const double wf = 1.0 / fInvW[i];
+      const double wb = 1.0 / bInvW[i];
+      double sf = fSW[i] * wf;
+      double sb = bSW[i] * wb;
+      const double tf = parallel ? fT[i] : (wf - eyeW) * rayScale[i];
+      double tb = parallel ? bT[i] : (wb - eyeW) * rayScale[i];
+      bool live = fSet[i] != 0 && bSet[i] != 0 && trans[i] > stop && tb > tf;
+      if (opaque)
+      {
+        // Selects, not branches, so that the loop vectorizes; every operand stays finite.
+        const double o = opaque[i];
+        live = live && o > tf;
+        const bool cut = live && o < tb;
+        const double end = cut ? o : tb;
+        sb = cut ? sf + (sb - sf) * (end - tf) / (tb - tf) : sb;
+        tb = end;
+      }
+      const double d = live ? tb - tf : 0.0;
+      sf = live ? sf : base;
+      sb = live ? sb : base;
+      const double a = std::max(0.0, tau0 + (sf - base) * tauSlope) * d;
+      const double c = std::max(0.0, tau0 + (sb - base) * tauSlope) * d;
+      length[i] = d;
+      sFront[i] = sf;
+      sBack[i] = sb;
+      depthFront[i] = a;
+      depthBack[i] = c;
+      deepest = std::max(deepest, a + c);
+    }
+    return transfer.Linear ? deepest : 0.0;
+  }
+
+  // A row of a cell that is not thin: each segment exactly, over the cell's piece of the
+  // transfer function where it has one (LinearSegmentWeights), else split at the nodes inside
+  // (IntegrateLinearSegment).
+  vtkIdType ExactRow(const RowJob& job, int lo, int hi) const
+  {
+    const CellTransfer& t = *job.Transfer;
+    vtkIdType segments = 0;
+    for (int i = lo; i <= hi; ++i)
+    {
+      const double length = job.Length[i];
+      if (!(length > 0.0))
       {
         continue;
       }
-      for (int i = box[0]; i <= box[1]; ++i)
+      double seg[4];
+      double transmittance;
+      if (t.Linear && this->Settings.Tolerance > 0.0)
       {
-        const std::size_t at = this->Local(ts, i, j);
-        if (ts.FrontStamp[at] == ts.Stamp && ts.BackStamp[at] == ts.Stamp)
+        double rgbF[3], rgbB[3], tau;
+        t.Evaluate(job.SFront[i], rgbF, tau);
+        t.Evaluate(job.SBack[i], rgbB, tau);
+        const SegmentWeights<double> w =
+          LinearSegmentWeights<double>(job.DepthFront[i], job.DepthBack[i]);
+        for (int k = 0; k < 3; ++k)
         {
-          segments += this->IntegratePixel(ts, i, j, at, ts.Front[at], ts.Back[at]);
+          seg[k] = rgbF[k] * w.Front + rgbB[k] * w.Back;
         }
+        seg[3] = w.Opacity;
+        transmittance = w.Transmittance;
       }
+      else
+      {
+        IntegrateLinearSegment(this->TF, job.SFront[i], job.SBack[i], length, seg);
+        transmittance = 1.0 - seg[3];
+      }
+      const double trans = job.Transmittance[i];
+      job.Red[i] += trans * seg[0];
+      job.Green[i] += trans * seg[1];
+      job.Blue[i] += trans * seg[2];
+      job.Alpha[i] += trans * seg[3];
+      job.Transmittance[i] = trans * transmittance;
+      ++segments;
     }
     return segments;
   }
@@ -644,11 +1034,12 @@ private:
     }
   }
 
-  // The segment from `front` to `back` on the ray of pixel (i, j), cut at opaque geometry,
-  // integrated and composited over the pixel. Returns 1 when a segment was integrated.
-  int IntegratePixel(ThreadState& ts, int i, int j, std::size_t at, Sample front, Sample back)
+  // The segment from `front` to `back` on the ray of pixel `at`, cut at opaque geometry,
+  // integrated exactly and composited under what lies in front. Returns 1 when a segment was
+  // integrated.
+  int IntegratePixel(ThreadState& ts, std::size_t at, Sample front, Sample back)
   {
-    if (!(back.T > front.T))
+    if (!(back.T > front.T) || !(ts.Transmittance[at] > this->StopTransmittance))
     {
       return 0;
     }
@@ -667,12 +1058,12 @@ private:
     }
     double seg[4];
     IntegrateLinearSegment(this->TF, front.S, back.S, back.T - front.T, seg);
-    double* dst = this->Image.data() + 4 * (static_cast<std::size_t>(j) * this->View.Width + i);
-    const double zeta = 1.0 - seg[3];
-    for (int k = 0; k < 4; ++k)
-    {
-      dst[k] = seg[k] + zeta * dst[k];
-    }
+    const double trans = ts.Transmittance[at];
+    ts.Red[at] += trans * seg[0];
+    ts.Green[at] += trans * seg[1];
+    ts.Blue[at] += trans * seg[2];
+    ts.Alpha[at] += trans * seg[3];
+    ts.Transmittance[at] = trans * (1.0 - seg[3]);
     return 1;
   }
 
@@ -760,7 +1151,7 @@ private:
           front.S = front.S + f * (back.S - front.S);
           front.T = tNear;
         }
-        segments += this->IntegratePixel(ts, i, j, this->Local(ts, i, j), front, back);
+        segments += this->IntegratePixel(ts, this->Local(ts, i, j), front, back);
       }
     }
     return segments;
@@ -815,9 +1206,35 @@ private:
   double Inverse[16];
   double Guard;
   double EyeW = 0.0; // perspective: w of the eye, which every ray starts from
+  double SeriesTolerance = 0.0;
+  double StopTransmittance = 0.0;
+  // The deepest a + c each series order meets SeriesTolerance at (-1: none; increasing with the
+  // order), and each opacity degree its 2^-52.
+  double ThinDepthLimit[kThinMaxOrder + 1];
+  double OpacityDepthLimit[kThinOpacityDegreeCount];
   std::vector<ProjectedPoint> Projected;
   std::atomic<bool> Aborted{ false };
 };
+}
+
+ImageErrorBudget BudgetOf(const LinearTransferFunction& tf, double tolerance)
+{
+  ImageErrorBudget budget;
+  if (!(tolerance > 0.0))
+  {
+    return budget;
+  }
+  double largest = 1.0;
+  for (const auto* channel : { &tf.Red, &tf.Green, &tf.Blue })
+  {
+    for (double c : *channel)
+    {
+      largest = std::max(largest, std::fabs(c));
+    }
+  }
+  budget.SeriesRelative = 0.5 * tolerance / largest;
+  budget.StopTransmittance = 0.5 * tolerance / largest;
+  return budget;
 }
 
 RasterStatistics RasterizeCells(const RasterMesh& mesh, const vtkIdType* order, vtkIdType n,

@@ -34,6 +34,7 @@ struct RasterStatistics
   vtkIdType CellsCulled = 0;       // wholly before the near plane or outside the image
   vtkIdType CellsUndrawable = 0;   // a type without a face table (the mapper decomposes first)
   vtkIdType SegmentsIntegrated = 0;
+  vtkIdType SegmentsThin = 0;      // of those, by a cell's fixed thin series (ThinSegmentWeights)
 };
 
 struct RasterSettings
@@ -45,11 +46,29 @@ struct RasterSettings
   // pixels found per row from the edges' crossings, the same pixels as the one-by-one test);
   // narrower ones test every pixel. The tests set it beyond the image to compare the two.
   int MinimumSpanWidth = 7;
+  // The largest error per channel of the premultiplied image allowed for speed, absolute (the
+  // image's colours and opacity are at most 1 where the transfer function's colours are): half to
+  // the thin-segment series, whose order each cell chooses so that its truncation is below that
+  // share relative to each segment's colour, half to rays whose transmittance has fallen below
+  // the other share, which take no more segments. 0: every segment by the exact integral
+  // (IntegrateLinearSegment) and every ray to its end.
+  double Tolerance = 1e-6;
   // Called on the calling thread between cells (every 1024): Abort returning true stops every
   // thread (the image is then partial); Progress gets the fraction of the cells done.
   std::function<bool()> Abort;
   std::function<void(double)> Progress;
 };
+
+// How RasterSettings::Tolerance is spent for a transfer function whose largest colour channel
+// is C: the series' relative truncation and the stopping transmittance are each
+// Tolerance / (2 max(1, C)), so that the colour error is at most Tolerance and the opacity's at
+// most half of it (0 and 0 for Tolerance 0).
+struct ImageErrorBudget
+{
+  double SeriesRelative = 0.0;
+  double StopTransmittance = 0.0;
+};
+ImageErrorBudget BudgetOf(const LinearTransferFunction& tf, double tolerance);
 
 // Projects the cells `order[0..n)` (back to front) and composites them into `rgba` (Width x Height
 // x 4, premultiplied, row 0 at the bottom), which holds what lies behind them (zeros to start).

@@ -210,6 +210,9 @@ struct ZooRenderFrames
   // zoo: a copy of the mapper's float image of the first frame (the EXR), and its facts then.
   vtkSmartPointer<vtkImageData> MapperImage;
   Json::Value MapperStats;
+  // zoo: the mapper's own times and segments of every frame (the stats' median_* of frames 2..N).
+  std::vector<double> SortSeconds, ProjectionSeconds, Segments;
+  int Threads = 0;
   Json::Value Camera; // of the first frame, for reproducing the view elsewhere (e.g. ParaView)
   // The resident set before the first render (libraries, the input and what the peer prepared
   // from it) and its peak during the renders (exact where the kernel lets the high-water mark be
@@ -255,11 +258,13 @@ void RecordZooFrame(const ZooRenderView& view, ZooRenderFrames& frames)
   m["threads"] = zoo->GetNumberOfThreads();
   m["overlap"] = zoo->GetOverlapSortAndProjection();
   m["fragment_colors"] = zoo->GetFragmentColors();
+  m["tolerance"] = zoo->GetIntegrationTolerance();
   m["cells_drawn"] = static_cast<Json::Int64>(zoo->GetNumberOfCellsDrawn());
   m["cells_traced"] = static_cast<Json::Int64>(zoo->GetNumberOfCellsTraced());
   m["cells_transparent"] = static_cast<Json::Int64>(zoo->GetNumberOfTransparentCells());
   m["cells_culled"] = static_cast<Json::Int64>(zoo->GetNumberOfCulledCells());
   m["segments"] = static_cast<Json::Int64>(zoo->GetNumberOfSegments());
+  m["thin_segments"] = static_cast<Json::Int64>(zoo->GetNumberOfThinSegments());
   m["decomposition_s"] = zoo->GetDecompositionSeconds();
   m["sort_s"] = zoo->GetSortSeconds();
   m["projection_s"] = zoo->GetProjectionSeconds();
@@ -277,6 +282,57 @@ void RecordZooFrame(const ZooRenderView& view, ZooRenderFrames& frames)
     m["sort_used"] = sort->GetLastSortMode() == vtkZooVisibilitySort::Sxmpvo ? "sxmpvo" : "mpvo";
     m["cells_in_cycles"] = static_cast<Json::Int64>(sort->GetNumberOfCellsInCycles());
   }
+}
+
+// zoo: the mapper's sort and projection seconds and segments of the frame just rendered.
+void RecordZooTimes(const ZooRenderView& view, ZooRenderFrames& frames)
+{
+  vtkVolume* volume = vtkVolume::SafeDownCast(view.Renderer->GetVolumes()->GetItemAsObject(0));
+  auto* zoo = volume ? vtkZooProjectedCellMapper::SafeDownCast(volume->GetMapper()) : nullptr;
+  if (!zoo)
+  {
+    return;
+  }
+  frames.SortSeconds.push_back(zoo->GetSortSeconds());
+  frames.ProjectionSeconds.push_back(zoo->GetProjectionSeconds());
+  frames.Segments.push_back(static_cast<double>(zoo->GetNumberOfSegments()));
+  frames.Threads = zoo->GetNumberOfThreads();
+}
+
+// The median of frames 2..N of a per-frame series (the first frame's value for one frame).
+double MedianOfLaterFrames(const std::vector<double>& v)
+{
+  return v.size() > 1 ? Median(std::vector<double>(v.begin() + 1, v.end()))
+                      : (v.empty() ? 0.0 : v.front());
+}
+
+// zoo: the per-frame series and their medians into the stats' zoo object. ns_per_segment is the
+// projection's core time per ray segment: its wall time times its threads over the segments.
+void AddZooFrameStats(const ZooRenderFrames& frames, Json::Value& m)
+{
+  if (frames.Segments.empty())
+  {
+    return;
+  }
+  auto series = [](const std::vector<double>& v) {
+    Json::Value a(Json::arrayValue);
+    for (double x : v)
+    {
+      a.append(x);
+    }
+    return a;
+  };
+  m["frame_sort_s"] = series(frames.SortSeconds);
+  m["frame_projection_s"] = series(frames.ProjectionSeconds);
+  m["frame_segments"] = series(frames.Segments);
+  const double sort = MedianOfLaterFrames(frames.SortSeconds);
+  const double projection = MedianOfLaterFrames(frames.ProjectionSeconds);
+  const double segments = MedianOfLaterFrames(frames.Segments);
+  m["median_sort_s"] = sort;
+  m["median_projection_s"] = projection;
+  m["median_segments"] = segments;
+  m["segments_per_second"] = projection > 0.0 ? segments / projection : 0.0;
+  m["ns_per_segment"] = segments > 0.0 ? 1e9 * projection * frames.Threads / segments : 0.0;
 }
 
 // The camera as the stats give it: enough to set up the same view in another program.
@@ -330,6 +386,7 @@ void RenderFrames(
       camera->OrthogonalizeViewUp();
     }
     frames.Seconds.push_back(TimedRender(view, options.Mapper));
+    RecordZooTimes(view, frames);
     if (f == 0)
     {
       RecordZooFrame(view, frames);
@@ -418,6 +475,7 @@ void WriteStats(const ZooRenderOptions& options, const ZooRenderInput& input,
   if (!frames.MapperStats.isNull())
   {
     stats["zoo"] = frames.MapperStats;
+    AddZooFrameStats(frames, stats["zoo"]);
   }
   stats["input"] = input.Path;
   stats["array"] = scalars.Name;
@@ -498,6 +556,7 @@ void UseVisibilitySort(const ZooRenderOptions& options, const ZooRenderVolume& v
                                            : vtkZooProjectedCellMapper::PROJECTION_AUTO);
     zoo->SetOverlapSortAndProjection(options.Overlap);
     zoo->SetFragmentColors(options.FragmentColors);
+    zoo->SetIntegrationTolerance(options.Tolerance);
     if (options.PlanarityGiven)
     {
       zoo->GetDecomposition()->SetPlanarityTolerance(options.Planarity);
@@ -553,6 +612,10 @@ int main(int argc, char* argv[])
   if (options.PlanarityGiven && options.Mapper != "zoo")
   {
     Fail("--planarity applies to zoo");
+  }
+  if (options.ToleranceGiven && options.Mapper != "zoo")
+  {
+    Fail("--tolerance applies to zoo");
   }
   if (options.Sort.empty())
   {

@@ -137,6 +137,9 @@ std::string ZooRenderUsage()
        "  --planarity T       zoo's decomposition: a quad face is non-planar (its cell split)\n"
        "                      when its diagonals pass farther apart than T x the longer one,\n"
        "                      0 <= T <= 1 (default 1e-3, vtkZooCellDecomposition's)\n"
+       "  --tolerance T       zoo in software: the largest error per channel of the float\n"
+       "                      image traded for speed, 0 <= T <= 1 (default 1e-6; 0: every\n"
+       "                      segment exact and every ray to its end)\n"
        "  --help              this text\n"
        "The images are those of the first frame; with --frames N > 1 the stats give the median\n"
        "of frames 2..N as median_frame_s. NaN or infinite scalars are reported and drawn\n"
@@ -173,7 +176,8 @@ bool ZooParseRenderOptions(int argc, char* argv[], ZooRenderOptions& o, std::str
       arg == "--elevation" || arg == "--zoom" || arg == "--dolly" || arg == "--background" ||
       arg == "--tf" || arg == "--output" || arg == "--exr" || arg == "--stats" ||
       arg == "--window" || arg == "--sort" || arg == "--projection" || arg == "--threads" ||
-      arg == "--overlap" || arg == "--fragment-colors" || arg == "--planarity")
+      arg == "--overlap" || arg == "--fragment-colors" || arg == "--planarity" ||
+      arg == "--tolerance")
     {
       if (!value(v))
       {
@@ -323,6 +327,15 @@ bool ZooParseRenderOptions(int argc, char* argv[], ZooRenderOptions& o, std::str
           return false;
         }
         o.PlanarityGiven = true;
+      }
+      else if (arg == "--tolerance")
+      {
+        if (!ParseDouble(v, o.Tolerance) || !(o.Tolerance >= 0.0 && o.Tolerance <= 1.0))
+        {
+          error = "bad --tolerance '" + v + "': expected a number from 0 to 1";
+          return false;
+        }
+        o.ToleranceGiven = true;
       }
       else if (arg == "--fragment-colors")
       {

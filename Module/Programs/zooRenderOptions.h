@@ -34,6 +34,8 @@ struct ZooRenderOptions
   bool FragmentColorsGiven = false;
   double Planarity = 1e-3; // --planarity T (zoo only): the decomposition's planarity tolerance
   bool PlanarityGiven = false;
+  double Tolerance = 1e-6; // --tolerance T (zoo only): the software projection's error budget
+  bool ToleranceGiven = false;
   int Threads = 0;                // --threads N (zoo only; 0: the hardware's concurrency)
   bool Help = false;              // --help
 };

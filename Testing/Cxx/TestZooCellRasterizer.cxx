@@ -255,6 +255,85 @@ int TestZooCellRasterizer(int, char*[])
     }
   }
 
+  // The tolerance: the image within RasterSettings::Tolerance per channel of the exact one
+  // (Tolerance 0: every segment by the exact integral, every ray to its end), the thin series
+  // used for most segments, and rays that saturate stopped. A jittered box of tetrahedra and a
+  // ramp with breakpoints inside the cells' ranges, thin and thick cells (extinction x1, x30).
+  {
+    BoxMesh box = MakeBox(6, 5, 4, true, 0.2);
+    std::uint32_t seed = 777;
+    auto jitter = [&seed]() {
+      seed = seed * 1664525u + 1013904223u;
+      return (static_cast<double>(seed >> 8) / 16777216.0 - 0.5) * 0.04;
+    };
+    for (std::size_t p = 0; p < box.Scalars.size(); ++p)
+    {
+      double* x = &box.Points[3 * p];
+      for (int k = 0; k < 3; ++k)
+      {
+        const bool onBoundary = x[k] == 0.0 || std::abs(x[k] - box.Size[k]) < 1e-12;
+        x[k] += onBoundary ? 0.0 : jitter();
+      }
+      box.Scalars[p] = 0.6 * x[0] + 0.3 * x[1] + 0.5 * x[2];
+    }
+    const zoo::RasterMesh mesh = box.View();
+    const std::vector<vtkIdType> order = Identity(mesh.NumberOfCells);
+    Scene scene;
+    scene.Camera->SetFocalPoint(0.6, 0.5, 0.4);
+    scene.Camera->SetPosition(2.9, -1.7, 2.1);
+    scene.Camera->SetViewUp(0, 0, 1);
+    scene.Camera->SetClippingRange(0.5, 10.0);
+    scene.Update(120, 100);
+    for (double scale : { 1.0, 30.0 })
+    {
+      zoo::LinearTransferFunction ramp;
+      ramp.Values = { 0.0, 0.35, 0.7, 1.2 };
+      ramp.Red = { 0.1, 0.9, 0.2, 1.0 };
+      ramp.Green = { 0.2, 0.4, 0.8, 0.1 };
+      ramp.Blue = { 0.9, 0.1, 0.5, 0.3 };
+      ramp.Extinction = { 0.5 * scale, 3.0 * scale, 1.0 * scale, 6.0 * scale };
+      zoo::RasterSettings settings;
+      settings.Tolerance = 0.0;
+      std::vector<double> exact;
+      const zoo::RasterStatistics exactStats =
+        zoo::RasterizeCells(mesh, order.data(), mesh.NumberOfCells, ramp, scene.View, settings, exact);
+      ZOO_CHECK(exactStats.SegmentsThin == 0, "tolerance 0: no thin series");
+      int covered = 0;
+      for (std::size_t p = 3; p < exact.size(); p += 4)
+      {
+        covered += exact[p] > 0.01 ? 1 : 0;
+      }
+      ZOO_CHECK(covered > 2000, "the box covers the image");
+      for (double tolerance : { 1e-6, 1e-4, 1e-2 })
+      {
+        settings.Tolerance = tolerance;
+        settings.Threads = 2;
+        std::vector<double> fast;
+        const zoo::RasterStatistics stats =
+          zoo::RasterizeCells(mesh, order.data(), mesh.NumberOfCells, ramp, scene.View, settings, fast);
+        double worst = 0.0;
+        for (std::size_t k = 0; k < fast.size(); ++k)
+        {
+          worst = std::max(worst, std::fabs(fast[k] - exact[k]));
+        }
+        std::cout << "extinction x" << scale << ", tolerance " << tolerance << ": largest error "
+                  << worst << ", " << stats.SegmentsThin << " of " << stats.SegmentsIntegrated
+                  << " segments thin (exact: " << exactStats.SegmentsIntegrated << ")\n";
+        ZOO_CHECK(worst <= tolerance, "the image within the tolerance of the exact one");
+        if (scale == 1.0)
+        {
+          ZOO_CHECK(stats.SegmentsThin > stats.SegmentsIntegrated / 4, "the thin series is used");
+        }
+        else
+        {
+          // Thick cells: few segments are thin (a + c <= 2); most rays saturate.
+          ZOO_CHECK(stats.SegmentsIntegrated < exactStats.SegmentsIntegrated,
+            "saturated rays take no more segments");
+        }
+      }
+    }
+  }
+
   // A NaN scalar makes its cells transparent, and they are counted.
   {
     BoxMesh box = MakeBox(2, 1, 1, false, 1.0);
