@@ -18,6 +18,13 @@ set(private_headers
   zooPsiTable.h
   zooSegmentIntegral.h)
 
+# The software projection's row loops select between lanes instead of branching (every operand
+# finite in every lane); compilers vectorize such loops only when floating-point operations may be
+# taken not to trap.
+if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(zooCellRasterizer.cxx PROPERTIES COMPILE_OPTIONS "-fno-trapping-math")
+endif ()
+
 vtk_module_add_module(ZooVolume::Rendering
   CLASSES ${classes}
   SOURCES ${sources}

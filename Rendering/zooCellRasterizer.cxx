@@ -11,13 +11,37 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <condition_variable>
 #include <limits>
+#include <mutex>
+
+// The row loops are compiled twice: for the instruction set the library is built for, and, on
+// x86 with GCC or Clang, for AVX2 with FMA, taken at run time where the processor has them (the
+// same code, four doubles a step instead of two). Only the loops: the coverage tests stay in the
+// baseline code, so that every pixel's coverage is decided by the same instructions everywhere.
+#if (defined(__GNUC__) || defined(__clang__)) && (defined(__x86_64__) || defined(__i386__))
+#define ZOO_HAVE_AVX2_KERNELS 1
+#define ZOO_TARGET_AVX2 __attribute__((target("avx2,fma")))
+#else
+#define ZOO_HAVE_AVX2_KERNELS 0
+#endif
 
 namespace zoo
 {
 namespace
 {
 constexpr int MaxCellPoints = 12;
+
+// Whether this processor runs the AVX2 row loops.
+bool HaveAVX2()
+{
+#if ZOO_HAVE_AVX2_KERNELS
+  static const bool have = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  return have;
+#else
+  return false;
+#endif
+}
 constexpr int MaxCellTriangles = 32; // 8 faces of up to 6 corners: at most 4 triangles each
 
 // A hint to fetch the cache line at p; the cells come in visibility order, so their types, ids,
@@ -31,6 +55,19 @@ inline void Prefetch(const void* p)
 #endif
 }
 
+// floor and ceil of a pixel coordinate inside the guard band (|x| < 2^30), without the library
+// call they take where the processor has no rounding instruction.
+inline int FloorToInt(double x)
+{
+  const int i = static_cast<int>(x); // towards zero
+  return i - (x < i ? 1 : 0);
+}
+inline int CeilToInt(double x)
+{
+  const int i = static_cast<int>(x);
+  return i + (x > i ? 1 : 0);
+}
+
 // Per-pixel entry or exit of the current cell: the distance along the ray and the scalar there.
 struct Sample
 {
@@ -38,32 +75,46 @@ struct Sample
   double S;
 };
 
-// One triangle of a cell's faces, set up for scan conversion.
+// An edge of a cell's face triangles in its fixed direction (the corner of lower point id first),
+// shared by the triangles on it. Its test at pixel centre (x, y), DX (y - Y0) - DY (x - X0) > 0 or
+// = 0 with the top-left rule on that direction, is the one test of coverage: the two triangles
+// sharing an edge (in this cell and in its neighbour) decide each pixel on it identically, bit
+// for bit. Along a row the test is monotone in x (x - X0, its product with DY and the difference
+// from the row's term are each monotone under rounding), so it holds on a half-line of pixels.
+struct ScreenEdge
+{
+  int From, To;   // the cell's corners
+  double X0, Y0, DX, DY;
+  double Slope;   // dx/dy, for the guess of the crossing
+  bool Inclusive; // a pixel exactly on the edge counts as left of the fixed direction
+  // Of the current row: the test has its value at the box's first column, First, up to column K
+  // and the other value after it.
+  bool First;
+  int K;
+  // Over the rows of the cell's box: how near to the guessed crossing a pixel centre must lie to
+  // be tested (EdgeRow; +inf: always), and the rows of the triangles on the edge.
+  double Margin;
+  int J0, J1;
+
+  bool Left(double x, double y) const
+  {
+    const double value = this->DX * (y - this->Y0) - this->DY * (x - this->X0);
+    return value > 0.0 || (value == 0.0 && this->Inclusive);
+  }
+};
+
+// One triangle of a cell's faces, set up for scan conversion: its edges (into the cell's edge
+// list) and whether it runs each against the edge's fixed direction. A pixel is covered turned
+// towards the eye (front) when it is on the triangle's side of all three edges, turned away
+// (back) when of none.
 struct ScanTriangleSetUp
 {
-  struct Edge
-  {
-    double X0, Y0, DX, DY;
-    double Slope;   // dx/dy, for the guess of a span's end
-    bool Inclusive; // a pixel exactly on the edge counts as left of its fixed direction
-    bool Reversed;  // the triangle runs the edge against its fixed direction
-  };
-  Edge Edges[3];
-  int Corner[3];   // the cell's corners a, b, c
+  int Edge[3];
+  bool Reversed[3];
+  int Corner[3];      // the cell's corners a, b, c
   int I0, I1, J0, J1; // the pixels of the cell's box it may cover
-  bool Spans;      // wide enough to be scanned by spans
-  bool Ready;      // the planes below are set up (at the first row it covers)
+  bool Ready;         // the planes below are set up (at the first row it covers)
   Plane2 InvW, SW, T; // 1/w, scalar/w and (parallel) the distance, affine on the screen
-
-  // Whether pixel centre (x, y) is on the triangle's side of edge e, as the triangle runs it
-  // (the one test of coverage: a pixel is covered when all three hold, front face, or none,
-  // back face).
-  static bool Inside(const Edge& e, double x, double y)
-  {
-    const double value = e.DX * (y - e.Y0) - e.DY * (x - e.X0);
-    const bool onLeft = value > 0.0 || (value == 0.0 && e.Inclusive);
-    return onLeft != e.Reversed;
-  }
 };
 
 // The inputs of one row of a cell's pixels, [lo, hi] of the row buffers: per pixel the scalar at
@@ -71,16 +122,16 @@ struct ScanTriangleSetUp
 // the thread's image planes offset so that the row buffer's index is theirs too.
 struct RowJob
 {
-  const double* __restrict SFront;
-  const double* __restrict SBack;
-  const double* __restrict Length;
-  const double* __restrict DepthFront; // a = extinction at entry x length (linear cells)
-  const double* __restrict DepthBack;  // c, likewise at exit
-  double* __restrict Red;
-  double* __restrict Green;
-  double* __restrict Blue;
-  double* __restrict Alpha;
-  double* __restrict Transmittance;
+  const double* SFront;
+  const double* SBack;
+  const double* Length;
+  const double* DepthFront; // a = extinction at entry x length (linear cells)
+  const double* DepthBack;  // c, likewise at exit
+  double* Red;
+  double* Green;
+  double* Blue;
+  double* Alpha;
+  double* Transmittance;
   const CellTransfer* Transfer;
 };
 
@@ -88,71 +139,134 @@ struct RowJob
 // degree K (ThinSegmentWeights), composited front to back; straight-line code over the row, so
 // that the compiler vectorizes it. A pixel of length 0 adds exactly nothing (a = c = 0 gives
 // Front = Back = Opacity = 0). Returns the segments integrated.
+// The loop itself: restrict on parameters (which compilers honour, unlike on locals or members)
+// lets it vectorize without run-time alias checks.
 template <int N, int K>
-vtkIdType ThinRow(const RowJob& job, int lo, int hi)
+ZOO_ALWAYS_INLINE double ThinRowLoop(const CellTransfer& t, const double* __restrict sFront,
+  const double* __restrict sBack, const double* __restrict lengths,
+  const double* __restrict depthFront, const double* __restrict depthBack, double* __restrict red,
+  double* __restrict green, double* __restrict blue, double* __restrict alpha,
+  double* __restrict transmittance, int lo, int hi)
 {
-  const CellTransfer& t = *job.Transfer;
   const double base = t.Base;
   const double r0 = t.Rgb[0], g0 = t.Rgb[1], b0 = t.Rgb[2];
   const double rSlope = t.RgbSlope[0], gSlope = t.RgbSlope[1], bSlope = t.RgbSlope[2];
-  vtkIdType segments = 0;
+  double segments = 0.0; // a double sum, so that the loop vectorizes in one vector type
   for (int i = lo; i <= hi; ++i)
   {
-    const double length = job.Length[i];
-    const double sf = job.SFront[i] - base;
-    const double sb = job.SBack[i] - base;
-    const double a = job.DepthFront[i];
-    const double c = job.DepthBack[i];
+    const double sf = sFront[i] - base;
+    const double sb = sBack[i] - base;
+    const double a = depthFront[i];
+    const double c = depthBack[i];
     double front, back, opacity;
     ThinSegmentWeights<N, K>(a, c, front, back, opacity);
-    const double trans = job.Transmittance[i];
+    const double trans = transmittance[i];
     const double wf = trans * front, wb = trans * back;
-    job.Red[i] += wf * (r0 + sf * rSlope) + wb * (r0 + sb * rSlope);
-    job.Green[i] += wf * (g0 + sf * gSlope) + wb * (g0 + sb * gSlope);
-    job.Blue[i] += wf * (b0 + sf * bSlope) + wb * (b0 + sb * bSlope);
-    job.Alpha[i] += trans * opacity;
-    job.Transmittance[i] = trans * (1.0 - opacity);
-    segments += length > 0.0 ? 1 : 0;
+    red[i] += wf * (r0 + sf * rSlope) + wb * (r0 + sb * rSlope);
+    green[i] += wf * (g0 + sf * gSlope) + wb * (g0 + sb * gSlope);
+    blue[i] += wf * (b0 + sf * bSlope) + wb * (b0 + sb * bSlope);
+    alpha[i] += trans * opacity;
+    transmittance[i] = trans * (1.0 - opacity);
+    segments += lengths[i] > 0.0 ? 1.0 : 0.0;
   }
   return segments;
 }
 
+template <int N, int K>
+vtkIdType ThinRow(const RowJob& job, int lo, int hi)
+{
+  return static_cast<vtkIdType>(ThinRowLoop<N, K>(*job.Transfer, job.SFront, job.SBack, job.Length,
+    job.DepthFront, job.DepthBack, job.Red, job.Green, job.Blue, job.Alpha, job.Transmittance, lo,
+    hi));
+}
+
+#if ZOO_HAVE_AVX2_KERNELS
+template <int N, int K>
+ZOO_TARGET_AVX2 vtkIdType ThinRowAVX2(const RowJob& job, int lo, int hi)
+{
+  return static_cast<vtkIdType>(ThinRowLoop<N, K>(*job.Transfer, job.SFront, job.SBack, job.Length,
+    job.DepthFront, job.DepthBack, job.Red, job.Green, job.Blue, job.Alpha, job.Transmittance, lo,
+    hi));
+}
+#define ZOO_THIN_ROW(N, K) (avx2 ? &ThinRowAVX2<N, K> : &ThinRow<N, K>)
+#else
+#define ZOO_THIN_ROW(N, K) (&ThinRow<N, K>)
+#endif
+
 using RowKernel = vtkIdType (*)(const RowJob&, int, int);
 
 template <int N>
-RowKernel ThinRowOfDegree(int degreeIndex)
+RowKernel ThinRowOfDegree(int degreeIndex, bool avx2)
 {
   static_assert(kThinOpacityDegreeCount == 5, "one case per opacity degree");
+  (void)avx2;
   switch (degreeIndex)
   {
-    case 0: return &ThinRow<N, kThinOpacityDegrees[0]>;
-    case 1: return &ThinRow<N, kThinOpacityDegrees[1]>;
-    case 2: return &ThinRow<N, kThinOpacityDegrees[2]>;
-    case 3: return &ThinRow<N, kThinOpacityDegrees[3]>;
-    default: return &ThinRow<N, kThinOpacityDegrees[4]>;
+    case 0: return ZOO_THIN_ROW(N, kThinOpacityDegrees[0]);
+    case 1: return ZOO_THIN_ROW(N, kThinOpacityDegrees[1]);
+    case 2: return ZOO_THIN_ROW(N, kThinOpacityDegrees[2]);
+    case 3: return ZOO_THIN_ROW(N, kThinOpacityDegrees[3]);
+    default: return ZOO_THIN_ROW(N, kThinOpacityDegrees[4]);
   }
 }
 
-// The thin kernel of series order N (1 .. kThinMaxOrder) and opacity degree index K.
-RowKernel ThinRowKernel(int order, int degreeIndex)
+// The thin kernel of series order N (1 .. kThinMaxOrder) and opacity degree index K, in AVX2
+// when asked.
+RowKernel ThinRowKernel(int order, int degreeIndex, bool avx2)
 {
   static_assert(kThinMaxOrder == 12, "one case per series order");
   switch (order)
   {
-    case 1: return ThinRowOfDegree<1>(degreeIndex);
-    case 2: return ThinRowOfDegree<2>(degreeIndex);
-    case 3: return ThinRowOfDegree<3>(degreeIndex);
-    case 4: return ThinRowOfDegree<4>(degreeIndex);
-    case 5: return ThinRowOfDegree<5>(degreeIndex);
-    case 6: return ThinRowOfDegree<6>(degreeIndex);
-    case 7: return ThinRowOfDegree<7>(degreeIndex);
-    case 8: return ThinRowOfDegree<8>(degreeIndex);
-    case 9: return ThinRowOfDegree<9>(degreeIndex);
-    case 10: return ThinRowOfDegree<10>(degreeIndex);
-    case 11: return ThinRowOfDegree<11>(degreeIndex);
-    default: return ThinRowOfDegree<12>(degreeIndex);
+    case 1: return ThinRowOfDegree<1>(degreeIndex, avx2);
+    case 2: return ThinRowOfDegree<2>(degreeIndex, avx2);
+    case 3: return ThinRowOfDegree<3>(degreeIndex, avx2);
+    case 4: return ThinRowOfDegree<4>(degreeIndex, avx2);
+    case 5: return ThinRowOfDegree<5>(degreeIndex, avx2);
+    case 6: return ThinRowOfDegree<6>(degreeIndex, avx2);
+    case 7: return ThinRowOfDegree<7>(degreeIndex, avx2);
+    case 8: return ThinRowOfDegree<8>(degreeIndex, avx2);
+    case 9: return ThinRowOfDegree<9>(degreeIndex, avx2);
+    case 10: return ThinRowOfDegree<10>(degreeIndex, avx2);
+    case 11: return ThinRowOfDegree<11>(degreeIndex, avx2);
+    default: return ThinRowOfDegree<12>(degreeIndex, avx2);
   }
 }
+
+// Runs body(t) on `threads` threads, t = 0 on the calling thread; the body may call Sync(), a
+// barrier that every thread of the team must reach.
+class ThreadTeam
+{
+public:
+  explicit ThreadTeam(int threads)
+    : Threads(threads)
+  {
+  }
+  template <typename F>
+  void Run(F&& body)
+  {
+    ParallelFor(this->Threads, body);
+  }
+  void Sync()
+  {
+    std::unique_lock<std::mutex> lock(this->Mutex);
+    const std::size_t generation = this->Generation;
+    if (++this->Arrived == this->Threads)
+    {
+      this->Arrived = 0;
+      ++this->Generation;
+      this->Condition.notify_all();
+      return;
+    }
+    this->Condition.wait(lock, [&] { return generation != this->Generation; });
+  }
+
+private:
+  const int Threads;
+  int Arrived = 0;
+  std::size_t Generation = 0;
+  std::mutex Mutex;
+  std::condition_variable Condition;
+};
 
 class Projector
 {
@@ -188,20 +302,48 @@ public:
     {
       this->OpacityDepthLimit[k] = ThinOpacityDepthLimit(k);
     }
+    this->AVX2 = settings.WideVectors && HaveAVX2();
+    this->TileSize = std::max(1, settings.TileSize);
+    this->TilesX = (view.Width + this->TileSize - 1) / this->TileSize;
+    this->TilesY = (view.Height + this->TileSize - 1) / this->TileSize;
   }
 
+  // Projects order[0..n): in chunks of cells (front to back), each chunk binned by the screen
+  // tiles its cells' boxes overlap (the threads split the chunk's cells), then drawn tile by tile
+  // (the threads take tiles as they come), each tile's cells in order. A tile's pixels are then
+  // drawn by one thread at a time, in order, while they stay in its caches; every cell is set
+  // up once per tile it reaches, and the image does not depend on the number of threads.
   RasterStatistics Run(const vtkIdType* order, vtkIdType n)
   {
     const int threads = std::max(1, this->Settings.Threads);
     ProjectPoints(this->Mesh, this->View, threads, this->Projected);
-    std::vector<RasterStatistics> stats(threads);
-    // Worker 0 runs on the calling thread, the one that may poll Abort and report Progress.
-    ParallelFor(threads, [&](int t) { this->Worker(t, threads, order, n, stats[t]); });
-    RasterStatistics total = stats[0]; // cell counts are made by thread 0 alone
-    for (int t = 1; t < threads; ++t)
+    this->Order = order;
+    this->Count = n;
+    const std::size_t pixels = static_cast<std::size_t>(this->View.Width) * this->View.Height;
+    for (auto* plane : { &this->Red, &this->Green, &this->Blue, &this->Alpha })
     {
-      total.SegmentsIntegrated += stats[t].SegmentsIntegrated;
-      total.SegmentsThin += stats[t].SegmentsThin;
+      plane->assign(pixels, 0.0);
+    }
+    this->Transmittance.assign(pixels, 1.0);
+    this->Bins.assign(threads, Binning());
+    for (Binning& b : this->Bins)
+    {
+      b.Tiles.resize(static_cast<std::size_t>(this->TilesX) * this->TilesY);
+    }
+    std::vector<RasterStatistics> stats(threads);
+    ThreadTeam team(threads);
+    // Worker 0 runs on the calling thread, the one that may poll Abort and report Progress.
+    team.Run([&](int t) { this->Worker(team, t, threads, stats[t]); });
+    RasterStatistics total;
+    for (const RasterStatistics& s : stats)
+    {
+      total.CellsDrawn += s.CellsDrawn;
+      total.CellsTraced += s.CellsTraced;
+      total.CellsTransparent += s.CellsTransparent;
+      total.CellsCulled += s.CellsCulled;
+      total.CellsUndrawable += s.CellsUndrawable;
+      total.SegmentsIntegrated += s.SegmentsIntegrated;
+      total.SegmentsThin += s.SegmentsThin;
     }
     return total;
   }
@@ -221,219 +363,276 @@ private:
     }
   }
 
-  // --- per thread ---------------------------------------------------------------------------
+  // A cell of the current chunk that reaches the image: its box and whether it is scanned.
+  struct CellJob
+  {
+    vtkIdType Cell;
+    int Box[4];
+    bool Scan;
+  };
+
+  // What one thread binned of the current chunk: its cells, and per tile the indices of those
+  // reaching it, in order; the tiles it put something in.
+  struct Binning
+  {
+    std::vector<CellJob> Jobs;
+    std::vector<std::vector<std::uint32_t>> Tiles;
+    std::vector<int> Touched;
+  };
+
+  // One thread's scratch: a row of the current cell within its tile, indexed from the first
+  // column of the cell's box there: what its front and back faces give (1/w, scalar/w and,
+  // parallel, the distance), whether they cover the pixel, and the segment's samples.
   struct ThreadState
   {
-    int Index = 0;
-    int Count = 1;
-    // The composite of the owned pixels, front to back: premultiplied colour and opacity so far
-    // and the transmittance left.
-    std::vector<double> Red, Green, Blue, Alpha, Transmittance;
-    std::vector<double> OpaqueT;  // per owned pixel; +inf where nothing opaque
-    std::vector<double> RayScale; // perspective, per owned pixel: distance per unit of w
-    int OwnedRows = 0;
-    std::vector<std::ptrdiff_t> RowStart; // per image row: its first pixel in the buffers, or -1
-    std::vector<int> NextOwned;           // per image row: the first owned row at or after it
-    // One row of the current cell, indexed from its box's first column: what its front and back
-    // faces give (1/w, scalar/w and, parallel, the distance), whether they cover the pixel, and
-    // the segment's samples.
     std::vector<double> FrontInvW, FrontSW, FrontT, BackInvW, BackSW, BackT;
     std::vector<unsigned char> FrontSet, BackSet;
     std::vector<double> SFront, SBack, Length, DepthFront, DepthBack;
   };
 
-  bool Owns(const ThreadState& ts, int row) const { return ts.RowStart[row] >= 0; }
-
-  // Index of pixel (i, j) in the thread's buffers (j must be an owned row).
-  static std::size_t Local(const ThreadState& ts, int i, int j)
+  std::size_t Local(int i, int j) const
   {
-    return static_cast<std::size_t>(ts.RowStart[j]) + i;
+    return static_cast<std::size_t>(j) * this->View.Width + i;
   }
 
-  // Whether the thread owns a row of [j0, j1].
-  bool OwnsAny(const ThreadState& ts, int j0, int j1) const
-  {
-    return ts.NextOwned[j0] <= j1;
-  }
+  // The cell at `position` of the drawing sequence: front to back, so the order backwards.
+  vtkIdType CellAt(vtkIdType position) const { return this->Order[this->Count - 1 - position]; }
 
-  void Worker(int index, int count, const vtkIdType* order, vtkIdType n, RasterStatistics& stats)
+  void Worker(ThreadTeam& team, int index, int count, RasterStatistics& stats)
   {
     ThreadState ts;
-    ts.Index = index;
-    ts.Count = count;
-    const int stripes = (this->View.Height + this->Settings.StripeRows - 1) / this->Settings.StripeRows;
-    const int ownedStripes = (stripes + count - 1 - index) / count;
-    ts.OwnedRows = ownedStripes * this->Settings.StripeRows;
-    ts.RowStart.assign(this->View.Height, -1);
-    ts.NextOwned.assign(this->View.Height + 1, this->View.Height);
-    for (int j = 0; j < this->View.Height; ++j)
-    {
-      const int stripe = j / this->Settings.StripeRows;
-      if (stripe % count == index)
-      {
-        const int localRow = (stripe / count) * this->Settings.StripeRows + j % this->Settings.StripeRows;
-        ts.RowStart[j] = static_cast<std::ptrdiff_t>(localRow) * this->View.Width;
-      }
-    }
-    for (int j = this->View.Height - 1; j >= 0; --j)
-    {
-      ts.NextOwned[j] = ts.RowStart[j] >= 0 ? j : ts.NextOwned[j + 1];
-    }
-    const std::size_t pixels = static_cast<std::size_t>(ts.OwnedRows) * this->View.Width;
-    ts.Red.assign(pixels, 0.0);
-    ts.Green.assign(pixels, 0.0);
-    ts.Blue.assign(pixels, 0.0);
-    ts.Alpha.assign(pixels, 0.0);
-    ts.Transmittance.assign(pixels, 1.0);
     // Finite values to start with: a row's kernels read every pixel between its first and last
     // covered one, and where the cell covers none they only carry length 0.
-    const std::size_t width = static_cast<std::size_t>(this->View.Width);
-    for (auto* row : { &ts.FrontInvW, &ts.FrontSW, &ts.FrontT, &ts.BackInvW, &ts.BackSW, &ts.BackT,
-           &ts.SFront, &ts.SBack, &ts.Length, &ts.DepthFront, &ts.DepthBack })
+    const std::size_t width = static_cast<std::size_t>(this->TileSize);
+    for (auto* row : { &ts.FrontInvW, &ts.FrontSW, &ts.FrontT, &ts.BackInvW, &ts.BackSW,
+           &ts.BackT, &ts.SFront, &ts.SBack, &ts.Length, &ts.DepthFront, &ts.DepthBack })
     {
       row->assign(width, 1.0);
     }
     ts.FrontSet.assign(width, 0);
     ts.BackSet.assign(width, 0);
-    this->PrepareOpaque(ts);
-    this->PrepareRayScale(ts);
+    this->PrepareRows(team, index, count);
 
-    // Front to back (the order is back to front): a ray whose transmittance falls to the stop
-    // takes no more segments.
-    const bool countCells = index == 0;
-    for (vtkIdType done = 0; done < n; ++done)
+    const vtkIdType chunk = std::max<vtkIdType>(1, this->Settings.ChunkCells);
+    Binning& mine = this->Bins[index];
+    for (vtkIdType start = 0; start < this->Count; start += chunk)
     {
-      const vtkIdType k = n - 1 - done;
-      this->PrefetchAhead(order, k);
-      if ((done & 1023) == 0)
+      const vtkIdType end = std::min(this->Count, start + chunk);
+      // 1. Bin this thread's share of the chunk (consecutive, so tile lists stay in order).
+      const vtkIdType share = end - start;
+      const vtkIdType b0 = start + share * index / count;
+      const vtkIdType b1 = start + share * (index + 1) / count;
+      for (vtkIdType q = b0; q < b1; ++q)
       {
-        if (index == 0)
+        this->PrefetchAhead(q, b1);
+        this->Bin(this->CellAt(q), mine, stats);
+      }
+      team.Sync();
+      // 2. Draw the chunk tile by tile; each tile takes the threads' lists in turn.
+      const int tiles = this->TilesX * this->TilesY;
+      for (int tile = this->NextTile.fetch_add(1); tile < tiles; tile = this->NextTile.fetch_add(1))
+      {
+        for (const Binning& bins : this->Bins)
         {
-          if (this->Settings.Abort && this->Settings.Abort())
+          for (std::uint32_t job : bins.Tiles[tile])
           {
-            this->Aborted = true;
-          }
-          if (this->Settings.Progress)
-          {
-            this->Settings.Progress(static_cast<double>(done) / n);
+            this->DrawJob(ts, bins.Jobs[job], tile, stats);
           }
         }
-        if (this->Aborted)
+      }
+      team.Sync();
+      mine.Jobs.clear();
+      for (int tile : mine.Touched)
+      {
+        mine.Tiles[tile].clear();
+      }
+      mine.Touched.clear();
+      if (index == 0)
+      {
+        this->NextTile = 0; // no thread takes a tile before the next chunk's first Sync
+        if (this->Settings.Abort && this->Settings.Abort())
         {
-          break;
+          this->Aborted = true;
+        }
+        if (this->Settings.Progress)
+        {
+          this->Settings.Progress(static_cast<double>(end) / this->Count);
         }
       }
-      const vtkIdType cell = order[k];
-      const CellFaceTable* found = FaceTableOf(this->Mesh.Types[cell]);
-      if (!found)
+      team.Sync();
+      if (this->Aborted)
       {
-        stats.CellsUndrawable += countCells ? 1 : 0;
-        continue;
-      }
-      const CellFaceTable& table = *found;
-      const vtkIdType* ids = this->Mesh.Connectivity + this->Mesh.Offsets[cell];
-      const vtkIdType npts = this->Mesh.Offsets[cell + 1] - this->Mesh.Offsets[cell];
-      if (npts < table.NumberOfPoints || table.NumberOfPoints > MaxCellPoints)
-      {
-        stats.CellsUndrawable += countCells ? 1 : 0;
-        continue;
-      }
-      double s[MaxCellPoints];
-      bool finite = true;
-      for (int v = 0; v < table.NumberOfPoints; ++v)
-      {
-        s[v] = this->Mesh.CellScalars ? this->Mesh.Scalars[cell] : this->Mesh.Scalars[ids[v]];
-        finite = finite && std::isfinite(s[v]);
-      }
-      if (!finite)
-      {
-        stats.CellsTransparent += countCells ? 1 : 0;
-        continue;
-      }
-      // Where the cell lies against the near plane and the guard band.
-      bool allBeyond = true;
-      bool anyBeyond = false;
-      bool inGuard = true;
-      bool finitePoints = true;
-      for (int v = 0; v < table.NumberOfPoints; ++v)
-      {
-        const ProjectedPoint& q = this->Projected[ids[v]];
-        finitePoints = finitePoints && q.Finite;
-        const bool beyond = q.NearSide > 0.0 && q.InvW > 0.0;
-        allBeyond = allBeyond && beyond;
-        anyBeyond = anyBeyond || beyond;
-        inGuard = inGuard && std::fabs(q.X) < this->Guard && std::fabs(q.Y) < this->Guard;
-      }
-      if (!finitePoints || !anyBeyond)
-      {
-        stats.CellsCulled += countCells ? 1 : 0;
-        continue;
-      }
-      int box[4];
-      if (!this->PixelBox(ids, table.NumberOfPoints, allBeyond && inGuard, box))
-      {
-        stats.CellsCulled += countCells ? 1 : 0;
-        continue;
-      }
-      const bool scan = allBeyond && inGuard;
-      stats.CellsDrawn += countCells ? 1 : 0;
-      stats.CellsTraced += countCells && !scan ? 1 : 0;
-      if (!this->OwnsAny(ts, box[2], box[3]))
-      {
-        continue; // another thread's rows
-      }
-      if (scan)
-      {
-        this->DrawCell(ts, ids, table, s, box, stats);
-      }
-      else
-      {
-        stats.SegmentsIntegrated += this->Trace(ts, ids, table, s, box);
+        break;
       }
     }
-    this->WriteImage(ts);
+    this->WriteImage(index, count);
   }
 
-  // The thread's composite over what the image held (behind the cells), into the image.
-  void WriteImage(const ThreadState& ts)
+  // Checks a cell, counts it, and bins it by the tiles its box overlaps when it reaches the
+  // image.
+  void Bin(vtkIdType cell, Binning& bins, RasterStatistics& stats)
   {
-    for (int j = 0; j < this->View.Height; ++j)
+    const CellFaceTable* found = FaceTableOf(this->Mesh.Types[cell]);
+    if (!found)
     {
-      if (!this->Owns(ts, j))
+      ++stats.CellsUndrawable;
+      return;
+    }
+    const CellFaceTable& table = *found;
+    const vtkIdType* ids = this->Mesh.Connectivity + this->Mesh.Offsets[cell];
+    const vtkIdType npts = this->Mesh.Offsets[cell + 1] - this->Mesh.Offsets[cell];
+    if (npts < table.NumberOfPoints || table.NumberOfPoints > MaxCellPoints)
+    {
+      ++stats.CellsUndrawable;
+      return;
+    }
+    bool finite = true;
+    for (int v = 0; v < table.NumberOfPoints; ++v)
+    {
+      finite = finite &&
+        std::isfinite(this->Mesh.CellScalars ? this->Mesh.Scalars[cell] : this->Mesh.Scalars[ids[v]]);
+    }
+    if (!finite)
+    {
+      ++stats.CellsTransparent;
+      return;
+    }
+    // Where the cell lies against the near plane and the guard band.
+    bool allBeyond = true;
+    bool anyBeyond = false;
+    bool inGuard = true;
+    bool finitePoints = true;
+    for (int v = 0; v < table.NumberOfPoints; ++v)
+    {
+      const ProjectedPoint& q = this->Projected[ids[v]];
+      finitePoints = finitePoints && q.Finite;
+      const bool beyond = q.NearSide > 0.0 && q.InvW > 0.0;
+      allBeyond = allBeyond && beyond;
+      anyBeyond = anyBeyond || beyond;
+      inGuard = inGuard && std::fabs(q.X) < this->Guard && std::fabs(q.Y) < this->Guard;
+    }
+    CellJob job;
+    if (!finitePoints || !anyBeyond ||
+      !this->PixelBox(ids, table.NumberOfPoints, allBeyond && inGuard, job.Box))
+    {
+      ++stats.CellsCulled;
+      return;
+    }
+    job.Cell = cell;
+    job.Scan = allBeyond && inGuard;
+    ++stats.CellsDrawn;
+    stats.CellsTraced += job.Scan ? 0 : 1;
+    const std::uint32_t at = static_cast<std::uint32_t>(bins.Jobs.size());
+    bins.Jobs.push_back(job);
+    const int tx0 = job.Box[0] / this->TileSize, tx1 = job.Box[1] / this->TileSize;
+    const int ty0 = job.Box[2] / this->TileSize, ty1 = job.Box[3] / this->TileSize;
+    for (int ty = ty0; ty <= ty1; ++ty)
+    {
+      for (int tx = tx0; tx <= tx1; ++tx)
       {
-        continue;
+        const int tile = ty * this->TilesX + tx;
+        std::vector<std::uint32_t>& list = bins.Tiles[tile];
+        if (list.empty())
+        {
+          bins.Touched.push_back(tile);
+        }
+        list.push_back(at);
       }
-      double* out = this->Image.data() + 4 * static_cast<std::size_t>(j) * this->View.Width;
-      const std::size_t at = this->Local(ts, 0, j);
+    }
+  }
+
+  // Draws a binned cell within one tile.
+  void DrawJob(ThreadState& ts, const CellJob& job, int tile, RasterStatistics& stats)
+  {
+    const int tx = tile % this->TilesX, ty = tile / this->TilesX;
+    int box[4] = { std::max(job.Box[0], tx * this->TileSize),
+      std::min(job.Box[1], (tx + 1) * this->TileSize - 1), std::max(job.Box[2], ty * this->TileSize),
+      std::min(job.Box[3], (ty + 1) * this->TileSize - 1) };
+    const CellFaceTable& table = *FaceTableOf(this->Mesh.Types[job.Cell]);
+    const vtkIdType* ids = this->Mesh.Connectivity + this->Mesh.Offsets[job.Cell];
+    double s[MaxCellPoints];
+    for (int v = 0; v < table.NumberOfPoints; ++v)
+    {
+      s[v] = this->Mesh.CellScalars ? this->Mesh.Scalars[job.Cell] : this->Mesh.Scalars[ids[v]];
+    }
+    if (job.Scan)
+    {
+      this->DrawCell(ts, this->Mesh.Types[job.Cell], ids, table, s, box, stats);
+    }
+    else
+    {
+      stats.SegmentsIntegrated += this->Trace(ids, table, s, box);
+    }
+  }
+
+  // The per-pixel preparations, each thread its share of the rows: the ray scale (perspective)
+  // and the distance to opaque geometry.
+  void PrepareRows(ThreadTeam& team, int index, int count)
+  {
+    if (index == 0)
+    {
+      const std::size_t pixels = static_cast<std::size_t>(this->View.Width) * this->View.Height;
+      if (!this->View.Parallel)
+      {
+        this->RayScale.resize(pixels);
+      }
+      // Opaque depths only where some pixel has opaque geometry.
+      bool any = false;
+      for (std::size_t p = 0; this->View.OpaqueDepth && p < pixels && !any; ++p)
+      {
+        any = this->View.OpaqueDepth[p] < 1.0f;
+      }
+      if (any)
+      {
+        this->OpaqueT.assign(pixels, std::numeric_limits<double>::infinity());
+      }
+    }
+    team.Sync();
+    for (int j = index; j < this->View.Height; j += count)
+    {
+      this->PrepareRayScale(j);
+      this->PrepareOpaque(j);
+    }
+    team.Sync();
+  }
+
+  // The composite over what the image held (behind the cells), into the image, this thread's
+  // share of the rows.
+  void WriteImage(int index, int count)
+  {
+    for (int j = index; j < this->View.Height; j += count)
+    {
+      double* out = this->Image.data() + 4 * this->Local(0, j);
+      const std::size_t at = this->Local(0, j);
       for (int i = 0; i < this->View.Width; ++i, out += 4)
       {
-        const double t = ts.Transmittance[at + i];
-        out[0] = ts.Red[at + i] + t * out[0];
-        out[1] = ts.Green[at + i] + t * out[1];
-        out[2] = ts.Blue[at + i] + t * out[2];
-        out[3] = ts.Alpha[at + i] + t * out[3];
+        const double t = this->Transmittance[at + i];
+        out[0] = this->Red[at + i] + t * out[0];
+        out[1] = this->Green[at + i] + t * out[1];
+        out[2] = this->Blue[at + i] + t * out[2];
+        out[3] = this->Alpha[at + i] + t * out[3];
       }
     }
   }
 
-  // Fetches ahead in stages what the cells further on (down `order`) need, each stage reading
+  // Fetches ahead in stages what the cells further on in the sequence need, each stage reading
   // what an earlier one fetched: the type and offsets 24 cells ahead, the ids 12 ahead, the
-  // scalars and corners (projected and in the world) 6 ahead.
-  void PrefetchAhead(const vtkIdType* order, vtkIdType k) const
+  // scalars and projected corners 6 ahead (up to `end`).
+  void PrefetchAhead(vtkIdType q, vtkIdType end) const
   {
-    if (k >= 24)
+    if (q + 24 < end)
     {
-      const vtkIdType cell = order[k - 24];
+      const vtkIdType cell = this->CellAt(q + 24);
       Prefetch(this->Mesh.Types + cell);
       Prefetch(this->Mesh.Offsets + cell);
     }
-    if (k >= 12)
+    if (q + 12 < end)
     {
-      Prefetch(this->Mesh.Connectivity + this->Mesh.Offsets[order[k - 12]]);
+      Prefetch(this->Mesh.Connectivity + this->Mesh.Offsets[this->CellAt(q + 12)]);
     }
-    if (k >= 6)
+    if (q + 6 < end)
     {
-      const vtkIdType cell = order[k - 6];
+      const vtkIdType cell = this->CellAt(q + 6);
       const vtkIdType* ids = this->Mesh.Connectivity + this->Mesh.Offsets[cell];
       const vtkIdType npts = std::min<vtkIdType>(
         MaxCellPoints, this->Mesh.Offsets[cell + 1] - this->Mesh.Offsets[cell]);
@@ -538,8 +737,8 @@ private:
   // Scan-converts a cell whose corners all project inside the guard band, row by row: its face
   // triangles fill the row's front and back buffers, then the row's segments are integrated and
   // composited.
-  void DrawCell(ThreadState& ts, const vtkIdType* ids, const CellFaceTable& table, const double* s,
-    const int box[4], RasterStatistics& stats)
+  void DrawCell(ThreadState& ts, int type, const vtkIdType* ids, const CellFaceTable& table,
+    const double* s, const int box[4], RasterStatistics& stats)
   {
     double sMin = s[0], sMax = s[0];
     for (int v = 1; v < table.NumberOfPoints; ++v)
@@ -552,12 +751,21 @@ private:
     {
       return; // no extinction anywhere in the cell: it adds nothing to any ray
     }
+    if (type == VTK_TETRA && this->Settings.TetrahedronHulls &&
+      this->DrawTetrahedron(ts, ids, table, s, box, transfer, stats))
+    {
+      return;
+    }
     ScanTriangleSetUp triangles[MaxCellTriangles];
-    int count = 0;
+    ScreenEdge edges[3 * MaxCellTriangles];
+    signed char edgeOf[MaxCellPoints][MaxCellPoints];
+    std::memset(edgeOf, -1, sizeof(edgeOf));
+    int count = 0, edgeCount = 0;
     for (int f = 0; f < table.NumberOfFaces; ++f)
     {
       ForEachFaceTriangle(ids, table, f, [&](int a, int b, int c) {
-        if (count < MaxCellTriangles && this->SetUpTriangle(ids, a, b, c, box, triangles[count]))
+        if (count < MaxCellTriangles &&
+          this->SetUpTriangle(ids, a, b, c, box, triangles[count], edges, edgeCount, edgeOf))
         {
           ++count;
         }
@@ -567,13 +775,28 @@ private:
     {
       return;
     }
+    for (int e = 0; e < edgeCount; ++e)
+    {
+      SetMargin(edges[e], box);
+    }
     const int x0 = box[0];
     const int width = box[1] - box[0] + 1;
-    for (int j = ts.NextOwned[box[2]]; j <= box[3]; j = ts.NextOwned[j + 1])
+    const bool byCrossings = width >= this->Settings.MinimumSpanWidth;
+    for (int j = box[2]; j <= box[3]; ++j)
     {
       std::memset(ts.FrontSet.data(), 0, width);
       std::memset(ts.BackSet.data(), 0, width);
       int lo = width, hi = -1; // the row's pixels any triangle covers, from x0
+      if (byCrossings)
+      {
+        for (int e = 0; e < edgeCount; ++e)
+        {
+          if (j >= edges[e].J0 && j <= edges[e].J1)
+          {
+            this->EdgeRow(edges[e], j, box[0], box[1]);
+          }
+        }
+      }
       for (int t = 0; t < count; ++t)
       {
         ScanTriangleSetUp& tri = triangles[t];
@@ -582,7 +805,14 @@ private:
           continue;
         }
         int frontLo, frontHi, backLo, backHi;
-        this->RowSpans(tri, j, frontLo, frontHi, backLo, backHi);
+        if (byCrossings)
+        {
+          RowSpans(tri, edges, box[0], box[1], frontLo, frontHi, backLo, backHi);
+        }
+        else
+        {
+          PixelSpans(tri, edges, j, frontLo, frontHi, backLo, backHi);
+        }
         if (frontLo <= frontHi)
         {
           this->Fill(ts, tri, ids, s, j, x0, frontLo, frontHi, true);
@@ -600,55 +830,317 @@ private:
       {
         continue;
       }
-      const std::size_t at = this->Local(ts, x0, j);
+      const std::size_t at = this->Local(x0, j);
       const double depth = this->RowSamples(ts, at, lo, hi, transfer);
-      RowJob job{ ts.SFront.data(), ts.SBack.data(), ts.Length.data(), ts.DepthFront.data(),
-        ts.DepthBack.data(), ts.Red.data() + at, ts.Green.data() + at, ts.Blue.data() + at,
-        ts.Alpha.data() + at, ts.Transmittance.data() + at, &transfer };
-      // The row's kernel: the least series order and opacity degree its deepest segment allows
-      // (the exact integral where none does, or the cell is split at breakpoints).
-      RowKernel thin = nullptr;
-      if (transfer.Linear && depth <= this->ThinDepthLimit[kThinMaxOrder])
+      this->CompositeRow(ts, at, lo, hi, depth, transfer, stats);
+    }
+  }
+
+  // The planes of a tetrahedron's faces turned one way, per face: 1/w, scalar/w and (parallel)
+  // the distance, affine on the screen.
+  struct FacePlanes
+  {
+    int Count = 0;
+    Plane2 InvW[3], SW[3], T[3];
+  };
+
+  // A tetrahedron none of whose faces is seen edge-on covers exactly the pixels inside the convex
+  // hull of its projected corners: every hull edge is one of its edges, tested as ScreenEdge
+  // tests it in every cell, so the pixels are those its front (and its back) triangles cover.
+  // Being convex, along each such pixel's ray it is entered through the farthest plane of its
+  // faces turned towards the eye and left through the nearest of those turned away. So no edge
+  // inside the hull is tested, and a row is one loop. Returns false, and draws nothing, when a
+  // face is edge-on or three corners project onto a line (the triangles take the cell then).
+  bool DrawTetrahedron(ThreadState& ts, const vtkIdType* ids, const CellFaceTable& table,
+    const double* s, const int box[4], const CellTransfer& transfer, RasterStatistics& stats)
+  {
+    const ProjectedPoint* q[4];
+    for (int v = 0; v < 4; ++v)
+    {
+      q[v] = &this->Projected[ids[v]];
+    }
+    const bool parallel = this->View.Parallel;
+    FacePlanes front, back;
+    for (int f = 0; f < 4; ++f)
+    {
+      const int a = table.Faces[f][0], b = table.Faces[f][1], c = table.Faces[f][2];
+      const ScreenTriangle screen(q[a]->X, q[a]->Y, q[b]->X, q[b]->Y, q[c]->X, q[c]->Y);
+      if (!screen.Valid())
       {
-        int order = 1;
-        while (depth > this->ThinDepthLimit[order])
-        {
-          ++order;
-        }
-        int degree = 0;
-        while (depth > this->OpacityDepthLimit[degree])
-        {
-          ++degree;
-        }
-        thin = ThinRowKernel(order, degree);
+        return false;
       }
-      if (transfer.Linear && depth == 0.0)
+      FacePlanes& side = screen.Det > 0.0 ? front : back;
+      if (side.Count == 3)
       {
-        continue; // no extinction along any of the row's segments: they add nothing
+        return false;
       }
-      if (thin)
+      side.InvW[side.Count] = screen.Through(q[a]->InvW, q[b]->InvW, q[c]->InvW);
+      side.SW[side.Count] =
+        screen.Through(s[a] * q[a]->InvW, s[b] * q[b]->InvW, s[c] * q[c]->InvW);
+      if (parallel)
       {
-        const vtkIdType segments = thin(job, lo, hi);
-        stats.SegmentsIntegrated += segments;
-        stats.SegmentsThin += segments;
+        const double* x = this->Mesh.Points;
+        side.T[side.Count] = screen.Through(this->Measure(x + 3 * ids[a]),
+          this->Measure(x + 3 * ids[b]), this->Measure(x + 3 * ids[c]));
+      }
+      ++side.Count;
+    }
+    if (front.Count == 0 || back.Count == 0)
+    {
+      return false;
+    }
+    // The hull's edges: those with the other two corners strictly on one side; the inside is
+    // theirs.
+    static constexpr int Pairs[6][4] = { { 0, 1, 2, 3 }, { 0, 2, 1, 3 }, { 0, 3, 1, 2 },
+      { 1, 2, 0, 3 }, { 1, 3, 0, 2 }, { 2, 3, 0, 1 } };
+    ScreenEdge hull[4];
+    bool insideLeft[4];
+    int hullCount = 0;
+    for (const auto& p : Pairs)
+    {
+      const ProjectedPoint& qi = *q[p[0]];
+      const ProjectedPoint& qj = *q[p[1]];
+      const double dx = qj.X - qi.X, dy = qj.Y - qi.Y;
+      const double sk = dx * (q[p[2]]->Y - qi.Y) - dy * (q[p[2]]->X - qi.X);
+      const double sl = dx * (q[p[3]]->Y - qi.Y) - dy * (q[p[3]]->X - qi.X);
+      if (sk == 0.0 || sl == 0.0 || !std::isfinite(sk) || !std::isfinite(sl))
+      {
+        return false;
+      }
+      if ((sk > 0.0) != (sl > 0.0))
+      {
+        continue; // a diagonal of the hull
+      }
+      if (hullCount == 4)
+      {
+        return false;
+      }
+      int u = p[0], v = p[1];
+      const bool flipped = ids[u] > ids[v]; // the fixed direction starts at the lower id
+      if (flipped)
+      {
+        std::swap(u, v);
+      }
+      const double ex = q[v]->X - q[u]->X, ey = q[v]->Y - q[u]->Y;
+      hull[hullCount] = { u, v, q[u]->X, q[u]->Y, ex, ey, ey != 0.0 ? ex / ey : 0.0,
+        TopLeft(ex, ey), false, 0, 0.0, box[2], box[3] };
+      SetMargin(hull[hullCount], box);
+      insideLeft[hullCount] = (sk > 0.0) != flipped;
+      ++hullCount;
+    }
+    if (hullCount < 3)
+    {
+      return false;
+    }
+    const int x0 = box[0], x1 = box[1];
+    const bool byCrossings = x1 - x0 + 1 >= this->Settings.MinimumSpanWidth;
+    const double* rayScale = parallel ? nullptr : this->RayScale.data();
+    const double* opaque = this->OpaqueT.empty() ? nullptr : this->OpaqueT.data();
+    auto loop = TetRowLoopOf(front.Count, parallel, opaque != nullptr, this->AVX2);
+    for (int j = box[2]; j <= box[3]; ++j)
+    {
+      const double y = j + 0.5;
+      int lo = x0, hi = x1;
+      if (byCrossings)
+      {
+        for (int e = 0; e < hullCount; ++e)
+        {
+          this->EdgeRow(hull[e], j, x0, x1);
+          if (hull[e].First == insideLeft[e])
+          {
+            hi = std::min(hi, hull[e].K);
+          }
+          else
+          {
+            lo = std::max(lo, hull[e].K + 1);
+          }
+        }
       }
       else
       {
-        stats.SegmentsIntegrated += this->ExactRow(job, lo, hi);
+        lo = x1 + 1;
+        hi = x0 - 1;
+        for (int i = x0; i <= x1; ++i)
+        {
+          bool inside = true;
+          for (int e = 0; e < hullCount; ++e)
+          {
+            inside = inside && hull[e].Left(i + 0.5, y) == insideLeft[e];
+          }
+          if (inside)
+          {
+            lo = std::min(lo, i);
+            hi = i;
+          }
+        }
       }
+      if (lo > hi)
+      {
+        continue;
+      }
+      // Each plane at this row: value = (C + Y y) + X x, as Fill evaluates it.
+      double planes[2][3][6];
+      for (int side = 0; side < 2; ++side)
+      {
+        const FacePlanes& fp = side == 0 ? front : back;
+        for (int f = 0; f < fp.Count; ++f)
+        {
+          double* p = planes[side][f];
+          p[0] = fp.InvW[f].C + fp.InvW[f].Y * y;
+          p[1] = fp.InvW[f].X;
+          p[2] = fp.SW[f].C + fp.SW[f].Y * y;
+          p[3] = fp.SW[f].X;
+          p[4] = parallel ? fp.T[f].C + fp.T[f].Y * y : 0.0;
+          p[5] = parallel ? fp.T[f].X : 0.0;
+        }
+      }
+      const std::size_t at = this->Local(x0, j);
+      const double deepest = loop(&planes[0][0][0], &planes[1][0][0], x0 + 0.5,
+        rayScale ? rayScale + at : nullptr, opaque ? opaque + at : nullptr,
+        this->Transmittance.data() + at, this->EyeW, this->StopTransmittance, transfer.Base,
+        transfer.Extinction, transfer.ExtinctionSlope, ts.SFront.data(), ts.SBack.data(),
+        ts.Length.data(), ts.DepthFront.data(), ts.DepthBack.data(), lo - x0, hi - x0);
+      this->CompositeRow(ts, at, lo - x0, hi - x0, transfer.Linear ? deepest : 0.0, transfer, stats);
+    }
+    return true;
+  }
+
+  using TetRowFunction = double (*)(const double*, const double*, double, const double*,
+    const double*, const double*, double, double, double, double, double, double*, double*,
+    double*, double*, double*, int, int);
+
+#define ZOO_TET_ROW_ARGUMENTS                                                                      \
+  const double *frontPlanes, const double *backPlanes, double x0c, const double *rayScale,        \
+    const double *opaque, const double *trans, double eyeW, double stop, double base, double tau0, \
+    double tauSlope, double *sFront, double *sBack, double *length, double *depthFront,            \
+    double *depthBack, int lo, int hi
+#define ZOO_TET_ROW_CALL                                                                           \
+  frontPlanes, backPlanes, x0c, rayScale, opaque, trans, eyeW, stop, base, tau0, tauSlope, sFront, \
+    sBack, length, depthFront, depthBack, lo, hi
+  template <int F, bool Parallel, bool Opaque>
+  static double TetRowLoop(ZOO_TET_ROW_ARGUMENTS)
+  {
+    return TetRowBody<F, Parallel, Opaque>(ZOO_TET_ROW_CALL);
+  }
+#if ZOO_HAVE_AVX2_KERNELS
+  template <int F, bool Parallel, bool Opaque>
+  static ZOO_TARGET_AVX2 double TetRowLoopAVX2(ZOO_TET_ROW_ARGUMENTS)
+  {
+    return TetRowBody<F, Parallel, Opaque>(ZOO_TET_ROW_CALL);
+  }
+#endif
+#undef ZOO_TET_ROW_ARGUMENTS
+#undef ZOO_TET_ROW_CALL
+
+  static TetRowFunction TetRowLoopOf(int frontFaces, bool parallel, bool opaque, bool avx2)
+  {
+#if ZOO_HAVE_AVX2_KERNELS
+    if (avx2)
+    {
+      switch (frontFaces * 4 + (parallel ? 2 : 0) + (opaque ? 1 : 0))
+      {
+        case 4: return &TetRowLoopAVX2<1, false, false>;
+        case 5: return &TetRowLoopAVX2<1, false, true>;
+        case 6: return &TetRowLoopAVX2<1, true, false>;
+        case 7: return &TetRowLoopAVX2<1, true, true>;
+        case 8: return &TetRowLoopAVX2<2, false, false>;
+        case 9: return &TetRowLoopAVX2<2, false, true>;
+        case 10: return &TetRowLoopAVX2<2, true, false>;
+        case 11: return &TetRowLoopAVX2<2, true, true>;
+        case 12: return &TetRowLoopAVX2<3, false, false>;
+        case 13: return &TetRowLoopAVX2<3, false, true>;
+        case 14: return &TetRowLoopAVX2<3, true, false>;
+        default: return &TetRowLoopAVX2<3, true, true>;
+      }
+    }
+#else
+    (void)avx2;
+#endif
+    switch (frontFaces * 4 + (parallel ? 2 : 0) + (opaque ? 1 : 0))
+    {
+      case 4: return &TetRowLoop<1, false, false>;
+      case 5: return &TetRowLoop<1, false, true>;
+      case 6: return &TetRowLoop<1, true, false>;
+      case 7: return &TetRowLoop<1, true, true>;
+      case 8: return &TetRowLoop<2, false, false>;
+      case 9: return &TetRowLoop<2, false, true>;
+      case 10: return &TetRowLoop<2, true, false>;
+      case 11: return &TetRowLoop<2, true, true>;
+      case 12: return &TetRowLoop<3, false, false>;
+      case 13: return &TetRowLoop<3, false, true>;
+      case 14: return &TetRowLoop<3, true, false>;
+      default: return &TetRowLoop<3, true, true>;
+    }
+  }
+
+  // A tetrahedron's row samples, [lo, hi] from the box's first column (x0c: its pixel centre's
+  // x): F front planes and 4 - F back planes, each {C, X} of 1/w, scalar/w and the distance at
+  // this row. The farthest front plane (least 1/w; parallel: the largest distance) gives the
+  // entry, the nearest back plane the exit; then as RowSamplesLoop.
+  template <int F, bool Parallel, bool Opaque>
+  static ZOO_ALWAYS_INLINE double TetRowBody(const double* __restrict frontPlanes,
+    const double* __restrict backPlanes, double x0c, const double* __restrict rayScale,
+    const double* __restrict opaque, const double* __restrict trans, double eyeW, double stop,
+    double base, double tau0, double tauSlope, double* __restrict sFront,
+    double* __restrict sBack, double* __restrict length, double* __restrict depthFront,
+    double* __restrict depthBack, int lo, int hi)
+  {
+    constexpr int B = 4 - F;
+    for (int i = lo; i <= hi; ++i)
+    {
+      const double x = x0c + i;
+      double iwF, swF, tF, iwB, swB, tB;
+      PickPlane<F, Parallel, true>(frontPlanes, x, iwF, swF, tF);
+      PickPlane<B, Parallel, false>(backPlanes, x, iwB, swB, tB);
+      StoreSegment<Parallel, Opaque>(i, true, iwF, swF, tF, iwB, swB, tB, rayScale, opaque, trans,
+        eyeW, stop, base, tau0, tauSlope, sFront, sBack, length, depthFront, depthBack);
+    }
+    return DeepestSegment(depthFront, depthBack, lo, hi);
+  }
+
+  // Integrates and composites one row of a cell whose samples are in the thread's row buffers:
+  // by the least series order and opacity degree the row's deepest segment allows, or exactly
+  // where none does or the cell holds a node of the transfer function.
+  void CompositeRow(ThreadState& ts, std::size_t at, int lo, int hi, double depth,
+    const CellTransfer& transfer, RasterStatistics& stats)
+  {
+    if (transfer.Linear && depth == 0.0)
+    {
+      return; // no extinction along any of the row's segments: they add nothing
+    }
+    RowJob job{ ts.SFront.data(), ts.SBack.data(), ts.Length.data(), ts.DepthFront.data(),
+      ts.DepthBack.data(), this->Red.data() + at, this->Green.data() + at, this->Blue.data() + at,
+      this->Alpha.data() + at, this->Transmittance.data() + at, &transfer };
+    if (transfer.Linear && depth <= this->ThinDepthLimit[kThinMaxOrder])
+    {
+      int order = 1;
+      while (depth > this->ThinDepthLimit[order])
+      {
+        ++order;
+      }
+      int degree = 0;
+      while (depth > this->OpacityDepthLimit[degree])
+      {
+        ++degree;
+      }
+      const vtkIdType segments = ThinRowKernel(order, degree, this->AVX2)(job, lo, hi);
+      stats.SegmentsIntegrated += segments;
+      stats.SegmentsThin += segments;
+    }
+    else
+    {
+      stats.SegmentsIntegrated += this->ExactRow(job, lo, hi);
     }
   }
 
   static bool TopLeft(double dx, double dy) { return dy < 0.0 || (dy == 0.0 && dx > 0.0); }
 
-  // Sets up triangle (a, b, c) of a face (outward order) for the pixel centres of `box`; false
-  // when it has no area on the screen or covers no pixel of the box. Each edge function is
-  // evaluated with the edge's corners in a fixed order (lower point id first), so the two
-  // triangles sharing an edge get bit-identical values and decide a pixel on it the same way
-  // (top-left rule on that fixed direction). A pixel left of all three directed edges sees the
-  // triangle turned towards the eye (front), right of all three turned away (back).
+  // Sets up triangle (a, b, c) of a face (outward order) for the pixel centres of `box`, adding
+  // its edges to the cell's list where they are not in it yet; false when it has no area on the
+  // screen or covers no pixel of the box.
   bool SetUpTriangle(const vtkIdType* ids, int a, int b, int c, const int box[4],
-    ScanTriangleSetUp& tri) const
+    ScanTriangleSetUp& tri, ScreenEdge* edges, int& edgeCount,
+    signed char (*edgeOf)[MaxCellPoints]) const
   {
     const int corner[3] = { a, b, c };
     const ProjectedPoint* q[3] = { &this->Projected[ids[a]], &this->Projected[ids[b]],
@@ -662,26 +1154,40 @@ private:
     const double maxX = std::max({ q[0]->X, q[1]->X, q[2]->X });
     const double minY = std::min({ q[0]->Y, q[1]->Y, q[2]->Y });
     const double maxY = std::max({ q[0]->Y, q[1]->Y, q[2]->Y });
-    tri.I0 = std::max(box[0], static_cast<int>(std::ceil(minX - 0.5)));
-    tri.I1 = std::min(box[1], static_cast<int>(std::floor(maxX - 0.5)));
-    tri.J0 = std::max(box[2], static_cast<int>(std::ceil(minY - 0.5)));
-    tri.J1 = std::min(box[3], static_cast<int>(std::floor(maxY - 0.5)));
+    // Every corner lies inside the guard band (the cell is scanned only then).
+    tri.I0 = std::max(box[0], CeilToInt(minX - 0.5));
+    tri.I1 = std::min(box[1], FloorToInt(maxX - 0.5));
+    tri.J0 = std::max(box[2], CeilToInt(minY - 0.5));
+    tri.J1 = std::min(box[3], FloorToInt(maxY - 0.5));
     if (tri.I0 > tri.I1 || tri.J0 > tri.J1)
     {
       return false;
     }
-    tri.Spans = tri.I1 - tri.I0 + 1 >= this->Settings.MinimumSpanWidth;
     for (int e = 0; e < 3; ++e)
     {
-      int u = e, v = (e + 1) % 3;
-      const bool reversed = ids[corner[u]] > ids[corner[v]];
-      if (reversed)
+      int u = corner[e], v = corner[(e + 1) % 3];
+      tri.Reversed[e] = ids[u] > ids[v];
+      if (tri.Reversed[e])
       {
         std::swap(u, v);
       }
-      const double dx = q[v]->X - q[u]->X, dy = q[v]->Y - q[u]->Y;
-      tri.Edges[e] = { q[u]->X, q[u]->Y, dx, dy, dy != 0.0 ? dx / dy : 0.0, TopLeft(dx, dy),
-        reversed };
+      int found = edgeOf[u][v];
+      if (found < 0)
+      {
+        const ProjectedPoint& from = this->Projected[ids[u]];
+        const ProjectedPoint& to = this->Projected[ids[v]];
+        const double dx = to.X - from.X, dy = to.Y - from.Y;
+        found = edgeCount;
+        edgeOf[u][v] = static_cast<signed char>(edgeCount);
+        edges[edgeCount++] = { u, v, from.X, from.Y, dx, dy, dy != 0.0 ? dx / dy : 0.0,
+          TopLeft(dx, dy), false, 0, 0.0, tri.J0, tri.J1 };
+      }
+      else
+      {
+        edges[found].J0 = std::min(edges[found].J0, tri.J0);
+        edges[found].J1 = std::max(edges[found].J1, tri.J1);
+      }
+      tri.Edge[e] = found;
     }
     for (int k = 0; k < 3; ++k)
     {
@@ -713,88 +1219,132 @@ private:
     tri.Ready = true;
   }
 
-  // The pixels of row j the triangle covers turned towards the eye, [frontLo, frontHi], and
-  // turned away, [backLo, backHi] (empty when lo > hi). Along a row each edge's test is monotone
-  // in x (x - X0, its product with DY and the difference from the row's term are each monotone
-  // under rounding), so it holds on a half-line of pixels and the covered pixels are the
-  // intersection of three. Wide triangles find each half-line's end from the line's crossing
-  // as a guess, then settle it with the test itself; narrow ones test every pixel. Either way
-  // the pixels are exactly those the test covers one by one.
-  void RowSpans(const ScanTriangleSetUp& tri, int j, int& frontLo, int& frontHi, int& backLo,
-    int& backHi) const
+  // Where edge e's test changes along row j over columns [i0, i1]: its value at i0 (First) and
+  // the last column K that has it. The test is monotone along the row, so K follows from where
+  // the edge's line crosses it: the crossing's guess g decides every pixel centre farther from
+  // it than the rounding of the guess and of the test allows (the usual case), and the test
+  // itself settles the rest (a step or two); either way the columns are exactly those the test
+  // gives one by one. A horizontal edge has one value all along the row.
+  //
+  // The bound: with u = 2^-53, P = (y - Y0) Slope and g = X0 + P as computed, |g - x*| <=
+  // u (4.1 |P| + 1.1 |X0|) for the exact crossing x*, and the computed test, DX (y - Y0) -
+  // DY (x - X0), is within 2.1 u (|DX (y - Y0)| + |DY (x - X0)|) of the exact value, so its sign
+  // is the exact one wherever |x - x*| > 2.1 u (|P| + |x - X0|). A centre x with |x - g| >
+  // 2^-49 (|P| + |X0| + 2) (16 u, more than the two bounds' sum for |x - g| < 2; |P| the largest
+  // over the box's rows, SetMargin) is decided by the side of g it lies on.
+  // The margin of EdgeRow's bound for the rows of `box` (the largest |P| over them; +inf where a
+  // guess may not be finite there).
+  static void SetMargin(ScreenEdge& e, const int box[4])
   {
-    const int i0 = tri.I0, i1 = tri.I1;
+    const double p = std::max(std::fabs((box[2] + 0.5 - e.Y0) * e.Slope),
+      std::fabs((box[3] + 0.5 - e.Y0) * e.Slope));
+    const double margin = 0x1p-49 * (p + std::fabs(e.X0) + 2.0);
+    e.Margin = std::isfinite(margin) && margin < 0.25 ? margin
+                                                      : std::numeric_limits<double>::infinity();
+  }
+
+  void EdgeRow(ScreenEdge& e, int j, int i0, int i1) const
+  {
     const double y = j + 0.5;
-    frontLo = backLo = i1 + 1;
-    frontHi = backHi = i0 - 1;
-    if (!tri.Spans)
+    if (e.DY == 0.0)
     {
-      for (int i = i0; i <= i1; ++i)
-      {
-        const double x = i + 0.5;
-        int left = 0;
-        for (const auto& e : tri.Edges)
-        {
-          left += ScanTriangleSetUp::Inside(e, x, y) ? 1 : 0;
-        }
-        if (left == 3)
-        {
-          frontLo = std::min(frontLo, i);
-          frontHi = i;
-        }
-        else if (left == 0)
-        {
-          backLo = std::min(backLo, i);
-          backHi = i;
-        }
-      }
+      e.First = e.Left(i0 + 0.5, y);
+      e.K = i1;
       return;
     }
-    // [frontLo, frontHi]: every edge's test holds; [backLo, backHi]: none does.
-    frontLo = backLo = i0;
-    frontHi = backHi = i1;
-    for (int e = 0; e < 3; ++e)
+    // DX (y - Y0) - DY (x - X0) falls with x when DY > 0: left of the edge up to the crossing.
+    e.First = e.DY > 0.0;
+    const double c = e.X0 + (y - e.Y0) * e.Slope - 0.5; // the crossing: centre i + 0.5 <=> i
+    const double margin = e.Margin;
+    if (margin < std::numeric_limits<double>::infinity())
     {
-      const ScanTriangleSetUp::Edge& edge = tri.Edges[e];
-      const bool first = ScanTriangleSetUp::Inside(edge, i0 + 0.5, y);
-      const bool last = ScanTriangleSetUp::Inside(edge, i1 + 0.5, y);
-      if (first == last)
+      if (c >= i1 + margin)
       {
-        // Monotone: the same all along the row.
-        if (first)
-        {
-          backLo = i1 + 1;
-        }
-        else
-        {
-          frontLo = i1 + 1;
-        }
-        continue;
+        e.K = i1; // every centre of the row before the crossing
+        return;
       }
-      // k: the last pixel where the test has the value it has at i0.
-      double guess = edge.X0 + (y - edge.Y0) * edge.Slope - 0.5;
-      if (!(guess > i0))
+      if (c < i0 - margin)
       {
-        guess = i0;
+        e.K = i0 - 1; // every centre after it
+        return;
       }
-      if (!(guess < i1 - 1))
+      const int k = FloorToInt(c); // c is within the row here
+      const double below = c - k;  // from centre k to the crossing
+      if (below > margin && 1.0 - below > margin)
       {
-        guess = i1 - 1;
+        e.K = k;
+        return;
       }
-      int k = static_cast<int>(guess);
-      while (k + 1 < i1 && ScanTriangleSetUp::Inside(edge, k + 1.5, y) == first)
+    }
+    double guess = c;
+    if (!(guess > i0 - 1))
+    {
+      guess = i0 - 1;
+    }
+    if (!(guess < i1))
+    {
+      guess = i1;
+    }
+    int k = FloorToInt(guess);
+    while (k < i1 && e.Left(k + 1.5, y) == e.First)
+    {
+      ++k;
+    }
+    while (k >= i0 && e.Left(k + 0.5, y) != e.First)
+    {
+      --k;
+    }
+    e.K = k;
+  }
+
+  // The pixels of the current row the triangle covers turned towards the eye, [frontLo,
+  // frontHi], and turned away, [backLo, backHi] (empty when lo > hi), from its edges' EdgeRow
+  // over [i0, i1]: the intersection of three half-lines each, within the triangle's columns.
+  static void RowSpans(const ScanTriangleSetUp& tri, const ScreenEdge* edges, int i0, int i1,
+    int& frontLo, int& frontHi, int& backLo, int& backHi)
+  {
+    frontLo = backLo = tri.I0;
+    frontHi = backHi = tri.I1;
+    for (int k = 0; k < 3; ++k)
+    {
+      const ScreenEdge& e = edges[tri.Edge[k]];
+      // On the triangle's side over [i0, e.K] when the test's first value is its side, else
+      // over [e.K + 1, i1].
+      const bool prefix = e.First != tri.Reversed[k];
+      frontHi = std::min(frontHi, prefix ? e.K : tri.I1);
+      backLo = std::max(backLo, prefix ? e.K + 1 : tri.I0);
+      frontLo = std::max(frontLo, prefix ? tri.I0 : e.K + 1);
+      backHi = std::min(backHi, prefix ? tri.I1 : e.K);
+    }
+    (void)i0;
+    (void)i1;
+  }
+
+  // The same spans by testing every pixel of the triangle's columns (RasterSettings::
+  // MinimumSpanWidth: the tests compare the two).
+  static void PixelSpans(const ScanTriangleSetUp& tri, const ScreenEdge* edges, int j,
+    int& frontLo, int& frontHi, int& backLo, int& backHi)
+  {
+    const double y = j + 0.5;
+    frontLo = backLo = tri.I1 + 1;
+    frontHi = backHi = tri.I0 - 1;
+    for (int i = tri.I0; i <= tri.I1; ++i)
+    {
+      int side = 0;
+      for (int k = 0; k < 3; ++k)
       {
-        ++k;
+        side += edges[tri.Edge[k]].Left(i + 0.5, y) != tri.Reversed[k] ? 1 : 0;
       }
-      while (k > i0 && ScanTriangleSetUp::Inside(edge, k + 0.5, y) != first)
+      if (side == 3)
       {
-        --k;
+        frontLo = std::min(frontLo, i);
+        frontHi = i;
       }
-      // Holds on [i0, k] and fails on [k + 1, i1], or the other way round.
-      int& lo = first ? backLo : frontLo;
-      int& hi = first ? frontHi : backHi;
-      lo = std::max(lo, k + 1);
-      hi = std::min(hi, k);
+      else if (side == 0)
+      {
+        backLo = std::min(backLo, i);
+        backHi = i;
+      }
     }
   }
 
@@ -840,7 +1390,7 @@ private:
       }
       return;
     }
-    const double* rayScale = parallel ? nullptr : ts.RayScale.data() + this->Local(ts, 0, j);
+    const double* rayScale = parallel ? nullptr : this->RayScale.data() + this->Local(0, j);
     auto distance = [&](double iw, double t, int i) {
       return parallel ? t : (1.0 / iw - this->EyeW) * rayScale[i];
     };
@@ -874,60 +1424,152 @@ private:
   // linear).
   double RowSamples(ThreadState& ts, std::size_t at, int lo, int hi, const CellTransfer& transfer)
   {
-    const bool parallel = this->View.Parallel;
-    const double eyeW = this->EyeW;
-    const double stop = this->StopTransmittance;
-    const double base = transfer.Base;
-    const double tau0 = transfer.Extinction, tauSlope = transfer.ExtinctionSlope;
-    const double* __restrict rayScale = parallel ? nullptr : ts.RayScale.data() + at;
-    const double* __restrict opaque = ts.OpaqueT.empty() ? nullptr : ts.OpaqueT.data() + at;
-    const double* __restrict trans = ts.Transmittance.data() + at;
-    const double* __restrict fInvW = ts.FrontInvW.data();
-    const double* __restrict fSW = ts.FrontSW.data();
-    const double* __restrict fT = ts.FrontT.data();
-    const double* __restrict bInvW = ts.BackInvW.data();
-    const double* __restrict bSW = ts.BackSW.data();
-    const double* __restrict bT = ts.BackT.data();
-    const unsigned char* __restrict fSet = ts.FrontSet.data();
-    const unsigned char* __restrict bSet = ts.BackSet.data();
-    double* __restrict sFront = ts.SFront.data();
-    double* __restrict sBack = ts.SBack.data();
-    double* __restrict length = ts.Length.data();
-    double* __restrict depthFront = ts.DepthFront.data();
-    double* __restrict depthBack = ts.DepthBack.data();
+    const double* rayScale = this->View.Parallel ? nullptr : this->RayScale.data() + at;
+    const double* opaque = this->OpaqueT.empty() ? nullptr : this->OpaqueT.data() + at;
+    const int which = (this->View.Parallel ? 2 : 0) + (opaque ? 1 : 0);
+#if ZOO_HAVE_AVX2_KERNELS
+    static constexpr RowSamplesFunction wide[4] = { &RowSamplesLoopAVX2<false, false>,
+      &RowSamplesLoopAVX2<false, true>, &RowSamplesLoopAVX2<true, false>,
+      &RowSamplesLoopAVX2<true, true> };
+#endif
+    static constexpr RowSamplesFunction baseline[4] = { &RowSamplesLoop<false, false>,
+      &RowSamplesLoop<false, true>, &RowSamplesLoop<true, false>, &RowSamplesLoop<true, true> };
+#if ZOO_HAVE_AVX2_KERNELS
+    const RowSamplesFunction loop = this->AVX2 ? wide[which] : baseline[which];
+#else
+    const RowSamplesFunction loop = baseline[which];
+#endif
+    const double deepest = loop(ts.FrontInvW.data(), ts.FrontSW.data(), ts.FrontT.data(),
+      ts.BackInvW.data(), ts.BackSW.data(), ts.BackT.data(), ts.FrontSet.data(), ts.BackSet.data(),
+      rayScale, opaque, this->Transmittance.data() + at, this->EyeW, this->StopTransmittance,
+      transfer.Base, transfer.Extinction, transfer.ExtinctionSlope, ts.SFront.data(),
+      ts.SBack.data(), ts.Length.data(), ts.DepthFront.data(), ts.DepthBack.data(), lo, hi);
+    return transfer.Linear ? deepest : 0.0;
+  }
+
+  using RowSamplesFunction = double (*)(const double*, const double*, const double*,
+    const double*, const double*, const double*, const unsigned char*, const unsigned char*,
+    const double*, const double*, const double*, double, double, double, double, double, double*,
+    double*, double*, double*, double*, int, int);
+#define ZOO_ROW_SAMPLES_ARGUMENTS                                                                  \
+  const double *fInvW, const double *fSW, const double *fT, const double *bInvW,                   \
+    const double *bSW, const double *bT, const unsigned char *fSet, const unsigned char *bSet,     \
+    const double *rayScale, const double *opaque, const double *trans, double eyeW, double stop,   \
+    double base, double tau0, double tauSlope, double *sFront, double *sBack, double *length,      \
+    double *depthFront, double *depthBack, int lo, int hi
+#define ZOO_ROW_SAMPLES_CALL                                                                       \
+  fInvW, fSW, fT, bInvW, bSW, bT, fSet, bSet, rayScale, opaque, trans, eyeW, stop, base, tau0,     \
+    tauSlope, sFront, sBack, length, depthFront, depthBack, lo, hi
+  template <bool Parallel, bool Opaque>
+  static double RowSamplesLoop(ZOO_ROW_SAMPLES_ARGUMENTS)
+  {
+    return RowSamplesBody<Parallel, Opaque>(ZOO_ROW_SAMPLES_CALL);
+  }
+#if ZOO_HAVE_AVX2_KERNELS
+  template <bool Parallel, bool Opaque>
+  static ZOO_TARGET_AVX2 double RowSamplesLoopAVX2(ZOO_ROW_SAMPLES_ARGUMENTS)
+  {
+    return RowSamplesBody<Parallel, Opaque>(ZOO_ROW_SAMPLES_CALL);
+  }
+#endif
+#undef ZOO_ROW_SAMPLES_ARGUMENTS
+#undef ZOO_ROW_SAMPLES_CALL
+
+  // RowSamples' loop (restrict parameters and the projection's kind fixed, so that it
+  // vectorizes); every operand stays finite in every lane, the lanes left out are selected away.
+  template <bool Parallel, bool Opaque>
+  static ZOO_ALWAYS_INLINE double RowSamplesBody(const double* __restrict fInvW, const double* __restrict fSW,
+    const double* __restrict fT, const double* __restrict bInvW, const double* __restrict bSW,
+    const double* __restrict bT, const unsigned char* __restrict fSet,
+    const unsigned char* __restrict bSet, const double* __restrict rayScale,
+    const double* __restrict opaque, const double* __restrict trans, double eyeW, double stop,
+    double base, double tau0, double tauSlope, double* __restrict sFront,
+    double* __restrict sBack, double* __restrict length, double* __restrict depthFront,
+    double* __restrict depthBack, int lo, int hi)
+  {
+    for (int i = lo; i <= hi; ++i)
+    {
+      StoreSegment<Parallel, Opaque>(i, (fSet[i] & bSet[i]) != 0, fInvW[i], fSW[i],
+        Parallel ? fT[i] : 0.0, bInvW[i], bSW[i], Parallel ? bT[i] : 0.0, rayScale, opaque, trans,
+        eyeW, stop, base, tau0, tauSlope, sFront, sBack, length, depthFront, depthBack);
+    }
+    return DeepestSegment(depthFront, depthBack, lo, hi);
+  }
+
+  // Of `Count` planes ({C, X} of 1/w, scalar/w and the distance at the current row, six values
+  // each) at pixel x: the farthest (least 1/w; parallel: the largest distance) or the nearest.
+  template <int Count, bool Parallel, bool Farthest>
+  static ZOO_ALWAYS_INLINE void PickPlane(
+    const double* planes, double x, double& invW, double& sw, double& t)
+  {
+    invW = planes[0] + planes[1] * x;
+    sw = planes[2] + planes[3] * x;
+    t = Parallel ? planes[4] + planes[5] * x : 0.0;
+    ZOO_UNROLL
+    for (int f = 1; f < Count; ++f)
+    {
+      const double* p = planes + 6 * f;
+      const double iwf = p[0] + p[1] * x, swf = p[2] + p[3] * x;
+      const double tf = Parallel ? p[4] + p[5] * x : 0.0;
+      const bool take = Parallel ? (Farthest ? tf > t : tf < t) : (Farthest ? iwf < invW : iwf > invW);
+      invW = take ? iwf : invW;
+      sw = take ? swf : sw;
+      t = take ? tf : t;
+    }
+  }
+
+  // Pixel i's segment of the current cell, from its entry (1/w, scalar/w and, parallel, the
+  // distance along the ray) and its exit: the scalars at both ends and the length, cut at opaque
+  // geometry, and the optical depths a and c over the cell's piece of the transfer function.
+  // Where the cell does not integrate the pixel (not covered, nothing left of the segment, or
+  // the pixel's transmittance at the stop) the length and depths are 0 and the scalars `base`.
+  // Selects, not branches (bitwise, not short-circuit), so that the loops around it vectorize;
+  // every operand stays finite in every lane.
+  template <bool Parallel, bool Opaque>
+  // (No restrict here: the loops' own parameters carry it, and restrict on an inlined function's
+  // parameters keeps the compiler from vectorizing them.)
+  static ZOO_ALWAYS_INLINE void StoreSegment(int i, bool covered, double iwF, double swF,
+    double tF, double iwB, double swB, double tB, const double* rayScale, const double* opaque,
+    const double* trans, double eyeW, double stop, double base, double tau0, double tauSlope,
+    double* sFront, double* sBack, double* length, double* depthFront, double* depthBack)
+  {
+    const double wf = 1.0 / iwF;
+    const double wb = 1.0 / iwB;
+    double sf = swF * wf;
+    double sb = swB * wb;
+    const double tf = Parallel ? tF : (wf - eyeW) * rayScale[i];
+    double tb = Parallel ? tB : (wb - eyeW) * rayScale[i];
+    bool live = covered & (trans[i] > stop) & (tb > tf);
+    if (Opaque)
+    {
+      const double o = opaque[i];
+      live = live & (o > tf);
+      const bool cut = live & (o < tb);
+      const double end = cut ? o : tb;
+      const double fraction = (end - tf) / (live ? tb - tf : 1.0);
+      sb = cut ? sf + (sb - sf) * fraction : sb;
+      tb = end;
+    }
+    const double d = live ? tb - tf : 0.0;
+    sf = live ? sf : base;
+    sb = live ? sb : base;
+    length[i] = d;
+    sFront[i] = sf;
+    sBack[i] = sb;
+    depthFront[i] = std::max(0.0, tau0 + (sf - base) * tauSlope) * d;
+    depthBack[i] = std::max(0.0, tau0 + (sb - base) * tauSlope) * d;
+  }
+
+  // The largest a + c of a row, apart from the loops: a max reduction over doubles does not
+  // vectorize without assuming there are no NaNs.
+  static double DeepestSegment(const double* depthFront, const double* depthBack, int lo, int hi)
+  {
     double deepest = 0.0;
     for (int i = lo; i <= hi; ++i)
     {
-      const double wf = 1.0 / fInvW[i];
-      const double wb = 1.0 / bInvW[i];
-      double sf = fSW[i] * wf;
-      double sb = bSW[i] * wb;
-      const double tf = parallel ? fT[i] : (wf - eyeW) * rayScale[i];
-      double tb = parallel ? bT[i] : (wb - eyeW) * rayScale[i];
-      bool live = fSet[i] != 0 && bSet[i] != 0 && trans[i] > stop && tb > tf;
-      if (opaque)
-      {
-        // Selects, not branches, so that the loop vectorizes; every operand stays finite.
-        const double o = opaque[i];
-        live = live && o > tf;
-        const bool cut = live && o < tb;
-        const double end = cut ? o : tb;
-        sb = cut ? sf + (sb - sf) * (end - tf) / (tb - tf) : sb;
-        tb = end;
-      }
-      const double d = live ? tb - tf : 0.0;
-      sf = live ? sf : base;
-      sb = live ? sb : base;
-      const double a = std::max(0.0, tau0 + (sf - base) * tauSlope) * d;
-      const double c = std::max(0.0, tau0 + (sb - base) * tauSlope) * d;
-      length[i] = d;
-      sFront[i] = sf;
-      sBack[i] = sb;
-      depthFront[i] = a;
-      depthBack[i] = c;
-      deepest = std::max(deepest, a + c);
+      deepest = std::max(deepest, depthFront[i] + depthBack[i]);
     }
-    return transfer.Linear ? deepest : 0.0;
+    return deepest;
   }
 
   // A row of a cell that is not thin: each segment exactly, over the cell's piece of the
@@ -976,38 +1618,30 @@ private:
     return segments;
   }
 
-  void PrepareOpaque(ThreadState& ts)
+  // Row j's distance to opaque geometry (+inf where there is none).
+  void PrepareOpaque(int j)
   {
-    if (!this->View.OpaqueDepth)
+    if (this->OpaqueT.empty())
     {
       return;
     }
-    ts.OpaqueT.assign(static_cast<std::size_t>(ts.OwnedRows) * this->View.Width,
-      std::numeric_limits<double>::infinity());
-    for (int j = 0; j < this->View.Height; ++j)
+    for (int i = 0; i < this->View.Width; ++i)
     {
-      if (!this->Owns(ts, j))
+      const float depth = this->View.OpaqueDepth[this->Local(i, j)];
+      if (depth < 1.0f)
       {
-        continue;
-      }
-      for (int i = 0; i < this->View.Width; ++i)
-      {
-        const float depth = this->View.OpaqueDepth[static_cast<std::size_t>(j) * this->View.Width + i];
-        if (depth < 1.0f)
-        {
-          double p[3];
-          this->Unproject(2.0 * (i + 0.5) / this->View.Width - 1.0,
-            2.0 * (j + 0.5) / this->View.Height - 1.0, 2.0 * depth - 1.0, p);
-          ts.OpaqueT[this->Local(ts, i, j)] = this->Measure(p);
-        }
+        double p[3];
+        this->Unproject(2.0 * (i + 0.5) / this->View.Width - 1.0,
+          2.0 * (j + 0.5) / this->View.Height - 1.0, 2.0 * depth - 1.0, p);
+        this->OpaqueT[this->Local(i, j)] = this->Measure(p);
       }
     }
   }
 
   // Perspective: along the ray of a pixel, eye + l d, the clip-space w is w(eye) + l (row 3 . d),
   // so the distance from the eye, l |d|, is (w - w(eye)) |d| / (row 3 . d): one multiply per
-  // sample instead of unprojecting it.
-  void PrepareRayScale(ThreadState& ts)
+  // sample instead of unprojecting it. Row j's scales.
+  void PrepareRayScale(int j)
   {
     if (this->View.Parallel)
     {
@@ -1015,37 +1649,29 @@ private:
     }
     const double* m = this->View.Composite;
     const double* eye = this->Measure.Eye;
-    ts.RayScale.resize(static_cast<std::size_t>(ts.OwnedRows) * this->View.Width);
-    for (int j = 0; j < this->View.Height; ++j)
+    for (int i = 0; i < this->View.Width; ++i)
     {
-      if (!this->Owns(ts, j))
-      {
-        continue;
-      }
-      for (int i = 0; i < this->View.Width; ++i)
-      {
-        double nearPoint[3], d[3]; // the near plane's point: finite for any far plane
-        this->Unproject(2.0 * (i + 0.5) / this->View.Width - 1.0,
-          2.0 * (j + 0.5) / this->View.Height - 1.0, -1.0, nearPoint);
-        Sub(nearPoint, eye, d);
-        const double dw = m[12] * d[0] + m[13] * d[1] + m[14] * d[2];
-        ts.RayScale[this->Local(ts, i, j)] = Norm(d) / dw;
-      }
+      double nearPoint[3], d[3]; // the near plane's point: finite for any far plane
+      this->Unproject(2.0 * (i + 0.5) / this->View.Width - 1.0,
+        2.0 * (j + 0.5) / this->View.Height - 1.0, -1.0, nearPoint);
+      Sub(nearPoint, eye, d);
+      const double dw = m[12] * d[0] + m[13] * d[1] + m[14] * d[2];
+      this->RayScale[this->Local(i, j)] = Norm(d) / dw;
     }
   }
 
   // The segment from `front` to `back` on the ray of pixel `at`, cut at opaque geometry,
   // integrated exactly and composited under what lies in front. Returns 1 when a segment was
   // integrated.
-  int IntegratePixel(ThreadState& ts, std::size_t at, Sample front, Sample back)
+  int IntegratePixel(std::size_t at, Sample front, Sample back)
   {
-    if (!(back.T > front.T) || !(ts.Transmittance[at] > this->StopTransmittance))
+    if (!(back.T > front.T) || !(this->Transmittance[at] > this->StopTransmittance))
     {
       return 0;
     }
-    if (!ts.OpaqueT.empty())
+    if (!this->OpaqueT.empty())
     {
-      const double opaque = ts.OpaqueT[at];
+      const double opaque = this->OpaqueT[at];
       if (opaque <= front.T)
       {
         return 0;
@@ -1058,19 +1684,19 @@ private:
     }
     double seg[4];
     IntegrateLinearSegment(this->TF, front.S, back.S, back.T - front.T, seg);
-    const double trans = ts.Transmittance[at];
-    ts.Red[at] += trans * seg[0];
-    ts.Green[at] += trans * seg[1];
-    ts.Blue[at] += trans * seg[2];
-    ts.Alpha[at] += trans * seg[3];
-    ts.Transmittance[at] = trans * (1.0 - seg[3]);
+    const double trans = this->Transmittance[at];
+    this->Red[at] += trans * seg[0];
+    this->Green[at] += trans * seg[1];
+    this->Blue[at] += trans * seg[2];
+    this->Alpha[at] += trans * seg[3];
+    this->Transmittance[at] = trans * (1.0 - seg[3]);
     return 1;
   }
 
   // Ray-traces a convex cell with planar faces over its box: each ray (from the near plane) is
   // clipped against the face planes; entry and exit scalars come from the faces hit.
-  vtkIdType Trace(ThreadState& ts, const vtkIdType* ids, const CellFaceTable& table,
-    const double* s, const int box[4])
+  vtkIdType Trace(const vtkIdType* ids, const CellFaceTable& table, const double* s,
+    const int box[4])
   {
     double normal[8][3];
     double centre[8][3];
@@ -1086,10 +1712,6 @@ private:
     vtkIdType segments = 0;
     for (int j = box[2]; j <= box[3]; ++j)
     {
-      if (!this->Owns(ts, j))
-      {
-        continue;
-      }
       for (int i = box[0]; i <= box[1]; ++i)
       {
         const double ndcX = 2.0 * (i + 0.5) / this->View.Width - 1.0;
@@ -1151,7 +1773,7 @@ private:
           front.S = front.S + f * (back.S - front.S);
           front.T = tNear;
         }
-        segments += this->IntegratePixel(ts, this->Local(ts, i, j), front, back);
+        segments += this->IntegratePixel(this->Local(i, j), front, back);
       }
     }
     return segments;
@@ -1208,6 +1830,17 @@ private:
   double EyeW = 0.0; // perspective: w of the eye, which every ray starts from
   double SeriesTolerance = 0.0;
   double StopTransmittance = 0.0;
+  bool AVX2 = false; // the row loops in AVX2 with FMA
+  int TileSize = 32;
+  int TilesX = 0, TilesY = 0;
+  const vtkIdType* Order = nullptr;
+  vtkIdType Count = 0;
+  // The composite so far, front to back, per pixel (row-major): premultiplied colour and opacity
+  // and the transmittance left; the ray scale (perspective) and the distance to opaque geometry
+  // (empty when the window holds none).
+  std::vector<double> Red, Green, Blue, Alpha, Transmittance, RayScale, OpaqueT;
+  std::vector<Binning> Bins; // per thread, of the current chunk
+  std::atomic<int> NextTile{ 0 };
   // The deepest a + c each series order meets SeriesTolerance at (-1: none; increasing with the
   // order), and each opacity degree its 2^-52.
   double ThinDepthLimit[kThinMaxOrder + 1];

@@ -40,12 +40,23 @@ struct RasterStatistics
 struct RasterSettings
 {
   int Threads = 1;
-  // Rows are dealt to the threads in stripes of this many, round robin (load balance).
-  int StripeRows = 8;
-  // A triangle whose box is at least this many pixels wide is scanned by spans (its covered
-  // pixels found per row from the edges' crossings, the same pixels as the one-by-one test);
-  // narrower ones test every pixel. The tests set it beyond the image to compare the two.
-  int MinimumSpanWidth = 7;
+  // The image is drawn in square tiles of this many pixels a side, each by one thread at a time
+  // (the threads take tiles as they come), the cells in chunks of ChunkCells binned by tile.
+  int TileSize = 32;
+  int ChunkCells = 32768;
+  // A cell whose box is at least this many pixels wide is scanned by spans (the pixels each
+  // triangle covers found per row from its edges' crossings, the same pixels as the one-by-one
+  // test); narrower ones test every pixel of every triangle. The tests set it beyond the image to
+  // compare the two.
+  int MinimumSpanWidth = 1;
+  // Tetrahedra by the hull of their projected corners and the planes of their faces (the
+  // pixels the triangles cover, the same segments up to rounding, without testing the edges
+  // inside the hull); off: by their triangles, as every other cell. The tests compare the two.
+  bool TetrahedronHulls = true;
+  // The row loops (samples, integrals, compositing) in AVX2 with FMA where the processor has
+  // them (x86 with GCC or Clang), four doubles a step; off: as the library was compiled. The same
+  // images up to rounding; the coverage tests are the same code either way.
+  bool WideVectors = true;
   // The largest error per channel of the premultiplied image allowed for speed, absolute (the
   // image's colours and opacity are at most 1 where the transfer function's colours are): half to
   // the thin-segment series, whose order each cell chooses so that its truncation is below that

@@ -24,6 +24,24 @@
 #include <type_traits>
 #include <vector>
 
+// Loops of a length fixed at compile time that must be unrolled completely, so that the loop
+// around them (a row of pixels) vectorizes.
+#if defined(__clang__)
+#define ZOO_UNROLL _Pragma("unroll")
+#elif defined(__GNUC__)
+#define ZOO_UNROLL _Pragma("GCC unroll 64")
+#else
+#define ZOO_UNROLL
+#endif
+
+// Functions the row loops of the software projection are built from: inlined even into loops
+// compiled for a wider instruction set than the rest (so that they are compiled for it too).
+#if defined(__GNUC__) || defined(__clang__)
+#define ZOO_ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define ZOO_ALWAYS_INLINE inline
+#endif
+
 namespace zoo
 {
 namespace segment_detail
@@ -310,21 +328,25 @@ constexpr double FrontCoefficient(int k, int m)
 // powers of a in lockstep (independent, so they pipeline), then Horner in a. Fixed at compile
 // time so that it unrolls completely.
 template <int Order, typename Real>
-inline Real SeriesOfOrder(Real a, Real c)
+ZOO_ALWAYS_INLINE Real SeriesOfOrder(Real a, Real c)
 {
   Real pf[Order + 1]; // pf[k]: the coefficient of a^k in Front, a polynomial in c
+  ZOO_UNROLL
   for (int k = 0; k <= Order; ++k)
   {
     pf[k] = Real(FrontCoefficient(k, Order - k));
   }
+  ZOO_UNROLL
   for (int m = Order - 1; m >= 0; --m)
   {
+    ZOO_UNROLL
     for (int k = 0; k < Order - m; ++k)
     {
       pf[k] = pf[k] * c + Real(FrontCoefficient(k, m));
     }
   }
   Real f = pf[Order];
+  ZOO_UNROLL
   for (int k = Order - 1; k >= 0; --k)
   {
     f = f * a + pf[k];
@@ -511,9 +533,10 @@ inline double ThinOpacityDepthLimit(int index)
 // 1 - exp(-m) for 0 <= m <= 1 by its Taylor polynomial of degree K, nested as
 // m (1 - m/2 (1 - m/3 (...))): every factor is in [1/2, 1], so it keeps relative accuracy.
 template <int K>
-inline double ThinOpacity(double m)
+ZOO_ALWAYS_INLINE double ThinOpacity(double m)
 {
   double p = 1.0;
+  ZOO_UNROLL
   for (int k = K; k >= 2; --k)
   {
     p = 1.0 - (m * (1.0 / k)) * p;
@@ -525,7 +548,8 @@ inline double ThinOpacity(double m)
 // Front by the series of order N, Opacity by the polynomial of degree K, Back = Opacity - Front.
 // Branch-free (a, c >= 0 and finite).
 template <int N, int K>
-inline void ThinSegmentWeights(double a, double c, double& front, double& back, double& opacity)
+ZOO_ALWAYS_INLINE void ThinSegmentWeights(
+  double a, double c, double& front, double& back, double& opacity)
 {
   opacity = ThinOpacity<K>((a + c) * 0.5);
   front = segment_detail::SeriesOfOrder<N>(a, c);

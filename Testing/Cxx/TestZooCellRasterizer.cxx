@@ -97,9 +97,10 @@ int TestZooCellRasterizer(int, char*[])
           std::to_string(e.Bad) + " off, max " + std::to_string(e.Max) + ")");
       ZOO_CHECK(stats.CellsDrawn == mesh.NumberOfCells && stats.CellsTraced == 0, "all drawn, none traced");
 
-      // Threads deal rows among themselves: the same image, bit for bit.
+      // Threads deal tiles among themselves, and chunks of few cells bin them: the same image,
+      // bit for bit.
       settings.Threads = 3;
-      settings.StripeRows = 5;
+      settings.ChunkCells = 7;
       std::vector<double> threaded;
       zoo::RasterizeCells(mesh, order.data(), mesh.NumberOfCells, tf, scene.View, settings, threaded);
       ZOO_CHECK(threaded == rgba, "three threads give the same image as one");
@@ -200,12 +201,22 @@ int TestZooCellRasterizer(int, char*[])
     // half a pixel off): every tie of the edge test, where a span's end guessed from the edge's
     // crossing must be settled by the test itself.
     const BoxMesh grid = MakeBox(4, 4, 4, true, 0.25);
-    for (int variant = 0; variant < 4; ++variant)
+    // View 4: the jittered box seen through a narrow lens, its corners projected up to about 40
+    // image widths away (large screen coordinates, where the crossings' rounding bound is
+    // widest), still inside the guard band.
+    for (int variant = 0; variant < 5; ++variant)
     {
-      const zoo::RasterMesh mesh = variant < 3 ? box.View() : grid.View();
+      const zoo::RasterMesh mesh = variant != 3 ? box.View() : grid.View();
       const std::vector<vtkIdType> order = Identity(mesh.NumberOfCells);
       Scene scene;
-      if (variant == 3)
+      if (variant == 4)
+      {
+        scene.Camera->SetFocalPoint(0.47, 0.52, 0.5);
+        scene.Camera->SetPosition(2.6, -1.9, 2.2);
+        scene.Camera->SetViewAngle(1.2);
+        scene.Camera->SetClippingRange(0.5, 10.0);
+      }
+      else if (variant == 3)
       {
         scene.Camera->SetFocalPoint(0.495, 0.495, 0.5);
         scene.Camera->SetPosition(0.495, 0.495, 5.0);
@@ -229,11 +240,11 @@ int TestZooCellRasterizer(int, char*[])
         scene.Camera->SetViewAngle(70.0);
         scene.Camera->SetClippingRange(0.01, 10.0);
       }
-      if (variant < 3)
+      if (variant != 3)
       {
         scene.Camera->SetViewUp(0, 0, 1);
       }
-      const int width = variant < 3 ? 160 : 128, height = variant < 3 ? 120 : 128;
+      const int width = variant != 3 ? 160 : 128, height = variant != 3 ? 120 : 128;
       scene.Update(width, height);
       zoo::RasterSettings settings;
       std::vector<double> spans, pixels;
@@ -245,13 +256,53 @@ int TestZooCellRasterizer(int, char*[])
       {
         covered += spans[p] > 0.0 ? 1 : 0;
       }
-      std::cout << (variant < 3 ? "jittered" : "grid-aligned") << " tetrahedra, view " << variant
+      std::cout << (variant != 3 ? "jittered" : "grid-aligned") << " tetrahedra, view " << variant
                 << ": " << covered
                 << " covered pixels, spans and pixel-by-pixel "
                 << (spans == pixels ? "identical" : "differ") << "\n";
       ZOO_CHECK(covered > width * height / 4, "the box covers the image");
       ZOO_CHECK(spans == pixels, "spans cover exactly the pixels the one-by-one test covers (view " +
           std::to_string(variant) + ")");
+      // Tetrahedra by their hulls and face planes against by their triangles: the same pixels
+      // and segments, the same image up to rounding (exact integrals, so that only the samples
+      // can differ).
+      settings.MinimumSpanWidth = 1;
+      settings.Tolerance = 0.0;
+      std::vector<double> hulls, triangles;
+      const zoo::RasterStatistics hullStats =
+        zoo::RasterizeCells(mesh, order.data(), mesh.NumberOfCells, ramp, scene.View, settings, hulls);
+      settings.TetrahedronHulls = false;
+      const zoo::RasterStatistics triangleStats = zoo::RasterizeCells(
+        mesh, order.data(), mesh.NumberOfCells, ramp, scene.View, settings, triangles);
+      double largest = 0.0;
+      int differentCoverage = 0;
+      for (std::size_t k = 0; k < hulls.size(); ++k)
+      {
+        largest = std::max(largest, std::fabs(hulls[k] - triangles[k]));
+        differentCoverage += k % 4 == 3 && (hulls[k] > 0.0) != (triangles[k] > 0.0) ? 1 : 0;
+      }
+      std::cout << "  hulls against triangles: largest difference " << largest << ", "
+                << hullStats.SegmentsIntegrated << " and " << triangleStats.SegmentsIntegrated
+                << " segments\n";
+      ZOO_CHECK(hullStats.SegmentsIntegrated == triangleStats.SegmentsIntegrated &&
+          differentCoverage == 0,
+        "tetrahedra by hulls cover the pixels their triangles cover (view " +
+          std::to_string(variant) + ")");
+      ZOO_CHECK(largest <= 1e-12, "tetrahedra by hulls: the triangles' image up to rounding");
+      // The row loops in AVX2 (where the processor has it) against as compiled: the same image
+      // up to rounding.
+      settings.TetrahedronHulls = true;
+      settings.Tolerance = 1e-6;
+      std::vector<double> wide, narrow;
+      zoo::RasterizeCells(mesh, order.data(), mesh.NumberOfCells, ramp, scene.View, settings, wide);
+      settings.WideVectors = false;
+      zoo::RasterizeCells(mesh, order.data(), mesh.NumberOfCells, ramp, scene.View, settings, narrow);
+      double vectors = 0.0;
+      for (std::size_t k = 0; k < wide.size(); ++k)
+      {
+        vectors = std::max(vectors, std::fabs(wide[k] - narrow[k]));
+      }
+      ZOO_CHECK(vectors <= 1e-12, "the AVX2 row loops give the baseline image up to rounding");
     }
   }
 
