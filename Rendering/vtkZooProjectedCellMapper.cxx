@@ -162,6 +162,7 @@ struct vtkZooProjectedCellMapper::vtkInternals
   OrderKey LastOrderKey;
   std::vector<double> Image;
   std::vector<unsigned short> DisplayImage;
+  zoo::RasterWorkspace Workspace; // the software projection's per-pixel planes, reused
   vtkNew<vtkImageData> FloatImage;
   bool HaveImage = false;
 
@@ -706,7 +707,10 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   mesh.NumberOfCells = cells->GetNumberOfCells();
   mesh.Scalars = in.Scalars.data();
   mesh.CellScalars = in.CellScalars;
-  in.Image.assign(static_cast<std::size_t>(width) * height * 4, 0.0);
+  in.Image.resize(static_cast<std::size_t>(width) * height * 4);
+  // The pixels the projection changed (the software projection reports its region; the hardware
+  // one reads back the whole image).
+  int region[4] = { 0, width - 1, 0, height - 1 };
   bool hardware = wantHardware;
   std::string problem;
   // Hardware projection: planes and scalar functions about the mesh's centre, and the matrix that
@@ -756,6 +760,7 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   this->LastProjectionMode = hardware ? PROJECTION_HARDWARE : PROJECTION_SOFTWARE;
   if (hardware)
   {
+    in.Image.assign(in.Image.size(), 0.0); // read back whole; black should it not be
     fanSettings.VertexColors = !in.Compositor.GetFragmentColors();
     const zoo::FanStatistics total =
       in.ProjectHardware(this, ren, mesh, view, this->NumberOfThreads, fanSettings);
@@ -774,39 +779,66 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     zoo::RasterSettings settings;
     settings.Threads = this->NumberOfThreads;
     settings.Tolerance = this->IntegrationTolerance;
+    settings.OverBlack = true; // the volume alone; what lies behind it is the window's
     settings.Abort = [renderWindow] { return renderWindow && renderWindow->CheckAbortStatus(); };
     settings.Progress = [this](double fraction) {
       this->InvokeEvent(vtkCommand::VolumeMapperRenderProgressEvent, &fraction);
     };
     in.FinishOrder(); // a hardware projection that fell back: the whole order first
     const zoo::RasterStatistics stats = zoo::RasterizeCells(mesh, in.OrderAt, in.OrderCount,
-      in.TransferFunction, view, settings, in.Image);
+      in.TransferFunction, view, settings, in.Image, in.Workspace);
     this->NumberOfCellsDrawn = stats.CellsDrawn;
     this->NumberOfCellsTraced = stats.CellsTraced;
     this->NumberOfTransparentCells = stats.CellsTransparent;
     this->NumberOfCulledCells = stats.CellsCulled;
     this->NumberOfSegments = stats.SegmentsIntegrated;
     this->NumberOfThinSegments = stats.SegmentsThin;
+    std::copy(stats.Region, stats.Region + 4, region);
     if (stats.CellsUndrawable > 0)
     {
       vtkErrorMacro(<< stats.CellsUndrawable << " cells of types without faces reached the projection");
     }
   }
 
-  // 6. The float image, and the same drawn over the scene.
+  // 6. The float image, and the same drawn over the scene: only the region the projection
+  // changed is converted and drawn; the float image is transparent black elsewhere.
   in.FloatImage->SetDimensions(width, height, 1);
-  vtkNew<vtkFloatArray> rgba;
-  rgba->SetName("RGBA");
-  rgba->SetNumberOfComponents(4);
-  rgba->SetNumberOfTuples(static_cast<vtkIdType>(width) * height);
-  float* out = rgba->GetPointer(0);
-  in.DisplayImage.resize(in.Image.size());
-  for (std::size_t i = 0; i < in.Image.size(); ++i)
+  const vtkIdType pixels = static_cast<vtkIdType>(width) * height;
+  vtkSmartPointer<vtkFloatArray> rgba =
+    vtkFloatArray::SafeDownCast(in.FloatImage->GetPointData()->GetScalars());
+  if (!rgba || rgba->GetNumberOfTuples() != pixels || rgba->GetNumberOfComponents() != 4)
   {
-    out[i] = static_cast<float>(in.Image[i]);
-    const double clamped = std::min(1.0, std::max(0.0, in.Image[i]));
-    in.DisplayImage[i] = static_cast<unsigned short>(std::lround(clamped * 65535.0));
+    rgba = vtkSmartPointer<vtkFloatArray>::New();
+    rgba->SetName("RGBA");
+    rgba->SetNumberOfComponents(4);
+    rgba->SetNumberOfTuples(pixels);
   }
+  float* out = rgba->GetPointer(0);
+  std::fill(out, out + 4 * pixels, 0.0f);
+  const int regionWidth = std::max(0, region[1] - region[0] + 1);
+  const int regionHeight = std::max(0, region[3] - region[2] + 1);
+  // The texture is the whole viewport, as VTK's helper resamples it (by (n - 1)/n texels) for
+  // the size it is given: a smaller one would move its pixels.
+  in.DisplayImage.assign(4 * static_cast<std::size_t>(pixels), 0);
+  // Split over the projection's threads; rounding to nearest by adding a half (the value is in
+  // [0, 65535]), not by a library call.
+  const int converters = std::max(1, std::min({ this->NumberOfThreads, 16, regionHeight }));
+  zoo::ParallelFor(converters, [&](int t) {
+    for (int r = t; r < regionHeight; r += converters)
+    {
+      const std::size_t at = 4 * (static_cast<std::size_t>(region[2] + r) * width + region[0]);
+      const double* image = in.Image.data() + at;
+      float* floats = out + at;
+      unsigned short* display = in.DisplayImage.data() + at;
+      for (int i = 0; i < 4 * regionWidth; ++i)
+      {
+        floats[i] = static_cast<float>(image[i]);
+        const double clamped = std::min(1.0, std::max(0.0, image[i]));
+        display[i] = static_cast<unsigned short>(clamped * 65535.0 + 0.5);
+      }
+    }
+  });
+  rgba->Modified();
   in.FloatImage->GetPointData()->SetScalars(rgba);
   in.HaveImage = true;
   in.FinishOrder(); // after an abort too: the order is kept for the next render
@@ -821,9 +853,12 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     in.Display = vtkSmartPointer<vtkOpenGLRayCastImageDisplayHelper>::New();
     in.Display->SetPreMultipliedColors(1);
   }
-  int size[2] = { width, height };
-  int origin[2] = { 0, 0 };
-  in.Display->RenderTexture(vol, ren, size, size, size, origin, -1.0f, in.DisplayImage.data());
+  if (regionWidth > 0 && regionHeight > 0)
+  {
+    int size[2] = { width, height };
+    int origin[2] = { 0, 0 };
+    in.Display->RenderTexture(vol, ren, size, size, size, origin, -1.0f, in.DisplayImage.data());
+  }
   this->InvokeEvent(vtkCommand::VolumeMapperRenderEndEvent, nullptr);
 }
 

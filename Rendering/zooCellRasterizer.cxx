@@ -272,13 +272,21 @@ class Projector
 {
 public:
   Projector(const RasterMesh& mesh, const LinearTransferFunction& tf, const RasterView& view,
-    const RasterSettings& settings, std::vector<double>& rgba)
+    const RasterSettings& settings, std::vector<double>& rgba, RasterWorkspace& workspace)
     : Mesh(mesh)
     , TF(tf)
     , View(view)
     , Settings(settings)
     , Image(rgba)
     , Measure(view)
+    , Red(workspace.Red)
+    , Green(workspace.Green)
+    , Blue(workspace.Blue)
+    , Alpha(workspace.Alpha)
+    , Transmittance(workspace.Transmittance)
+    , RayScale(workspace.RayScale)
+    , OpaqueT(workspace.OpaqueT)
+    , Projected(workspace.Projected)
   {
     vtkMatrix4x4::Invert(view.Composite, this->Inverse);
     // Cells with a corner projected further out than this are traced: their scan conversion
@@ -319,12 +327,14 @@ public:
     ProjectPoints(this->Mesh, this->View, threads, this->Projected);
     this->Order = order;
     this->Count = n;
+    this->FindRegion();
+    // The planes hold the whole image's pixels, but only the region's are ever read: those are
+    // set up (PrepareRows), the rest keep whatever they held.
     const std::size_t pixels = static_cast<std::size_t>(this->View.Width) * this->View.Height;
-    for (auto* plane : { &this->Red, &this->Green, &this->Blue, &this->Alpha })
+    for (auto* plane : { &this->Red, &this->Green, &this->Blue, &this->Alpha, &this->Transmittance })
     {
-      plane->assign(pixels, 0.0);
+      plane->resize(pixels);
     }
-    this->Transmittance.assign(pixels, 1.0);
     this->Bins.assign(threads, Binning());
     for (Binning& b : this->Bins)
     {
@@ -335,6 +345,10 @@ public:
     // Worker 0 runs on the calling thread, the one that may poll Abort and report Progress.
     team.Run([&](int t) { this->Worker(team, t, threads, stats[t]); });
     RasterStatistics total;
+    for (int k = 0; k < 4; ++k)
+    {
+      total.Region[k] = this->Region[k];
+    }
     for (const RasterStatistics& s : stats)
     {
       total.CellsDrawn += s.CellsDrawn;
@@ -360,6 +374,49 @@ private:
     for (int k = 0; k < 3; ++k)
     {
       out[k] = h[k] / h[3];
+    }
+  }
+
+  // The region of the image the cells can reach: the box of every point's projection (a cell
+  // covers only pixel centres inside its corners' box, and a traced cell's box is the box of the
+  // part beyond the near plane, inside its corners' too), or the whole image when a point lies
+  // behind the eye or on its plane.
+  void FindRegion()
+  {
+    double lo[2] = { std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity() };
+    double hi[2] = { -lo[0], -lo[1] };
+    bool whole = false;
+    for (const ProjectedPoint& q : this->Projected)
+    {
+      if (!(q.InvW > 0.0) || !std::isfinite(q.X) || !std::isfinite(q.Y))
+      {
+        whole = whole || q.Finite; // a point that is not finite belongs to no drawn cell
+        continue;
+      }
+      lo[0] = std::min(lo[0], q.X);
+      hi[0] = std::max(hi[0], q.X);
+      lo[1] = std::min(lo[1], q.Y);
+      hi[1] = std::max(hi[1], q.Y);
+    }
+    if (whole)
+    {
+      lo[0] = lo[1] = 0.0;
+      hi[0] = this->View.Width;
+      hi[1] = this->View.Height;
+    }
+    // Pixel i has its centre at i + 0.5; one pixel more on each side against rounding.
+    const double limits[2] = { this->View.Width - 1.0, this->View.Height - 1.0 };
+    for (int a = 0; a < 2; ++a)
+    {
+      const double first = std::max(0.0, std::floor(lo[a] - 0.5) - 1.0);
+      const double last = std::min(limits[a], std::ceil(hi[a] - 0.5) + 1.0);
+      this->Region[2 * a] = first <= last ? static_cast<int>(first) : 0;
+      this->Region[2 * a + 1] = first <= last ? static_cast<int>(last) : -1;
+    }
+    if (this->Region[0] > this->Region[1] || this->Region[2] > this->Region[3])
+    {
+      this->Region[0] = this->Region[2] = 0;
+      this->Region[1] = this->Region[3] = -1;
     }
   }
 
@@ -586,12 +643,23 @@ private:
       {
         this->OpaqueT.assign(pixels, std::numeric_limits<double>::infinity());
       }
+      else
+      {
+        this->OpaqueT.clear();
+      }
     }
     team.Sync();
-    for (int j = index; j < this->View.Height; j += count)
+    const int i0 = this->Region[0], i1 = this->Region[1];
+    for (int j = this->Region[2] + index; j <= this->Region[3]; j += count)
     {
-      this->PrepareRayScale(j);
-      this->PrepareOpaque(j);
+      const std::size_t at = this->Local(0, j);
+      std::fill(this->Red.begin() + at + i0, this->Red.begin() + at + i1 + 1, 0.0);
+      std::fill(this->Green.begin() + at + i0, this->Green.begin() + at + i1 + 1, 0.0);
+      std::fill(this->Blue.begin() + at + i0, this->Blue.begin() + at + i1 + 1, 0.0);
+      std::fill(this->Alpha.begin() + at + i0, this->Alpha.begin() + at + i1 + 1, 0.0);
+      std::fill(this->Transmittance.begin() + at + i0, this->Transmittance.begin() + at + i1 + 1, 1.0);
+      this->PrepareRayScale(j, i0, i1);
+      this->PrepareOpaque(j, i0, i1);
     }
     team.Sync();
   }
@@ -600,17 +668,18 @@ private:
   // share of the rows.
   void WriteImage(int index, int count)
   {
-    for (int j = index; j < this->View.Height; j += count)
+    for (int j = this->Region[2] + index; j <= this->Region[3]; j += count)
     {
-      double* out = this->Image.data() + 4 * this->Local(0, j);
+      double* out = this->Image.data() + 4 * this->Local(this->Region[0], j);
       const std::size_t at = this->Local(0, j);
-      for (int i = 0; i < this->View.Width; ++i, out += 4)
+      const bool black = this->Settings.OverBlack;
+      for (int i = this->Region[0]; i <= this->Region[1]; ++i, out += 4)
       {
-        const double t = this->Transmittance[at + i];
-        out[0] = this->Red[at + i] + t * out[0];
-        out[1] = this->Green[at + i] + t * out[1];
-        out[2] = this->Blue[at + i] + t * out[2];
-        out[3] = this->Alpha[at + i] + t * out[3];
+        const double t = black ? 0.0 : this->Transmittance[at + i];
+        out[0] = this->Red[at + i] + (black ? 0.0 : t * out[0]);
+        out[1] = this->Green[at + i] + (black ? 0.0 : t * out[1]);
+        out[2] = this->Blue[at + i] + (black ? 0.0 : t * out[2]);
+        out[3] = this->Alpha[at + i] + (black ? 0.0 : t * out[3]);
       }
     }
   }
@@ -1619,13 +1688,13 @@ private:
   }
 
   // Row j's distance to opaque geometry (+inf where there is none).
-  void PrepareOpaque(int j)
+  void PrepareOpaque(int j, int i0, int i1)
   {
     if (this->OpaqueT.empty())
     {
       return;
     }
-    for (int i = 0; i < this->View.Width; ++i)
+    for (int i = i0; i <= i1; ++i)
     {
       const float depth = this->View.OpaqueDepth[this->Local(i, j)];
       if (depth < 1.0f)
@@ -1641,7 +1710,7 @@ private:
   // Perspective: along the ray of a pixel, eye + l d, the clip-space w is w(eye) + l (row 3 . d),
   // so the distance from the eye, l |d|, is (w - w(eye)) |d| / (row 3 . d): one multiply per
   // sample instead of unprojecting it. Row j's scales.
-  void PrepareRayScale(int j)
+  void PrepareRayScale(int j, int i0, int i1)
   {
     if (this->View.Parallel)
     {
@@ -1649,7 +1718,7 @@ private:
     }
     const double* m = this->View.Composite;
     const double* eye = this->Measure.Eye;
-    for (int i = 0; i < this->View.Width; ++i)
+    for (int i = i0; i <= i1; ++i)
     {
       double nearPoint[3], d[3]; // the near plane's point: finite for any far plane
       this->Unproject(2.0 * (i + 0.5) / this->View.Width - 1.0,
@@ -1838,14 +1907,15 @@ private:
   // The composite so far, front to back, per pixel (row-major): premultiplied colour and opacity
   // and the transmittance left; the ray scale (perspective) and the distance to opaque geometry
   // (empty when the window holds none).
-  std::vector<double> Red, Green, Blue, Alpha, Transmittance, RayScale, OpaqueT;
+  std::vector<double>&Red, &Green, &Blue, &Alpha, &Transmittance, &RayScale, &OpaqueT;
   std::vector<Binning> Bins; // per thread, of the current chunk
+  int Region[4] = { 0, -1, 0, -1 }; // the pixels the cells can reach (FindRegion)
   std::atomic<int> NextTile{ 0 };
   // The deepest a + c each series order meets SeriesTolerance at (-1: none; increasing with the
   // order), and each opacity degree its 2^-52.
   double ThinDepthLimit[kThinMaxOrder + 1];
   double OpacityDepthLimit[kThinOpacityDegreeCount];
-  std::vector<ProjectedPoint> Projected;
+  std::vector<ProjectedPoint>& Projected;
   std::atomic<bool> Aborted{ false };
 };
 }
@@ -1872,14 +1942,22 @@ ImageErrorBudget BudgetOf(const LinearTransferFunction& tf, double tolerance)
 
 RasterStatistics RasterizeCells(const RasterMesh& mesh, const vtkIdType* order, vtkIdType n,
   const LinearTransferFunction& tf, const RasterView& view, const RasterSettings& settings,
-  std::vector<double>& rgba)
+  std::vector<double>& rgba, RasterWorkspace& workspace)
 {
   rgba.resize(static_cast<std::size_t>(view.Width) * view.Height * 4, 0.0);
   if (view.Width <= 0 || view.Height <= 0 || n <= 0)
   {
     return RasterStatistics();
   }
-  Projector projector(mesh, tf, view, settings, rgba);
+  Projector projector(mesh, tf, view, settings, rgba, workspace);
   return projector.Run(order, n);
+}
+
+RasterStatistics RasterizeCells(const RasterMesh& mesh, const vtkIdType* order, vtkIdType n,
+  const LinearTransferFunction& tf, const RasterView& view, const RasterSettings& settings,
+  std::vector<double>& rgba)
+{
+  RasterWorkspace workspace;
+  return RasterizeCells(mesh, order, n, tf, view, settings, rgba, workspace);
 }
 }

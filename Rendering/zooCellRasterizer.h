@@ -35,6 +35,10 @@ struct RasterStatistics
   vtkIdType CellsUndrawable = 0;   // a type without a face table (the mapper decomposes first)
   vtkIdType SegmentsIntegrated = 0;
   vtkIdType SegmentsThin = 0;      // of those, by a cell's fixed thin series (ThinSegmentWeights)
+  // The pixels the projection may have changed, [Region[0], Region[1]] x [Region[2], Region[3]]
+  // (the box of every point's projection, or the whole image when a point lies behind the eye);
+  // empty (Region[0] > Region[1]) when nothing was drawn. Outside it the image is as it was.
+  int Region[4] = { 0, -1, 0, -1 };
 };
 
 struct RasterSettings
@@ -57,6 +61,10 @@ struct RasterSettings
   // them (x86 with GCC or Clang), four doubles a step; off: as the library was compiled. The same
   // images up to rounding; the coverage tests are the same code either way.
   bool WideVectors = true;
+  // The image holds what lies behind the cells (false), or nothing: its previous content is
+  // taken as transparent black and not read (true; outside RasterStatistics::Region it is then
+  // left as it was, for the caller to treat as black).
+  bool OverBlack = false;
   // The largest error per channel of the premultiplied image allowed for speed, absolute (the
   // image's colours and opacity are at most 1 where the transfer function's colours are): half to
   // the thin-segment series, whose order each cell chooses so that its truncation is below that
@@ -81,11 +89,22 @@ struct ImageErrorBudget
 };
 ImageErrorBudget BudgetOf(const LinearTransferFunction& tf, double tolerance);
 
+// What RasterizeCells allocates per frame (per-pixel planes, bins), kept between calls by a
+// caller that renders again and again (the mapper), so that later frames reuse it.
+struct RasterWorkspace
+{
+  std::vector<double> Red, Green, Blue, Alpha, Transmittance, RayScale, OpaqueT;
+  std::vector<ProjectedPoint> Projected;
+};
+
 // Projects the cells `order[0..n)` (back to front) and composites them into `rgba` (Width x Height
 // x 4, premultiplied, row 0 at the bottom), which holds what lies behind them (zeros to start).
 RasterStatistics RasterizeCells(const RasterMesh& mesh, const vtkIdType* order, vtkIdType n,
   const LinearTransferFunction& tf, const RasterView& view, const RasterSettings& settings,
   std::vector<double>& rgba);
+RasterStatistics RasterizeCells(const RasterMesh& mesh, const vtkIdType* order, vtkIdType n,
+  const LinearTransferFunction& tf, const RasterView& view, const RasterSettings& settings,
+  std::vector<double>& rgba, RasterWorkspace& workspace);
 }
 
 #endif
