@@ -133,6 +133,9 @@ struct RowJob
   double* Alpha;
   double* Transmittance;
   const CellTransfer* Transfer;
+  const CellPieces* Pieces; // cells cut at nodes: their pieces
+  double* Scratch;          // 7 rows of ScratchStride: a split row's sums per pixel
+  int ScratchStride;
 };
 
 // Thin cells: each pixel's segment by the fixed series of order N and opacity polynomial of
@@ -188,15 +191,120 @@ ZOO_TARGET_AVX2 vtkIdType ThinRowAVX2(const RowJob& job, int lo, int hi)
     job.DepthFront, job.DepthBack, job.Red, job.Green, job.Blue, job.Alpha, job.Transmittance, lo,
     hi));
 }
-#define ZOO_THIN_ROW(N, K) (avx2 ? &ThinRowAVX2<N, K> : &ThinRow<N, K>)
-#else
-#define ZOO_THIN_ROW(N, K) (&ThinRow<N, K>)
 #endif
+
+// Cells whose scalar range holds nodes of the transfer function: each pixel's segment is cut
+// where its scalar crosses a node, and every piece (affine colour and extinction) is integrated
+// by the thin series of order N. The pieces come in the order of the scalar, which along the
+// ray is front to back where the scalar rises and back to front where it falls, so both sums are
+// kept and each pixel takes its own; the transmittance is their product either way. The bound of
+// the thin series holds piece by piece (their depths are at most the row's bound), so the image
+// error is the same as for linear cells. Loops over the row's pixels inside the loop over the
+// pieces, so that they vectorize.
+template <int N, int K>
+ZOO_ALWAYS_INLINE double SplitRowLoop(const CellPieces& pieces, const double* __restrict sFront,
+  const double* __restrict sBack, const double* __restrict lengths, double* __restrict red,
+  double* __restrict green, double* __restrict blue, double* __restrict alpha,
+  double* __restrict transmittance, double* __restrict frontToBackR,
+  double* __restrict frontToBackG, double* __restrict frontToBackB,
+  double* __restrict backToFrontR, double* __restrict backToFrontG,
+  double* __restrict backToFrontB, double* __restrict through, int lo, int hi)
+{
+  for (int i = lo; i <= hi; ++i)
+  {
+    frontToBackR[i] = frontToBackG[i] = frontToBackB[i] = 0.0;
+    backToFrontR[i] = backToFrontG[i] = backToFrontB[i] = 0.0;
+    through[i] = 1.0;
+  }
+  for (int k = 0; k < pieces.Count; ++k)
+  {
+    const CellTransfer& t = pieces.Piece[k];
+    const double low = pieces.Lower[k], high = pieces.Lower[k + 1];
+    const bool lastPiece = k + 1 == pieces.Count;
+    const double base = t.Base, tau0 = t.Extinction, tauSlope = t.ExtinctionSlope;
+    const double r0 = t.Rgb[0], g0 = t.Rgb[1], b0 = t.Rgb[2];
+    const double rSlope = t.RgbSlope[0], gSlope = t.RgbSlope[1], bSlope = t.RgbSlope[2];
+    for (int i = lo; i <= hi; ++i)
+    {
+      const double sf = sFront[i], sb = sBack[i], d = lengths[i];
+      const double delta = sb - sf;
+      const bool rising = delta > 0.0;
+      const bool flat = delta == 0.0;
+      // The part of the segment whose scalar lies in [low, high] (a constant scalar: all of it
+      // in the piece holding it, the last piece closed above).
+      const double sLow = std::max(low, rising ? sf : sb);
+      const double sHigh = std::min(high, rising ? sb : sf);
+      const double span = std::max(0.0, sHigh - sLow);
+      const bool holds = (sf >= low) & ((sf < high) | lastPiece);
+      const double fraction = flat ? (holds ? 1.0 : 0.0) : span / (flat ? 1.0 : std::fabs(delta));
+      const double length = d * fraction;
+      const double sNear = (flat ? sf : (rising ? sLow : sHigh)) - base;
+      const double sFar = (flat ? sf : (rising ? sHigh : sLow)) - base;
+      const double a = std::max(0.0, tau0 + sNear * tauSlope) * length;
+      const double c = std::max(0.0, tau0 + sFar * tauSlope) * length;
+      double front, back, opacity;
+      ThinSegmentWeights<N, K>(a, c, front, back, opacity);
+      const double cr = front * (r0 + sNear * rSlope) + back * (r0 + sFar * rSlope);
+      const double cg = front * (g0 + sNear * gSlope) + back * (g0 + sFar * gSlope);
+      const double cb = front * (b0 + sNear * bSlope) + back * (b0 + sFar * bSlope);
+      const double zeta = 1.0 - opacity;
+      const double before = through[i];
+      frontToBackR[i] += before * cr;
+      frontToBackG[i] += before * cg;
+      frontToBackB[i] += before * cb;
+      backToFrontR[i] = cr + zeta * backToFrontR[i];
+      backToFrontG[i] = cg + zeta * backToFrontG[i];
+      backToFrontB[i] = cb + zeta * backToFrontB[i];
+      through[i] = before * zeta;
+    }
+  }
+  double segments = 0.0;
+  for (int i = lo; i <= hi; ++i)
+  {
+    const bool rising = sBack[i] > sFront[i];
+    const double trans = transmittance[i];
+    red[i] += trans * (rising ? frontToBackR[i] : backToFrontR[i]);
+    green[i] += trans * (rising ? frontToBackG[i] : backToFrontG[i]);
+    blue[i] += trans * (rising ? frontToBackB[i] : backToFrontB[i]);
+    alpha[i] += trans * (1.0 - through[i]);
+    transmittance[i] = trans * through[i];
+    segments += lengths[i] > 0.0 ? 1.0 : 0.0;
+  }
+  return segments;
+}
+
+#define ZOO_SPLIT_ROW_CALL                                                                         \
+  *job.Pieces, job.SFront, job.SBack, job.Length, job.Red, job.Green, job.Blue, job.Alpha,         \
+    job.Transmittance, job.Scratch, job.Scratch + job.ScratchStride,                               \
+    job.Scratch + 2 * job.ScratchStride, job.Scratch + 3 * job.ScratchStride,                      \
+    job.Scratch + 4 * job.ScratchStride, job.Scratch + 5 * job.ScratchStride,                      \
+    job.Scratch + 6 * job.ScratchStride, lo, hi
+template <int N, int K>
+vtkIdType SplitRow(const RowJob& job, int lo, int hi)
+{
+  return static_cast<vtkIdType>(SplitRowLoop<N, K>(ZOO_SPLIT_ROW_CALL));
+}
+#if ZOO_HAVE_AVX2_KERNELS
+template <int N, int K>
+ZOO_TARGET_AVX2 vtkIdType SplitRowAVX2(const RowJob& job, int lo, int hi)
+{
+  return static_cast<vtkIdType>(SplitRowLoop<N, K>(ZOO_SPLIT_ROW_CALL));
+}
+#endif
+#undef ZOO_SPLIT_ROW_CALL
 
 using RowKernel = vtkIdType (*)(const RowJob&, int, int);
 
+#if ZOO_HAVE_AVX2_KERNELS
+#define ZOO_THIN_ROW(N, K)                                                                         \
+  (split ? (avx2 ? &SplitRowAVX2<N, K> : &SplitRow<N, K>)                                          \
+         : (avx2 ? &ThinRowAVX2<N, K> : &ThinRow<N, K>))
+#else
+#define ZOO_THIN_ROW(N, K) (split ? &SplitRow<N, K> : &ThinRow<N, K>)
+#endif
+
 template <int N>
-RowKernel ThinRowOfDegree(int degreeIndex, bool avx2)
+RowKernel ThinRowOfDegree(int degreeIndex, bool avx2, bool split)
 {
   static_assert(kThinOpacityDegreeCount == 5, "one case per opacity degree");
   (void)avx2;
@@ -210,25 +318,25 @@ RowKernel ThinRowOfDegree(int degreeIndex, bool avx2)
   }
 }
 
-// The thin kernel of series order N (1 .. kThinMaxOrder) and opacity degree index K, in AVX2
-// when asked.
-RowKernel ThinRowKernel(int order, int degreeIndex, bool avx2)
+// The thin kernel of series order N (1 .. kThinMaxOrder) and opacity degree index K, for linear
+// cells or cells cut at nodes (split), in AVX2 when asked.
+RowKernel ThinRowKernel(int order, int degreeIndex, bool avx2, bool split)
 {
   static_assert(kThinMaxOrder == 12, "one case per series order");
   switch (order)
   {
-    case 1: return ThinRowOfDegree<1>(degreeIndex, avx2);
-    case 2: return ThinRowOfDegree<2>(degreeIndex, avx2);
-    case 3: return ThinRowOfDegree<3>(degreeIndex, avx2);
-    case 4: return ThinRowOfDegree<4>(degreeIndex, avx2);
-    case 5: return ThinRowOfDegree<5>(degreeIndex, avx2);
-    case 6: return ThinRowOfDegree<6>(degreeIndex, avx2);
-    case 7: return ThinRowOfDegree<7>(degreeIndex, avx2);
-    case 8: return ThinRowOfDegree<8>(degreeIndex, avx2);
-    case 9: return ThinRowOfDegree<9>(degreeIndex, avx2);
-    case 10: return ThinRowOfDegree<10>(degreeIndex, avx2);
-    case 11: return ThinRowOfDegree<11>(degreeIndex, avx2);
-    default: return ThinRowOfDegree<12>(degreeIndex, avx2);
+    case 1: return ThinRowOfDegree<1>(degreeIndex, avx2, split);
+    case 2: return ThinRowOfDegree<2>(degreeIndex, avx2, split);
+    case 3: return ThinRowOfDegree<3>(degreeIndex, avx2, split);
+    case 4: return ThinRowOfDegree<4>(degreeIndex, avx2, split);
+    case 5: return ThinRowOfDegree<5>(degreeIndex, avx2, split);
+    case 6: return ThinRowOfDegree<6>(degreeIndex, avx2, split);
+    case 7: return ThinRowOfDegree<7>(degreeIndex, avx2, split);
+    case 8: return ThinRowOfDegree<8>(degreeIndex, avx2, split);
+    case 9: return ThinRowOfDegree<9>(degreeIndex, avx2, split);
+    case 10: return ThinRowOfDegree<10>(degreeIndex, avx2, split);
+    case 11: return ThinRowOfDegree<11>(degreeIndex, avx2, split);
+    default: return ThinRowOfDegree<12>(degreeIndex, avx2, split);
   }
 }
 
@@ -445,6 +553,19 @@ private:
     std::vector<double> FrontInvW, FrontSW, FrontT, BackInvW, BackSW, BackT;
     std::vector<unsigned char> FrontSet, BackSet;
     std::vector<double> SFront, SBack, Length, DepthFront, DepthBack;
+    std::vector<double> Scratch; // 7 rows: a split row's sums
+  };
+
+  // How a cell's segments are integrated: its piece of the transfer function when affine over
+  // its whole range, else its pieces between the nodes inside (Split) or, where there are more
+  // than CellPieces holds, exactly; and what the samples' depths are computed with (the cell's
+  // own affine piece, or its largest extinction as a bound for every piece).
+  struct CellIntegration
+  {
+    CellTransfer Transfer;
+    CellTransfer Sampling;
+    CellPieces Pieces;
+    bool Split = false;
   };
 
   std::size_t Local(int i, int j) const
@@ -468,6 +589,7 @@ private:
     }
     ts.FrontSet.assign(width, 0);
     ts.BackSet.assign(width, 0);
+    ts.Scratch.assign(7 * width, 0.0);
     this->PrepareRows(team, index, count);
 
     const vtkIdType chunk = std::max<vtkIdType>(1, this->Settings.ChunkCells);
@@ -815,13 +937,36 @@ private:
       sMin = std::min(sMin, s[v]);
       sMax = std::max(sMax, s[v]);
     }
-    const CellTransfer transfer = TransferOver(this->TF, sMin, sMax);
-    if (transfer.Linear && !(transfer.ExtinctionMax > 0.0))
+    CellIntegration integration;
+    CellTransfer& transfer = integration.Transfer;
+    transfer = TransferOver(this->TF, sMin, sMax);
+    if (transfer.Linear)
+    {
+      integration.Sampling = transfer;
+    }
+    else if (this->SeriesTolerance > 0.0 && PiecesOver(this->TF, sMin, sMax, integration.Pieces))
+    {
+      // The samples' depths with the cell's largest extinction: a bound on every piece's.
+      integration.Split = true;
+      integration.Sampling.Base = sMin;
+      for (int k = 0; k < integration.Pieces.Count; ++k)
+      {
+        integration.Sampling.Extinction =
+          std::max(integration.Sampling.Extinction, integration.Pieces.Piece[k].ExtinctionMax);
+      }
+      integration.Sampling.ExtinctionMax = integration.Sampling.Extinction;
+    }
+    else
+    {
+      integration.Sampling.Base = sMin;
+      integration.Sampling.Extinction = integration.Sampling.ExtinctionMax = 1.0; // unused
+    }
+    if ((transfer.Linear || integration.Split) && !(integration.Sampling.ExtinctionMax > 0.0))
     {
       return; // no extinction anywhere in the cell: it adds nothing to any ray
     }
     if (type == VTK_TETRA && this->Settings.TetrahedronHulls &&
-      this->DrawTetrahedron(ts, ids, table, s, box, transfer, stats))
+      this->DrawTetrahedron(ts, ids, table, s, box, integration, stats))
     {
       return;
     }
@@ -900,8 +1045,8 @@ private:
         continue;
       }
       const std::size_t at = this->Local(x0, j);
-      const double depth = this->RowSamples(ts, at, lo, hi, transfer);
-      this->CompositeRow(ts, at, lo, hi, depth, transfer, stats);
+      const double depth = this->RowSamples(ts, at, lo, hi, integration.Sampling);
+      this->CompositeRow(ts, at, lo, hi, depth, integration, stats);
     }
   }
 
@@ -921,8 +1066,10 @@ private:
   // inside the hull is tested, and a row is one loop. Returns false, and draws nothing, when a
   // face is edge-on or three corners project onto a line (the triangles take the cell then).
   bool DrawTetrahedron(ThreadState& ts, const vtkIdType* ids, const CellFaceTable& table,
-    const double* s, const int box[4], const CellTransfer& transfer, RasterStatistics& stats)
+    const double* s, const int box[4], const CellIntegration& integration,
+    RasterStatistics& stats)
   {
+    const CellTransfer& sampling = integration.Sampling;
     const ProjectedPoint* q[4];
     for (int v = 0; v < 4; ++v)
     {
@@ -1066,10 +1213,10 @@ private:
       const std::size_t at = this->Local(x0, j);
       const double deepest = loop(&planes[0][0][0], &planes[1][0][0], x0 + 0.5,
         rayScale ? rayScale + at : nullptr, opaque ? opaque + at : nullptr,
-        this->Transmittance.data() + at, this->EyeW, this->StopTransmittance, transfer.Base,
-        transfer.Extinction, transfer.ExtinctionSlope, ts.SFront.data(), ts.SBack.data(),
+        this->Transmittance.data() + at, this->EyeW, this->StopTransmittance, sampling.Base,
+        sampling.Extinction, sampling.ExtinctionSlope, ts.SFront.data(), ts.SBack.data(),
         ts.Length.data(), ts.DepthFront.data(), ts.DepthBack.data(), lo - x0, hi - x0);
-      this->CompositeRow(ts, at, lo - x0, hi - x0, transfer.Linear ? deepest : 0.0, transfer, stats);
+      this->CompositeRow(ts, at, lo - x0, hi - x0, deepest, integration, stats);
     }
     return true;
   }
@@ -1171,16 +1318,18 @@ private:
   // by the least series order and opacity degree the row's deepest segment allows, or exactly
   // where none does or the cell holds a node of the transfer function.
   void CompositeRow(ThreadState& ts, std::size_t at, int lo, int hi, double depth,
-    const CellTransfer& transfer, RasterStatistics& stats)
+    const CellIntegration& integration, RasterStatistics& stats)
   {
-    if (transfer.Linear && depth == 0.0)
+    const bool thinnable = integration.Transfer.Linear || integration.Split;
+    if (thinnable && depth == 0.0)
     {
       return; // no extinction along any of the row's segments: they add nothing
     }
     RowJob job{ ts.SFront.data(), ts.SBack.data(), ts.Length.data(), ts.DepthFront.data(),
       ts.DepthBack.data(), this->Red.data() + at, this->Green.data() + at, this->Blue.data() + at,
-      this->Alpha.data() + at, this->Transmittance.data() + at, &transfer };
-    if (transfer.Linear && depth <= this->ThinDepthLimit[kThinMaxOrder])
+      this->Alpha.data() + at, this->Transmittance.data() + at, &integration.Transfer,
+      &integration.Pieces, ts.Scratch.data(), this->TileSize };
+    if (thinnable && depth <= this->ThinDepthLimit[kThinMaxOrder])
     {
       int order = 1;
       while (depth > this->ThinDepthLimit[order])
@@ -1192,7 +1341,8 @@ private:
       {
         ++degree;
       }
-      const vtkIdType segments = ThinRowKernel(order, degree, this->AVX2)(job, lo, hi);
+      const vtkIdType segments =
+        ThinRowKernel(order, degree, this->AVX2, integration.Split)(job, lo, hi);
       stats.SegmentsIntegrated += segments;
       stats.SegmentsThin += segments;
     }
@@ -1513,7 +1663,7 @@ private:
       rayScale, opaque, this->Transmittance.data() + at, this->EyeW, this->StopTransmittance,
       transfer.Base, transfer.Extinction, transfer.ExtinctionSlope, ts.SFront.data(),
       ts.SBack.data(), ts.Length.data(), ts.DepthFront.data(), ts.DepthBack.data(), lo, hi);
-    return transfer.Linear ? deepest : 0.0;
+    return deepest;
   }
 
   using RowSamplesFunction = double (*)(const double*, const double*, const double*,

@@ -786,6 +786,48 @@ inline CellTransfer TransferOver(const LinearTransferFunction& tf, double lo, do
 }
 
 
+// A cell's scalar range [lo, hi] cut at the transfer function's nodes strictly inside it: Count
+// pieces (at most kMaxCellPieces), piece k over [Lower[k], Lower[k + 1]], each affine
+// (CellTransfer). The first piece reaches down to -inf and the last up to +inf, so that a scalar
+// a rounding outside the range falls in the end piece.
+constexpr int kMaxCellPieces = 8;
+struct CellPieces
+{
+  int Count = 0;
+  double Lower[kMaxCellPieces + 1];
+  CellTransfer Piece[kMaxCellPieces];
+};
+
+// The pieces of `tf` over [lo, hi]; false (and Count 0) when more than kMaxCellPieces.
+inline bool PiecesOver(const LinearTransferFunction& tf, double lo, double hi, CellPieces& pieces)
+{
+  pieces.Count = 0;
+  const std::vector<double>& v = tf.Values;
+  std::size_t i = std::upper_bound(v.begin(), v.end(), lo) - v.begin();
+  double from = lo;
+  while (true)
+  {
+    const bool last = !(i < v.size() && v[i] < hi);
+    const double to = last ? hi : v[i];
+    if (pieces.Count == kMaxCellPieces)
+    {
+      pieces.Count = 0;
+      return false;
+    }
+    pieces.Lower[pieces.Count] = pieces.Count == 0 ? -std::numeric_limits<double>::max() : from;
+    pieces.Piece[pieces.Count] = TransferOver(tf, from, to);
+    ++pieces.Count;
+    if (last)
+    {
+      break;
+    }
+    from = to;
+    ++i;
+  }
+  pieces.Lower[pieces.Count] = std::numeric_limits<double>::max();
+  return true;
+}
+
 // The emission-absorption integral over one ray segment of `length` along which the scalar goes
 // linearly from sFront (the end nearest the eye) to sBack: the segment is split at every
 // breakpoint strictly between the two (found by binary search: O(log n + pieces)), each piece is
