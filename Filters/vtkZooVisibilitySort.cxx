@@ -490,89 +490,98 @@ void vtkZooVisibilitySort::vtkInternals::AddSxmpvoEdges(vtkDataSet* data,
     return a.Depth != b.Depth ? a.Depth > b.Depth : a.Face < b.Face;
   });
 
-  // Scan-convert into fragments: pixel, depth at the pixel centre, rank of the face.
-  struct Fragment
-  {
-    std::int64_t Pixel;
-    double Depth;
-    Index Rank; // position in the back-to-front face order
-  };
-  std::vector<Fragment> fragments;
-  for (Index rank = 0; rank < static_cast<Index>(faces.size()); ++rank)
-  {
-    const Index e = faces[rank].Face;
-    const Index begin = adj.ExteriorOffsets[e];
-    const Index n = adj.ExteriorOffsets[e + 1] - begin;
-    const double* s0 = &screen[3 * static_cast<std::size_t>(begin)];
-    for (Index t = 1; t + 1 < n; ++t)
+  // Scan-convert the faces: every fragment (pixel, depth at the pixel centre, rank of the face)
+  // is visited twice, once to count the fragments of each pixel and once to file those of the
+  // pixels with three or more (only they give edges: the first entry of a list is skipped) into
+  // one bucket per pixel; no global sort of the fragments.
+  auto forEachFragment = [&](auto&& visit) {
+    for (Index rank = 0; rank < static_cast<Index>(faces.size()); ++rank)
     {
-      const double* s1 = &screen[3 * static_cast<std::size_t>(begin + t)];
-      const double* s2 = &screen[3 * static_cast<std::size_t>(begin + t + 1)];
-      const double area = (s1[0] - s0[0]) * (s2[1] - s0[1]) - (s2[0] - s0[0]) * (s1[1] - s0[1]);
-      if (area == 0.0 || !std::isfinite(area))
+      const Index e = faces[rank].Face;
+      const Index begin = adj.ExteriorOffsets[e];
+      const Index n = adj.ExteriorOffsets[e + 1] - begin;
+      const double* s0 = &screen[3 * static_cast<std::size_t>(begin)];
+      for (Index t = 1; t + 1 < n; ++t)
       {
-        continue;
-      }
-      const double xmin = std::min({ s0[0], s1[0], s2[0] });
-      const double xmax = std::max({ s0[0], s1[0], s2[0] });
-      const double ymin = std::min({ s0[1], s1[1], s2[1] });
-      const double ymax = std::max({ s0[1], s1[1], s2[1] });
-      const int i0 = std::max(0, static_cast<int>(std::ceil(xmin - 0.5)));
-      const int i1 = std::min(width - 1, static_cast<int>(std::floor(xmax - 0.5)));
-      const int j0 = std::max(0, static_cast<int>(std::ceil(ymin - 0.5)));
-      const int j1 = std::min(height - 1, static_cast<int>(std::floor(ymax - 0.5)));
-      const double slack = 1e-9 * std::fabs(area); // edges inclusive by a hair
-      for (int j = j0; j <= j1; ++j)
-      {
-        const double y = j + 0.5;
-        for (int i = i0; i <= i1; ++i)
+        const double* s1 = &screen[3 * static_cast<std::size_t>(begin + t)];
+        const double* s2 = &screen[3 * static_cast<std::size_t>(begin + t + 1)];
+        const double area = (s1[0] - s0[0]) * (s2[1] - s0[1]) - (s2[0] - s0[0]) * (s1[1] - s0[1]);
+        if (area == 0.0 || !std::isfinite(area))
         {
-          const double x = i + 0.5;
-          double w0 = (s1[0] - x) * (s2[1] - y) - (s2[0] - x) * (s1[1] - y);
-          double w1 = (s2[0] - x) * (s0[1] - y) - (s0[0] - x) * (s2[1] - y);
-          double w2 = (s0[0] - x) * (s1[1] - y) - (s1[0] - x) * (s0[1] - y);
-          if (area < 0.0)
+          continue;
+        }
+        const double xmin = std::min({ s0[0], s1[0], s2[0] });
+        const double xmax = std::max({ s0[0], s1[0], s2[0] });
+        const double ymin = std::min({ s0[1], s1[1], s2[1] });
+        const double ymax = std::max({ s0[1], s1[1], s2[1] });
+        const int i0 = std::max(0, static_cast<int>(std::ceil(xmin - 0.5)));
+        const int i1 = std::min(width - 1, static_cast<int>(std::floor(xmax - 0.5)));
+        const int j0 = std::max(0, static_cast<int>(std::ceil(ymin - 0.5)));
+        const int j1 = std::min(height - 1, static_cast<int>(std::floor(ymax - 0.5)));
+        const double slack = 1e-9 * std::fabs(area); // edges inclusive by a hair
+        const double sign = area < 0.0 ? -1.0 : 1.0;
+        const double a = std::fabs(area);
+        for (int j = j0; j <= j1; ++j)
+        {
+          const double y = j + 0.5;
+          for (int i = i0; i <= i1; ++i)
           {
-            w0 = -w0;
-            w1 = -w1;
-            w2 = -w2;
+            const double x = i + 0.5;
+            const double w0 = sign * ((s1[0] - x) * (s2[1] - y) - (s2[0] - x) * (s1[1] - y));
+            const double w1 = sign * ((s2[0] - x) * (s0[1] - y) - (s0[0] - x) * (s2[1] - y));
+            const double w2 = sign * ((s0[0] - x) * (s1[1] - y) - (s1[0] - x) * (s0[1] - y));
+            if (w0 < -slack || w1 < -slack || w2 < -slack)
+            {
+              continue;
+            }
+            visit(static_cast<std::size_t>(j) * width + i,
+              [&] { return (w0 * s0[2] + w1 * s1[2] + w2 * s2[2]) / a; }, rank);
           }
-          if (w0 < -slack || w1 < -slack || w2 < -slack)
-          {
-            continue;
-          }
-          const double a = std::fabs(area);
-          const double z = (w0 * s0[2] + w1 * s1[2] + w2 * s2[2]) / a;
-          fragments.push_back(
-            { static_cast<std::int64_t>(j) * width + i, z, rank });
         }
       }
     }
+  };
+  struct Fragment
+  {
+    double Depth;
+    Index Rank; // position in the back-to-front face order
+  };
+  const std::size_t pixels = static_cast<std::size_t>(width) * height;
+  std::vector<std::uint32_t> start(pixels + 1, 0); // counts, then each bucket's first entry
+  forEachFragment([&](std::size_t pixel, auto&&, Index) { ++start[pixel + 1]; });
+  for (std::size_t p = 0; p < pixels; ++p)
+  {
+    const std::uint32_t count = start[p + 1];
+    start[p + 1] = start[p] + (count >= 3 ? count : 0);
   }
-  std::sort(fragments.begin(), fragments.end(), [](const Fragment& a, const Fragment& b) {
-    if (a.Pixel != b.Pixel)
+  std::vector<Fragment> fragments(start[pixels]);
+  std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+  forEachFragment([&](std::size_t pixel, auto&& depth, Index rank) {
+    if (start[pixel + 1] > start[pixel])
     {
-      return a.Pixel < b.Pixel;
+      fragments[fill[pixel]++] = { depth(), rank };
     }
-    return a.Depth != b.Depth ? a.Depth > b.Depth : a.Rank < b.Rank;
   });
 
-  // Per pixel: coincident faces (a seam) put the face turned towards the eye first (its cell is
-  // behind); then skip the first entry and link successive pairs.
+  // Per pixel: the fragments back to front (ties by rank); coincident faces (a seam) put the
+  // face turned towards the eye first (its cell is behind); then skip the first entry and link
+  // successive pairs.
   std::vector<std::uint64_t> edges;
-  std::vector<Fragment> list;
-  for (std::size_t k = 0; k < fragments.size();)
+  for (std::size_t p = 0; p < pixels; ++p)
   {
-    std::size_t end = k;
-    while (end < fragments.size() && fragments[end].Pixel == fragments[k].Pixel)
+    if (start[p + 1] == start[p])
     {
-      ++end;
+      continue;
     }
-    list.assign(fragments.begin() + k, fragments.begin() + end);
-    for (std::size_t pass = 0; pass < list.size(); ++pass)
+    Fragment* list = fragments.data() + start[p];
+    const std::size_t n = start[p + 1] - start[p];
+    std::sort(list, list + n, [](const Fragment& a, const Fragment& b) {
+      return a.Depth != b.Depth ? a.Depth > b.Depth : a.Rank < b.Rank;
+    });
+    for (std::size_t pass = 0; pass < n; ++pass)
     {
       bool swapped = false;
-      for (std::size_t i = 0; i + 1 < list.size(); ++i)
+      for (std::size_t i = 0; i + 1 < n; ++i)
       {
         const double gap = std::fabs(list[i].Depth - list[i + 1].Depth);
         const double scale = 1e-9 * (1.0 + std::fabs(list[i].Depth));
@@ -587,7 +596,7 @@ void vtkZooVisibilitySort::vtkInternals::AddSxmpvoEdges(vtkDataSet* data,
         break;
       }
     }
-    for (std::size_t i = 1; i + 1 < list.size(); ++i)
+    for (std::size_t i = 1; i + 1 < n; ++i)
     {
       const Index a = adj.ExteriorCell[faces[list[i].Rank].Face];
       const Index b = adj.ExteriorCell[faces[list[i + 1].Rank].Face];
@@ -598,7 +607,6 @@ void vtkZooVisibilitySort::vtkInternals::AddSxmpvoEdges(vtkDataSet* data,
           static_cast<std::uint32_t>(b));
       }
     }
-    k = end;
   }
   std::sort(edges.begin(), edges.end());
   edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
