@@ -532,7 +532,9 @@ private:
   struct CellJob
   {
     vtkIdType Cell;
+    const vtkIdType* Ids; // its corners' point ids
     int Box[4];
+    unsigned char Type;
     bool Scan;
   };
 
@@ -613,9 +615,21 @@ private:
       {
         for (const Binning& bins : this->Bins)
         {
-          for (std::uint32_t job : bins.Tiles[tile])
+          const std::vector<std::uint32_t>& list = bins.Tiles[tile];
+          const std::size_t count = list.size();
+          for (std::size_t k = 0; k < count; ++k)
           {
-            this->DrawJob(ts, bins.Jobs[job], tile, stats);
+            // The tile's cells are scattered over memory: fetch the corners' ids 8 jobs ahead,
+            // their scalars and projections 4 ahead.
+            if (k + 8 < count)
+            {
+              Prefetch(bins.Jobs[list[k + 8]].Ids);
+            }
+            if (k + 4 < count)
+            {
+              this->PrefetchCorners(bins.Jobs[list[k + 4]]);
+            }
+            this->DrawJob(ts, bins.Jobs[list[k]], tile, stats);
           }
         }
       }
@@ -698,6 +712,8 @@ private:
       return;
     }
     job.Cell = cell;
+    job.Ids = ids;
+    job.Type = this->Mesh.Types[cell];
     job.Scan = allBeyond && inGuard;
     ++stats.CellsDrawn;
     stats.CellsTraced += job.Scan ? 0 : 1;
@@ -720,6 +736,19 @@ private:
     }
   }
 
+  void PrefetchCorners(const CellJob& job) const
+  {
+    const int n = FaceTableOf(job.Type)->NumberOfPoints;
+    for (int v = 0; v < n; ++v)
+    {
+      Prefetch(this->Projected.data() + job.Ids[v]);
+      if (!this->Mesh.CellScalars)
+      {
+        Prefetch(this->Mesh.Scalars + job.Ids[v]);
+      }
+    }
+  }
+
   // Draws a binned cell within one tile.
   void DrawJob(ThreadState& ts, const CellJob& job, int tile, RasterStatistics& stats)
   {
@@ -727,8 +756,8 @@ private:
     int box[4] = { std::max(job.Box[0], tx * this->TileSize),
       std::min(job.Box[1], (tx + 1) * this->TileSize - 1), std::max(job.Box[2], ty * this->TileSize),
       std::min(job.Box[3], (ty + 1) * this->TileSize - 1) };
-    const CellFaceTable& table = *FaceTableOf(this->Mesh.Types[job.Cell]);
-    const vtkIdType* ids = this->Mesh.Connectivity + this->Mesh.Offsets[job.Cell];
+    const CellFaceTable& table = *FaceTableOf(job.Type);
+    const vtkIdType* ids = job.Ids;
     double s[MaxCellPoints];
     for (int v = 0; v < table.NumberOfPoints; ++v)
     {
@@ -736,7 +765,7 @@ private:
     }
     if (job.Scan)
     {
-      this->DrawCell(ts, this->Mesh.Types[job.Cell], ids, table, s, box, stats);
+      this->DrawCell(ts, job.Type, ids, table, s, box, stats);
     }
     else
     {

@@ -46,7 +46,7 @@ struct RasterSettings
   int Threads = 1;
   // The image is drawn in square tiles of this many pixels a side, each by one thread at a time
   // (the threads take tiles as they come), the cells in chunks of ChunkCells binned by tile.
-  int TileSize = 32;
+  int TileSize = 64;
   int ChunkCells = 32768;
   // A cell whose box is at least this many pixels wide is scanned by spans (the pixels each
   // triangle covers found per row from its edges' crossings, the same pixels as the one-by-one
