@@ -21,6 +21,8 @@
 #include "vtkDataSet.h"          // For vtkDataSet
 #include "vtkIdList.h"           // For vtkIdList
 #include "vtkNew.h"              // For vtkNew
+#include "vtkSMPThreadLocal.h"   // For the parallel pass
+#include "vtkSMPTools.h"         // For the parallel pass
 #include "vtkUnstructuredGrid.h" // For vtkUnstructuredGrid
 #include "zooCellTopology.h"     // For the face tables
 
@@ -28,6 +30,7 @@
 #include <array>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -386,54 +389,77 @@ inline void BuildFaceAdjacency(vtkDataSet* data, FaceAdjacency& adj)
         return this->Ids != o.Ids ? this->Ids < o.Ids : this->Use < o.Use;
       }
     };
-    std::vector<LocalKey> local;
-    for (vtkIdType p = 0; p < numPoints; ++p)
+    // The buckets are independent (each touches only its own uses' links): in parallel, each
+    // thread with its own reader and key list, the counts summed after.
+    struct Pass3
     {
-      local.clear();
-      for (Index i = bucketOffsets[p]; i < bucketOffsets[p + 1]; ++i)
+      std::vector<LocalKey> Local;
+      vtkIdType Interior = 0;
+      vtkIdType ExteriorPoints = 0;
+      std::shared_ptr<CellFaceReader> Reader; // copyable, as vtkSMPThreadLocal wants
+    };
+    vtkSMPThreadLocal<Pass3> perThread;
+    vtkSMPTools::For(0, numPoints, [&](vtkIdType pointBegin, vtkIdType pointEnd) {
+      Pass3& mine = perThread.Local();
+      if (!mine.Reader)
       {
-        vtkIdType ids[6];
-        const int n = readUse(bucket[i], ids);
-        LocalKey key{ n, {}, bucket[i] };
-        key.Ids.fill(-1);
-        for (int k = 0; k < n; ++k)
+        mine.Reader = std::make_shared<CellFaceReader>(data);
+      }
+      std::vector<LocalKey>& local = mine.Local;
+      for (vtkIdType p = pointBegin; p < pointEnd; ++p)
+      {
+        local.clear();
+        for (Index i = bucketOffsets[p]; i < bucketOffsets[p + 1]; ++i)
         {
-          // Insertion into the sorted prefix (at most six corners).
-          std::int32_t v = static_cast<std::int32_t>(ids[k]);
-          int at = k;
-          for (; at > 0 && key.Ids[at - 1] > v; --at)
+          vtkIdType ids[6];
+          mine.Reader->Read(useCell[bucket[i]]);
+          const int n = mine.Reader->Face(useFace[bucket[i]], ids);
+          LocalKey key{ n, {}, bucket[i] };
+          key.Ids.fill(-1);
+          for (int k = 0; k < n; ++k)
           {
-            key.Ids[at] = key.Ids[at - 1];
+            // Insertion into the sorted prefix (at most six corners).
+            std::int32_t v = static_cast<std::int32_t>(ids[k]);
+            int at = k;
+            for (; at > 0 && key.Ids[at - 1] > v; --at)
+            {
+              key.Ids[at] = key.Ids[at - 1];
+            }
+            key.Ids[at] = v;
           }
-          key.Ids[at] = v;
+          local.push_back(key);
         }
-        local.push_back(key);
+        std::sort(local.begin(), local.end());
+        for (std::size_t first = 0; first < local.size();)
+        {
+          std::size_t last = first + 1;
+          while (last < local.size() && local[last].SameFace(local[first]))
+          {
+            next[local[last].Use] = local[last - 1].Use;
+            ++last;
+          }
+          isHead[local[last - 1].Use] = 1;
+          const vtkIdType count = static_cast<vtkIdType>(last - first);
+          const int n = local[first].N;
+          if (count == 2)
+          {
+            // The first use of an interior face: marked 2, linked forward to the second.
+            isHead[local[first].Use] = 2;
+            next[local[first].Use] = local[first + 1].Use;
+            ++mine.Interior;
+          }
+          else
+          {
+            mine.ExteriorPoints += count * n;
+          }
+          first = last;
+        }
       }
-      std::sort(local.begin(), local.end());
-      for (std::size_t first = 0; first < local.size();)
-      {
-        std::size_t last = first + 1;
-        while (last < local.size() && local[last].SameFace(local[first]))
-        {
-          next[local[last].Use] = local[last - 1].Use;
-          ++last;
-        }
-        isHead[local[last - 1].Use] = 1;
-        const vtkIdType count = static_cast<vtkIdType>(last - first);
-        const int n = local[first].N;
-        if (count == 2)
-        {
-          // The first use of an interior face: marked 2, linked forward to the second.
-          isHead[local[first].Use] = 2;
-          next[local[first].Use] = local[first + 1].Use;
-          ++numInterior;
-        }
-        else
-        {
-          numExteriorPoints += count * n;
-        }
-        first = last;
-      }
+    });
+    for (const Pass3& done : perThread)
+    {
+      numInterior += done.Interior;
+      numExteriorPoints += done.ExteriorPoints;
     }
   }
   bucket = std::vector<Index>();
