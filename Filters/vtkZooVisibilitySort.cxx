@@ -179,8 +179,10 @@ struct vtkZooVisibilitySort::vtkInternals
   std::vector<Index> ExtraTargets;
 
   void CheckConvexity(vtkDataSet* data);
+  // The SXMPVO edges into ExtraOffsets/ExtraTargets, by source cell (reverse: by target, each
+  // edge turned round, for the front-to-back graph).
   void AddSxmpvoEdges(vtkDataSet* data, const double composite[16], const double eyeModel[3],
-    const double viewModel[3], bool parallel, int width, int height);
+    const double viewModel[3], bool parallel, int width, int height, bool reverse);
   // The order into Order (already sized to numCells), published as it grows.
   void Sort(vtkIdType numCells, vtkIdType& cellsInCycles, vtkIdType& cyclesBroken);
   vtkIdType CountCellsInCycles(const std::vector<Index>& remaining,
@@ -421,7 +423,7 @@ void vtkZooVisibilitySort::vtkInternals::CheckConvexity(vtkDataSet* data)
 //------------------------------------------------------------------------------
 void vtkZooVisibilitySort::vtkInternals::AddSxmpvoEdges(vtkDataSet* data,
   const double composite[16], const double eyeModel[3], const double viewModel[3], bool parallel,
-  int width, int height)
+  int width, int height, bool reverse)
 {
   const zoo::FaceAdjacency& adj = this->Adjacency;
   const Index numFaces = static_cast<Index>(adj.ExteriorCell.size());
@@ -602,9 +604,10 @@ void vtkZooVisibilitySort::vtkInternals::AddSxmpvoEdges(vtkDataSet* data,
       const Index b = adj.ExteriorCell[faces[list[i + 1].Rank].Face];
       if (a != b)
       {
+        const Index from = reverse ? b : a, to = reverse ? a : b;
         edges.push_back(
-          (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
-          static_cast<std::uint32_t>(b));
+          (static_cast<std::uint64_t>(static_cast<std::uint32_t>(from)) << 32) |
+          static_cast<std::uint32_t>(to));
       }
     }
   }
@@ -959,7 +962,10 @@ void vtkZooVisibilitySort::InitTraversal()
     }
   });
 
-  // Per cell: its successors across its faces, and how many cells come before it.
+  // Per cell: its successors across its faces, and how many cells come before it. Front to back
+  // sorts the reversed graph (a cell after every cell in front of it), so that it too can hand out
+  // its blocks as they become final.
+  const bool reverse = this->Direction == FRONT_TO_BACK;
   in.Successor.resize(adj.CellFaces.size());
   in.Predecessors.assign(static_cast<std::size_t>(numCells), 0);
   vtkSMPTools::For(0, numCells, [&](vtkIdType begin, vtkIdType end) {
@@ -970,7 +976,9 @@ void vtkZooVisibilitySort::InitTraversal()
         const Index face = adj.CellFaces[k];
         const Index a = adj.InteriorCells[2 * face];
         const Index b = adj.InteriorCells[2 * face + 1];
-        const Index source = in.AToB[face] ? a : b;
+        const Index behind = in.AToB[face] ? a : b;
+        const Index inFront = in.AToB[face] ? b : a;
+        const Index source = reverse ? inFront : behind;
         in.Successor[k] = -1;
         if (a == b)
         {
@@ -978,7 +986,7 @@ void vtkZooVisibilitySort::InitTraversal()
         }
         if (source == c)
         {
-          in.Successor[k] = in.AToB[face] ? b : a;
+          in.Successor[k] = reverse ? behind : inFront;
         }
         else
         {
@@ -1012,7 +1020,8 @@ void vtkZooVisibilitySort::InitTraversal()
     vtkMatrix4x4::Multiply4x4(this->Camera->GetCompositeProjectionTransformMatrix(
                                 static_cast<double>(width) / height, -1, 1),
       model, composite);
-    in.AddSxmpvoEdges(this->Input, composite->GetData(), eye, view, parallel, width, height);
+    in.AddSxmpvoEdges(
+      this->Input, composite->GetData(), eye, view, parallel, width, height, reverse);
     this->NumberOfSxmpvoEdges = static_cast<vtkIdType>(in.ExtraTargets.size());
   }
   this->LastSortMode = mode;
@@ -1020,25 +1029,18 @@ void vtkZooVisibilitySort::InitTraversal()
   in.Order->SetNumberOfComponents(1);
   in.Order->SetNumberOfTuples(numCells);
   in.Produced.store(0, std::memory_order_release);
-  // Front to back is the reverse of the whole order: nothing can be handed out before the end.
-  const bool reverse = this->Direction == FRONT_TO_BACK;
-  auto run = [this, numCells, reverse, start] {
+  auto run = [this, numCells, start] {
     vtkInternals& internals = *this->Internals;
     internals.CellsInCycles = 0;
     internals.CyclesBroken = 0;
     internals.Sort(numCells, internals.CellsInCycles, internals.CyclesBroken);
-    if (reverse)
-    {
-      vtkIdType* order = internals.Order->GetPointer(0);
-      std::reverse(order, order + numCells);
-    }
     internals.Seconds = Seconds(start);
     internals.StatisticsPending = true;
     internals.Publish(numCells);
   };
   in.Failed.store(false, std::memory_order_release);
   bool started = false;
-  if (this->SortInBackground && !reverse)
+  if (this->SortInBackground)
   {
     // The thread must not let an exception escape (that would end the process): the readers
     // waiting for its blocks are woken and told (GetNextCells).

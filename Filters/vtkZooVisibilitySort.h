@@ -40,13 +40,14 @@
  * inner side of the other's plane (a closed, connected, locally convex surface bounds a convex
  * body).
  *
- * GetNextCells hands the order out in blocks of at most MaxCellsReturned; FRONT_TO_BACK hands out
- * the reverse of the back-to-front order. With SortInBackground on, InitTraversal prepares the
+ * GetNextCells hands the order out in blocks of at most MaxCellsReturned; FRONT_TO_BACK sorts
+ * the reversed graph (a cell after every cell in front of it): an exact front-to-back order,
+ * the back-to-front one reversed except where the queue's ties or a broken cycle fall otherwise. With SortInBackground on, InitTraversal prepares the
  * view (face sides, SXMPVO's per-pixel pass) and returns while a thread of its own runs the
  * queue; GetNextCells hands out each block as soon as it is final, so a consumer (the
  * projected-cell mapper's projection) works on the back cells while the sort is still ordering
  * the front ones. The statistics of the traversal are final once GetNextCells has returned
- * nullptr (or after FinishTraversal()). Front to back always waits for the whole order. Bad input (faces of more than two cells, faces of zero
+ * nullptr (or after FinishTraversal()), in either direction. Bad input (faces of more than two cells, faces of zero
  * area, inverted neighbours, no camera) gives one warning per mesh and still a complete order of
  * every cell; no cells gives an empty traversal.
  *

@@ -71,17 +71,22 @@ class VisibilitySortTest(unittest.TestCase):
             self.assertLessEqual(block.GetNumberOfTuples(), 1000)
             order.extend(block.GetValue(i) for i in range(block.GetNumberOfTuples()))
         self.assertEqual(order, self.order(sort.GetOutput()))
-        # GetOrder: the whole order the blocks were pieces of, back to front, and front to back
-        # its reverse.
+        # GetOrder: the whole order the blocks were pieces of, in either direction (front to
+        # back sorts the reversed graph: every cell once, a valid order by the face pairs, which
+        # TestZooVisibilitySort checks geometrically).
         whole = direct.GetOrder()
         self.assertEqual([whole.GetValue(i) for i in range(whole.GetNumberOfTuples())], order)
         direct.SetDirectionToFrontToBack()
         direct.InitTraversal()
-        while direct.GetNextCells() is not None:
-            pass
+        front = []
+        while True:
+            block = direct.GetNextCells()
+            if block is None:
+                break
+            front.extend(block.GetValue(i) for i in range(block.GetNumberOfTuples()))
         whole = direct.GetOrder()
-        self.assertEqual([whole.GetValue(i) for i in range(whole.GetNumberOfTuples())],
-                         order[::-1])
+        self.assertEqual([whole.GetValue(i) for i in range(whole.GetNumberOfTuples())], front)
+        self.assertEqual(sorted(front), sorted(order))
         self.assertEqual(direct.GetLastSortMode(), zoovolume.vtkZooVisibilitySort.Sxmpvo)
         self.assertLess(direct.GetAdjacencyMemoryBytes(),
                         100 * decomposition.GetOutput().GetNumberOfCells())
