@@ -103,6 +103,7 @@ struct vtkZooProjectedCellMapper::vtkInternals
   // The exact sort's order array's MTime when OrderAt was taken from it (0: OwnOrder's): a
   // traversal from elsewhere (GetVisibilitySort) that makes a new order changes it.
   vtkMTimeType ExactOrderTime = 0;
+  bool OrderFrontToBack = false; // the order is the exact sort's front to back (software)
   // A sort still running in the background (OverlapSortAndProjection): the projection takes its
   // blocks through EnsureOrder as it reaches them; WaitedSeconds counts the time it waited.
   vtkZooVisibilitySort* PendingSort = nullptr;
@@ -605,7 +606,10 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   key.Width = width;
   key.Height = height;
-  key.SortMode = this->SortMode;
+  // The software projection draws front to back: the exact sort makes that order itself (and
+  // hands it out as it goes), so the order's direction is part of what it was made for.
+  const bool frontToBack = !wantHardware && this->SortMode != SORT_CELL_CENTER;
+  key.SortMode = 2 * this->SortMode + (frontToBack ? 1 : 0);
   const bool reuseOrder = !in.Presorted && in.LastOrderKey == key &&
     in.OrderCount == cells->GetNumberOfCells() &&
     (in.ExactOrderTime == 0 || in.ExactOrderTime == in.Sort->GetOrder()->GetMTime());
@@ -615,8 +619,10 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     in.OrderAt = nullptr;
     in.OrderCount = 0;
     in.ExactOrderTime = 0;
+    in.OrderFrontToBack = false;
   }
   in.LastOrderKey = key;
+  in.WaitedSeconds = 0.0; // this frame's waits for a background sort only
   if (reuseOrder)
   {
     // The order of the last render still holds.
@@ -660,10 +666,10 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     }
     sort->SetCamera(camera);
     sort->SetModelTransform(matrix);
-    sort->SetDirectionToBackToFront();
+    sort->SetDirection(
+      frontToBack ? vtkVisibilitySort::FRONT_TO_BACK : vtkVisibilitySort::BACK_TO_FRONT);
     // In the background the blocks are smaller: the projection starts on the first one.
-    const bool overlap =
-      this->OverlapSortAndProjection && sort == in.Sort.GetPointer() && wantHardware;
+    const bool overlap = this->OverlapSortAndProjection && sort == in.Sort.GetPointer();
     in.Sort->SetSortInBackground(overlap);
     sort->SetMaxCellsReturned(overlap ? vtkZooVisibilitySort::BACKGROUND_BLOCK_CELLS : 1 << 16);
     sort->InitTraversal();
@@ -672,6 +678,7 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     if (sort == in.Sort.GetPointer())
     {
       // The exact sort's own order, read where it lies; its blocks only count it in.
+      in.OrderFrontToBack = frontToBack;
       in.OrderAt = in.Sort->GetOrder()->GetPointer(0);
       in.ExactOrderTime = in.Sort->GetOrder()->GetMTime();
       if (!overlap)
@@ -784,8 +791,22 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     settings.Progress = [this](double fraction) {
       this->InvokeEvent(vtkCommand::VolumeMapperRenderProgressEvent, &fraction);
     };
-    in.FinishOrder(); // a hardware projection that fell back: the whole order first
-    const zoo::RasterStatistics stats = zoo::RasterizeCells(mesh, in.OrderAt, in.OrderCount,
+    // Front to back (the exact sort's own order), taken chunk by chunk while a background sort
+    // is still making it; back to front (the centre sort, a presorted input, or a hardware
+    // projection that fell back) whole.
+    vtkIdType cells = in.OrderCount;
+    if (in.OrderFrontToBack)
+    {
+      cells = mesh.NumberOfCells;
+      settings.OrderFrontToBack = true;
+      settings.Available = [&in](vtkIdType needed) { in.EnsureOrder(needed); };
+    }
+    else
+    {
+      in.FinishOrder();
+      cells = in.OrderCount;
+    }
+    const zoo::RasterStatistics stats = zoo::RasterizeCells(mesh, in.OrderAt, cells,
       in.TransferFunction, view, settings, in.Image, in.Workspace);
     this->NumberOfCellsDrawn = stats.CellsDrawn;
     this->NumberOfCellsTraced = stats.CellsTraced;

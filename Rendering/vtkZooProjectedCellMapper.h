@@ -151,10 +151,11 @@ public:
 
   ///@{
   /**
-   * Hardware projection with the exact sort: run the sort's queue on a thread of its own and
-   * project each block of cells as soon as the sort has made it final (default on). The sort's
-   * share of the frame (GetSortSeconds) is then the time before the first block plus the time the
-   * projection waited for later ones; the image is the same.
+   * With the exact sort: run the sort's queue on a thread of its own and project each block of
+   * cells as soon as the sort has made it final (default on): back to front in hardware, front
+   * to back in software (the sort orders the reversed graph then, and each chunk of the
+   * projection waits only for its own cells). The sort's share of the frame (GetSortSeconds) is
+   * then the time before the first block plus the time the projection waited for later ones.
    */
   vtkSetMacro(OverlapSortAndProjection, bool);
   vtkGetMacro(OverlapSortAndProjection, bool);

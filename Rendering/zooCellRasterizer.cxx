@@ -576,7 +576,10 @@ private:
   }
 
   // The cell at `position` of the drawing sequence: front to back, so the order backwards.
-  vtkIdType CellAt(vtkIdType position) const { return this->Order[this->Count - 1 - position]; }
+  vtkIdType CellAt(vtkIdType position) const
+  {
+    return this->Order[this->Settings.OrderFrontToBack ? position : this->Count - 1 - position];
+  }
 
   void Worker(ThreadTeam& team, int index, int count, RasterStatistics& stats)
   {
@@ -595,6 +598,16 @@ private:
     this->PrepareRows(team, index, count);
 
     const vtkIdType chunk = std::max<vtkIdType>(1, this->Settings.ChunkCells);
+    // A sort still running makes each chunk final before it is binned (thread 0 waits; the
+    // others wait at the barrier).
+    auto await = [&](vtkIdType cells) {
+      if (index == 0 && this->Settings.Available && !this->Aborted)
+      {
+        this->Settings.Available(std::min(this->Count, cells));
+      }
+    };
+    await(chunk);
+    team.Sync();
     Binning& mine = this->Bins[index];
     for (vtkIdType start = 0; start < this->Count; start += chunk)
     {
@@ -651,6 +664,10 @@ private:
         {
           this->Settings.Progress(static_cast<double>(end) / this->Count);
         }
+      }
+      if (end < this->Count)
+      {
+        await(end + chunk);
       }
       team.Sync();
       if (this->Aborted)

@@ -65,6 +65,13 @@ struct RasterSettings
   // taken as transparent black and not read (true; outside RasterStatistics::Region it is then
   // left as it was, for the caller to treat as black).
   bool OverBlack = false;
+  // The order handed to RasterizeCells: back to front (false: it is drawn backwards, as the
+  // cells are composited front to back) or front to back (true).
+  bool OrderFrontToBack = false;
+  // A sort still running: called on the calling thread before each chunk with the number of
+  // cells of the order the chunk needs (at most n), it returns once at least that many are final
+  // (the order array is filled in order). Empty: the whole order is there.
+  std::function<void(vtkIdType)> Available;
   // The largest error per channel of the premultiplied image allowed for speed, absolute (the
   // image's colours and opacity are at most 1 where the transfer function's colours are): half to
   // the thin-segment series, whose order each cell chooses so that its truncation is below that

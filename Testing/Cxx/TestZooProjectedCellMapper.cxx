@@ -280,6 +280,42 @@ int TestZooProjectedCellMapper(int argc, char* argv[])
     "the background sort does not change the image");
   mapper->SetOverlapSortAndProjection(true);
 
+  // In software the exact sort makes a front-to-back order (the reversed graph) and the
+  // projection takes it chunk by chunk while the sort runs on: the image of the sort run first,
+  // bit for bit, and of the sorting filter's back-to-front order drawn backwards.
+  mapper->SetProjectionModeToSoftware();
+  mapper->SetSortMode(vtkZooProjectedCellMapper::SORT_MPVO);
+  window->Render();
+  const std::vector<float> softwareOverlapped = Pixels(mapper->GetFloatImage());
+  ZOO_CHECK(mapper->GetLastProjectionMode() == vtkZooProjectedCellMapper::PROJECTION_SOFTWARE &&
+      mapper->GetSortSeconds() > 0.0,
+    "software, sorted anew in the background");
+  mapper->SetOverlapSortAndProjection(false);
+  mapper->SetSortModeToAuto();
+  window->Render();
+  const std::vector<float> softwareAfter = Pixels(mapper->GetFloatImage());
+  ZOO_CHECK(softwareOverlapped == softwareAfter,
+    "software: the background front-to-back sort does not change the image");
+  mapper->SetOverlapSortAndProjection(true);
+  {
+    vtkNew<vtkZooVisibilitySortFilter> backToFront;
+    backToFront->SetInputData(mapper->GetDecomposition()->GetOutput());
+    backToFront->SetCamera(renderer->GetActiveCamera());
+    backToFront->SetViewportSize(300, 300);
+    vtkNew<vtkZooProjectedCellMapper> drawnBackwards;
+    drawnBackwards->SetProjectionModeToSoftware();
+    drawnBackwards->SetInputConnection(backToFront->GetOutputPort());
+    volume->SetMapper(drawnBackwards);
+    window->Render();
+    ZOO_CHECK(Pixels(drawnBackwards->GetFloatImage()) == softwareAfter,
+      "software: a back-to-front order drawn backwards gives the same image");
+    volume->SetMapper(mapper);
+  }
+  mapper->SetProjectionModeToHardware();
+  mapper->SetSortMode(vtkZooProjectedCellMapper::SORT_MPVO);
+  window->Render();
+  mapper->SetSortModeToAuto();
+
   // The visibility-sorting filter's output (the decomposed mesh with its order attached) drawn
   // as it is: the same order, so the same image.
   vtkNew<vtkZooVisibilitySortFilter> sortFilter;
