@@ -30,9 +30,31 @@ from accuracy import VIEWS, compare_images, error_line, render_reference, run  #
 
 QUICK_DATASETS = ["vtk_post_tet.vtu", "disk_out_ref_hex.vtu", "su2_knowles_beam_mixed.vtu",
                   "bluntfin_tet5.vtu"]
+# ZooVolume's dial: the software projection at each IntegrationTolerance (its default, 1e-6, is
+# the "zoo-software" column), drawn as one curve; and the hardware projection with vertex colours.
+DIAL = ["0", "1e-4", "1e-3", "1e-2"]
+DIAL_MAPPERS = ["zoo-software@" + t for t in DIAL]
+CHART_MAPPERS = MAPPERS[:2] + ["zoo-vertex-colors"] + DIAL_MAPPERS + MAPPERS[2:]
+
+
+def bench_mapper_args(mapper):
+    """zoo-render's arguments of a column, the dial's included."""
+    if mapper.startswith("zoo-software@"):
+        return mapper_args("zoo-software") + ["--tolerance", mapper.split("@", 1)[1]]
+    return mapper_args(mapper)
+
+
+def tolerance_of(mapper):
+    """The dial position of a software column (the default's is 1e-6), or None."""
+    if mapper == "zoo-software":
+        return 1e-6
+    if mapper.startswith("zoo-software@"):
+        return float(mapper.split("@", 1)[1])
+    return None
 # zoo-reference does not integrate quadratic cells: no accuracy to measure there.
 NO_REFERENCE = {"Quadratic_CylinderQuadratic.vtk"}
 COLORS = {"zoo": (0.84, 0.15, 0.16), "zoo-software": (0.58, 0.0, 0.83),
+          "zoo-vertex-colors": (0.97, 0.51, 0.75),
           "vtk-pt": (0.12, 0.47, 0.71), "vtk-bunyk": (0.17, 0.63, 0.17),
           "vtk-bunyk-ppi": (1.0, 0.5, 0.05), "vtk-zsweep": (0.55, 0.34, 0.29)}
 
@@ -57,10 +79,10 @@ def measure(args):
                 print("%s %s: zoo-reference failed: %s" % (name, view, error_line(ref)),
                       file=sys.stderr)
                 continue
-            for mapper in MAPPERS:
+            for mapper in CHART_MAPPERS:
                 exr = "%s-%s.exr" % (stem, mapper)
                 row = {"dataset": name, "view": view, "mapper": mapper}
-                render = run([os.path.join(binaries, "zoo-render")] + common + mapper_args(mapper) +
+                render = run([os.path.join(binaries, "zoo-render")] + common + bench_mapper_args(mapper) +
                              ["--frames", str(args.frames), "--exr", exr, "--output", "",
                               "--stats", exr[:-4] + ".json"])
                 if render.returncode != 0:
@@ -106,12 +128,15 @@ def cpu_name():
 
 
 def pareto(points):
-    """The points (time, error, label) that no other point beats in both, by time."""
+    """The points (time, error, ...) that no other point beats in both, by time: a point is on
+    the front when no other is at least as fast and at least as accurate and better in one."""
     front = []
-    for p in sorted(points):
+    for p in sorted(points, key=lambda q: (q[0], q[1])):
         if not front or p[1] < front[-1][1]:
             front.append(p)
-    return front
+    return [p for p in front
+            if not any(q is not p and q[0] <= p[0] and q[1] <= p[1] and (q[0], q[1]) != (p[0], p[1])
+                       for q in points)]
 
 
 def print_table(report):
@@ -119,13 +144,14 @@ def print_table(report):
         report["mode"], report["size"], report["frames"], report["cpu"], report["cpus"],
         report["date"]))
     print()
-    print("| dataset | view | " + " | ".join(MAPPERS) + " |")
-    print("|---|---|" + "---|" * len(MAPPERS))
+    mappers = [m for m in CHART_MAPPERS if any(r["mapper"] == m for r in report["results"])]
+    print("| dataset | view | " + " | ".join(mappers) + " |")
+    print("|---|---|" + "---|" * len(mappers))
     cells = {(r["dataset"], r["view"], r["mapper"]): r for r in report["results"]}
     keys = list(dict.fromkeys((r["dataset"], r["view"]) for r in report["results"]))
     for dataset, view in keys:
         row = []
-        for mapper in MAPPERS:
+        for mapper in mappers:
             r = cells.get((dataset, view, mapper))
             if r is None:
                 row.append("")
@@ -166,8 +192,9 @@ def draw_chart(report, png):
         chart = matrix.GetChart(vtk.vtkVector2i(index % columns, rows - 1 - index // columns))
         chart.SetTitle(dataset)
         chart.GetTitleProperties().SetFontSize(13)
-        for axis, title in ((vtk.vtkAxis.BOTTOM, "median frame time (s)"),
-                            (vtk.vtkAxis.LEFT, "RMSE vs zoo-reference")):
+        for axis, title in ((vtk.vtkAxis.BOTTOM, "median frame time (s), %s, %s" % (
+                                report["cpu"], report["date"])),
+                            (vtk.vtkAxis.LEFT, "RMSE vs zoo-reference (float RGBA)")):
             chart.GetAxis(axis).SetTitle(title)
             chart.GetAxis(axis).SetLogScale(True)
         chart.SetShowLegend(index == 0)
@@ -175,7 +202,7 @@ def draw_chart(report, png):
             chart.GetLegend().SetHorizontalAlignment(vtk.vtkChartLegend.RIGHT)
             chart.GetLegend().SetVerticalAlignment(vtk.vtkChartLegend.TOP)
         points = []
-        for mapper in MAPPERS:
+        for mapper in CHART_MAPPERS:
             rows_here = [r for r in ok + exact if r["dataset"] == dataset and r["mapper"] == mapper]
             if not rows_here:
                 continue
@@ -188,16 +215,17 @@ def draw_chart(report, png):
                 error = r["rmse"] if r["rmse"] > 0 else floor
                 x.InsertNextValue(r["median_frame_s"])
                 y.InsertNextValue(error)
-                points.append((r["median_frame_s"], error, mapper))
+                points.append((r["median_frame_s"], error, mapper, r["view"]))
             table.AddColumn(x)
             table.AddColumn(y)
             tables.append(table)
             plot = chart.AddPlot(vtk.vtkChart.POINTS)
             plot.SetInputData(table, 0, 1)
-            r, g, b = COLORS.get(mapper, (0, 0, 0))
+            r, g, b = COLORS.get(mapper, COLORS["zoo-software"])
             plot.SetColor(int(255 * r), int(255 * g), int(255 * b), 255)
-            plot.SetMarkerStyle(vtk.vtkPlotPoints.CIRCLE)
-            plot.SetMarkerSize(9)
+            dial = mapper.startswith("zoo-software@")
+            plot.SetMarkerStyle(vtk.vtkPlotPoints.DIAMOND if dial else vtk.vtkPlotPoints.CIRCLE)
+            plot.SetMarkerSize(7 if dial else 9)
         # Fixed ranges a little wider than the marks (the automatic ones cut marks at the
         # edges in half): a fifth of a decade of margin on each side, in log space.
         if points:
@@ -208,23 +236,34 @@ def draw_chart(report, png):
                     lo, hi = lo / 1.5, hi * 1.5
                 chart.GetAxis(axis).SetBehavior(vtk.vtkAxis.FIXED)
                 chart.GetAxis(axis).SetUnscaledRange(lo / 10 ** 0.2, hi * 10 ** 0.2)
-        front = pareto(points)
-        if len(front) > 1:
+        # Per view (marks of different views are different scenes): the Pareto front, and the
+        # software projection's dial through its tolerances.
+        def add_line(name, marks, color, width):
+            if len(marks) < 2:
+                return
             table = vtk.vtkTable()
             x = vtk.vtkFloatArray()
             x.SetName("time")
             y = vtk.vtkFloatArray()
-            y.SetName("Pareto front")
-            for t, e, _ in front:
-                x.InsertNextValue(t)
-                y.InsertNextValue(e)
+            y.SetName(name)
+            for mark in marks:
+                x.InsertNextValue(mark[0])
+                y.InsertNextValue(mark[1])
             table.AddColumn(x)
             table.AddColumn(y)
             tables.append(table)
             line = chart.AddPlot(vtk.vtkChart.LINE)
             line.SetInputData(table, 0, 1)
-            line.SetColor(90, 90, 90, 255)
-            line.SetWidth(1.5)
+            line.SetColor(*color)
+            line.SetWidth(width)
+        for view in dict.fromkeys(p[3] for p in points):
+            here = [p for p in points if p[3] == view]
+            add_line("Pareto front" if view == points[0][3] else "Pareto front " + view,
+                     pareto(here), (90, 90, 90, 255), 1.5)
+            dial = sorted((p for p in here if tolerance_of(p[2]) is not None),
+                          key=lambda p: tolerance_of(p[2]))
+            add_line("zoo-software, tolerance 0 to 1e-2" if view == points[0][3]
+                     else "dial " + view, dial, (148, 0, 211, 160), 1.0)
     window.Render()
     grab = vtk.vtkWindowToImageFilter()
     grab.SetInput(window)
