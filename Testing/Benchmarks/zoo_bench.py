@@ -127,16 +127,19 @@ def cpu_name():
     return platform.processor()
 
 
+# Errors within this factor of each other count as equal for the front: the mapper's projections
+# that share a model (hardware and software on hexahedra, say) differ in the fourth digit only, and
+# a slower mark that is better only there is not a point of the trade.
+SAME_ERROR = 1.02
+
+
 def pareto(points):
-    """The points (time, error, ...) that no other point beats in both, by time: a point is on
-    the front when no other is at least as fast and at least as accurate and better in one."""
-    front = []
-    for p in sorted(points, key=lambda q: (q[0], q[1])):
-        if not front or p[1] < front[-1][1]:
-            front.append(p)
-    return [p for p in front
-            if not any(q is not p and q[0] <= p[0] and q[1] <= p[1] and (q[0], q[1]) != (p[0], p[1])
-                       for q in points)]
+    """The points (time, error, ...) that no other point beats, by time: a point is off the front
+    when another is at least as fast and at most SAME_ERROR times its error."""
+    front = [p for p in points
+             if not any(q is not p and q[0] <= p[0] and q[1] <= p[1] * SAME_ERROR and
+                        (q[0] < p[0] or q[1] < p[1]) for q in points)]
+    return sorted(front, key=lambda q: (q[0], q[1]))
 
 
 def print_table(report):
@@ -197,7 +200,9 @@ def draw_chart(report, png):
                             (vtk.vtkAxis.LEFT, "RMSE vs zoo-reference (float RGBA)")):
             chart.GetAxis(axis).SetTitle(title)
             chart.GetAxis(axis).SetLogScale(True)
-        chart.SetShowLegend(index == 0)
+        # The legend on the first panel, unless a slot of the matrix is free (then it gets one
+        # of its own, below).
+        chart.SetShowLegend(index == 0 and len(datasets) == columns * rows)
         if index == 0:
             chart.GetLegend().SetHorizontalAlignment(vtk.vtkChartLegend.RIGHT)
             chart.GetLegend().SetVerticalAlignment(vtk.vtkChartLegend.TOP)
@@ -264,6 +269,35 @@ def draw_chart(report, png):
                           key=lambda p: tolerance_of(p[2]))
             add_line("zoo-software, tolerance 0 to 1e-2" if view == points[0][3]
                      else "dial " + view, dial, (148, 0, 211, 160), 1.0)
+    if len(datasets) < columns * rows:
+        # A free slot: an empty chart with one invisible plot per mark kind, for its legend.
+        index = len(datasets)
+        chart = matrix.GetChart(vtk.vtkVector2i(index % columns, rows - 1 - index // columns))
+        chart.SetTitle("the marks")
+        chart.SetAutoAxes(False)
+        for axis in (vtk.vtkAxis.BOTTOM, vtk.vtkAxis.LEFT, vtk.vtkAxis.TOP, vtk.vtkAxis.RIGHT):
+            chart.GetAxis(axis).SetVisible(False)
+        shown = [m for m in CHART_MAPPERS if any(r["mapper"] == m for r in ok + exact)]
+        for name in shown + ["Pareto front", "zoo-software, tolerance 0 to 1e-2"]:
+            table = vtk.vtkTable()
+            for column in ("x", name):
+                values = vtk.vtkFloatArray()
+                values.SetName(column)
+                values.InsertNextValue(float("nan"))
+                table.AddColumn(values)
+            tables.append(table)
+            line = name in ("Pareto front", "zoo-software, tolerance 0 to 1e-2")
+            plot = chart.AddPlot(vtk.vtkChart.LINE if line else vtk.vtkChart.POINTS)
+            plot.SetInputData(table, 0, 1)
+            r, g, b = ((0.35, 0.35, 0.35) if name == "Pareto front"
+                       else COLORS.get(name, COLORS["zoo-software"]))
+            plot.SetColor(int(255 * r), int(255 * g), int(255 * b), 255)
+            if not line:
+                plot.SetMarkerStyle(vtk.vtkPlotPoints.DIAMOND if name.startswith("zoo-software@")
+                                    else vtk.vtkPlotPoints.CIRCLE)
+        chart.SetShowLegend(True)
+        chart.GetLegend().SetHorizontalAlignment(vtk.vtkChartLegend.CENTER)
+        chart.GetLegend().SetVerticalAlignment(vtk.vtkChartLegend.CENTER)
     window.Render()
     grab = vtk.vtkWindowToImageFilter()
     grab.SetInput(window)
