@@ -23,20 +23,20 @@
  *    vertices), composited back to front, premultiplied, into a float framebuffer
  *    (zooCellFans.h, zooFanCompositor.h).
  *    Threads build blocks of fans; the calling thread draws them in order.
- *    Software projection (PROJECTION_SOFTWARE): per cell, the front faces
- *    are scan-converted into a front buffer and the back faces into a back buffer (scalar and
- *    distance along the ray per pixel, perspective-correct); every pixel covered by both gets the
- *    ray segment between them integrated exactly -- scalar linear along the segment, split at every
- *    node of the colour and opacity functions, each piece by the closed form of
- *    zooSegmentIntegral.h -- and composited, premultiplied, over what lies behind, in double. The
- *    image is spread over rows interleaved between NumberOfThreads threads. It is drawn into the
- *    render window over the opaque geometry, which hides the parts of the volume behind it (the
- *    window's depth buffer is read), and kept as a float image (GetFloatImage()).
+ *    Software projection (PROJECTION_SOFTWARE): the cells front to back, binned by screen tile and
+ *    drawn tile by tile by NumberOfThreads threads; per cell, the pixels it covers (decided by
+ *    exact edge tests shared with its neighbours) get the entry and exit of their rays through
+ *    it (scalar and distance, perspective-correct), and the ray segment between them is
+ *    integrated -- scalar linear along the segment, split at every node of the colour and
+ *    opacity functions, each piece in closed form or by a series whose truncation stays within
+ *    IntegrationTolerance (zooSegmentIntegral.h) -- and composited, premultiplied, under what
+ *    lies in front, in double. It is drawn into the render window over the opaque geometry,
+ *    which hides the parts of the volume behind it (the window's depth buffer is read), and
+ *    kept as a float image (GetFloatImage()).
  *    PROJECTION_AUTO (the default) takes the hardware projection unless the context's OpenGL
  *    renderer runs on the CPU (Mesa's llvmpipe, softpipe or swrast, as through OSMesa;
  *    SwiftShader; Windows' GDI Generic or WARP), where the software projection is as exact and
- *    faster (BENCHMARKS.md: on llvmpipe 1.4 to 3.7 times on nine of the shared datasets, about
- *    even on PentaHexa's 210 large cells).
+ *    faster (BENCHMARKS.md, "The default path on the CPU").
  *
  * The transfer function is the volume property's first colour and scalar-opacity functions with
  * extinction = opacity / scalar-opacity unit distance, in world units (the volume's matrix

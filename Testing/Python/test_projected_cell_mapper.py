@@ -109,6 +109,32 @@ class ProjectedCellMapperTest(unittest.TestCase):
                            0.2, "the window image is blank")
         self.check_against(shown, "test_projected_cell_mapper.png", 1.0 / 255 + 1e-9)
 
+    def test_integration_tolerance(self):
+        # The software projection's budget per channel: at 0 every segment is integrated
+        # exactly and every ray to its end; at each tolerance the float image stays within it of
+        # that (the proof is in Documents/segment-integral.md; TestZooCellRasterizer checks the
+        # rasterizer alone on harder scenes), and the thin series does the work.
+        mapper, window = self.render()
+        self.assertEqual(mapper.GetIntegrationTolerance(), 1e-6)
+        exact = vtk.vtkImageData()
+        mapper.SetIntegrationTolerance(0.0)
+        window.Render()
+        self.assertEqual(mapper.GetNumberOfThinSegments(), 0)
+        exact.DeepCopy(mapper.GetFloatImage())
+        self.assertGreater(zoovolume.vtkZooRenderCapture.NonBackgroundFraction(exact, 1e-4), 0.2,
+                           "the float image is blank")
+        for tolerance in (1e-6, 1e-3, 1e-1):
+            mapper.SetIntegrationTolerance(tolerance)
+            window.Render()
+            self.assertGreater(mapper.GetNumberOfThinSegments(),
+                               mapper.GetNumberOfSegments() // 2)
+            result = compare(mapper.GetFloatImage(), exact)
+            self.assertTrue(result.GetValid())
+            self.assertLessEqual(result.GetMaxAbsError(), tolerance,
+                                 "tolerance %g: max abs %g" % (tolerance, result.GetMaxAbsError()))
+        mapper.SetIntegrationTolerance(2.0)  # clamped to [0, 1]
+        self.assertEqual(mapper.GetIntegrationTolerance(), 1.0)
+
     def test_order_survives_an_outside_traversal(self):
         # The mapper draws from its exact sort's own order array: a traversal run on that sort
         # from outside, for another camera, must make the next render sort again rather than
