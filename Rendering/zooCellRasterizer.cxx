@@ -43,6 +43,7 @@ bool HaveAVX2()
 #endif
 }
 constexpr int MaxCellTriangles = 32; // 8 faces of up to 6 corners: at most 4 triangles each
+constexpr int MaxThickPieces = 8;    // a row's segments cut into at most this many parts
 
 // A hint to fetch the cache line at p; the cells come in visibility order, so their types, ids,
 // scalars and projected corners are scattered over memory and each would otherwise be a miss.
@@ -136,6 +137,7 @@ struct RowJob
   const CellPieces* Pieces; // cells cut at nodes: their pieces
   double* Scratch;          // 7 rows of ScratchStride: a split row's sums per pixel
   int ScratchStride;
+  int ThickPieces;          // a thick row's equal parts along the ray
 };
 
 // Thin cells: each pixel's segment by the fixed series of order N and opacity polynomial of
@@ -190,6 +192,67 @@ ZOO_TARGET_AVX2 vtkIdType ThinRowAVX2(const RowJob& job, int lo, int hi)
   return static_cast<vtkIdType>(ThinRowLoop<N, K>(*job.Transfer, job.SFront, job.SBack, job.Length,
     job.DepthFront, job.DepthBack, job.Red, job.Green, job.Blue, job.Alpha, job.Transmittance, lo,
     hi));
+}
+#endif
+
+// Linear cells with segments deeper than the thin series' domain: each pixel's segment is cut
+// into `pieces` equal parts along the ray, each with a + c at most the row's depth over `pieces`
+// (the extinction, and so the depth, is linear along the segment), and the parts are integrated
+// by the thin series of order N and composited front to back, straight into the image planes.
+template <int N, int K>
+ZOO_ALWAYS_INLINE double ThickRowLoop(const CellTransfer& t, int pieces,
+  const double* __restrict sFront, const double* __restrict sBack,
+  const double* __restrict lengths, const double* __restrict depthFront,
+  const double* __restrict depthBack, double* __restrict red, double* __restrict green,
+  double* __restrict blue, double* __restrict alpha, double* __restrict transmittance, int lo,
+  int hi)
+{
+  const double base = t.Base;
+  const double r0 = t.Rgb[0], g0 = t.Rgb[1], b0 = t.Rgb[2];
+  const double rSlope = t.RgbSlope[0], gSlope = t.RgbSlope[1], bSlope = t.RgbSlope[2];
+  const double share = 1.0 / pieces;
+  for (int m = 0; m < pieces; ++m)
+  {
+    const double x0 = m * share, x1 = (m + 1) * share;
+    for (int i = lo; i <= hi; ++i)
+    {
+      const double sf = sFront[i] - base, sb = sBack[i] - base;
+      const double a = depthFront[i], c = depthBack[i];
+      const double sNear = sf + (sb - sf) * x0, sFar = sf + (sb - sf) * x1;
+      const double aPiece = (a + (c - a) * x0) * share, cPiece = (a + (c - a) * x1) * share;
+      double front, back, opacity;
+      ThinSegmentWeights<N, K>(aPiece, cPiece, front, back, opacity);
+      const double trans = transmittance[i];
+      const double wf = trans * front, wb = trans * back;
+      red[i] += wf * (r0 + sNear * rSlope) + wb * (r0 + sFar * rSlope);
+      green[i] += wf * (g0 + sNear * gSlope) + wb * (g0 + sFar * gSlope);
+      blue[i] += wf * (b0 + sNear * bSlope) + wb * (b0 + sFar * bSlope);
+      alpha[i] += trans * opacity;
+      transmittance[i] = trans * (1.0 - opacity);
+    }
+  }
+  double segments = 0.0;
+  for (int i = lo; i <= hi; ++i)
+  {
+    segments += lengths[i] > 0.0 ? 1.0 : 0.0;
+  }
+  return segments;
+}
+
+template <int N, int K>
+vtkIdType ThickRow(const RowJob& job, int lo, int hi)
+{
+  return static_cast<vtkIdType>(ThickRowLoop<N, K>(*job.Transfer, job.ThickPieces, job.SFront,
+    job.SBack, job.Length, job.DepthFront, job.DepthBack, job.Red, job.Green, job.Blue, job.Alpha,
+    job.Transmittance, lo, hi));
+}
+#if ZOO_HAVE_AVX2_KERNELS
+template <int N, int K>
+ZOO_TARGET_AVX2 vtkIdType ThickRowAVX2(const RowJob& job, int lo, int hi)
+{
+  return static_cast<vtkIdType>(ThickRowLoop<N, K>(*job.Transfer, job.ThickPieces, job.SFront,
+    job.SBack, job.Length, job.DepthFront, job.DepthBack, job.Red, job.Green, job.Blue, job.Alpha,
+    job.Transmittance, lo, hi));
 }
 #endif
 
@@ -295,16 +358,27 @@ ZOO_TARGET_AVX2 vtkIdType SplitRowAVX2(const RowJob& job, int lo, int hi)
 
 using RowKernel = vtkIdType (*)(const RowJob&, int, int);
 
+// The three thin kernels: a linear cell's row, a row cut at transfer-function nodes, a thick
+// row cut into equal parts.
+enum class RowKind
+{
+  Linear,
+  Split,
+  Thick
+};
+
 #if ZOO_HAVE_AVX2_KERNELS
 #define ZOO_THIN_ROW(N, K)                                                                         \
-  (split ? (avx2 ? &SplitRowAVX2<N, K> : &SplitRow<N, K>)                                          \
-         : (avx2 ? &ThinRowAVX2<N, K> : &ThinRow<N, K>))
+  (kind == RowKind::Split   ? (avx2 ? &SplitRowAVX2<N, K> : &SplitRow<N, K>)                       \
+      : kind == RowKind::Thick ? (avx2 ? &ThickRowAVX2<N, K> : &ThickRow<N, K>)                   \
+                               : (avx2 ? &ThinRowAVX2<N, K> : &ThinRow<N, K>))
 #else
-#define ZOO_THIN_ROW(N, K) (split ? &SplitRow<N, K> : &ThinRow<N, K>)
+#define ZOO_THIN_ROW(N, K)                                                                         \
+  (kind == RowKind::Split ? &SplitRow<N, K> : kind == RowKind::Thick ? &ThickRow<N, K> : &ThinRow<N, K>)
 #endif
 
 template <int N>
-RowKernel ThinRowOfDegree(int degreeIndex, bool avx2, bool split)
+RowKernel ThinRowOfDegree(int degreeIndex, bool avx2, RowKind kind)
 {
   static_assert(kThinOpacityDegreeCount == 5, "one case per opacity degree");
   (void)avx2;
@@ -318,25 +392,25 @@ RowKernel ThinRowOfDegree(int degreeIndex, bool avx2, bool split)
   }
 }
 
-// The thin kernel of series order N (1 .. kThinMaxOrder) and opacity degree index K, for linear
-// cells or cells cut at nodes (split), in AVX2 when asked.
-RowKernel ThinRowKernel(int order, int degreeIndex, bool avx2, bool split)
+// The thin kernel of series order N (1 .. kThinMaxOrder) and opacity degree index K of a kind,
+// in AVX2 when asked.
+RowKernel ThinRowKernel(int order, int degreeIndex, bool avx2, RowKind kind)
 {
   static_assert(kThinMaxOrder == 12, "one case per series order");
   switch (order)
   {
-    case 1: return ThinRowOfDegree<1>(degreeIndex, avx2, split);
-    case 2: return ThinRowOfDegree<2>(degreeIndex, avx2, split);
-    case 3: return ThinRowOfDegree<3>(degreeIndex, avx2, split);
-    case 4: return ThinRowOfDegree<4>(degreeIndex, avx2, split);
-    case 5: return ThinRowOfDegree<5>(degreeIndex, avx2, split);
-    case 6: return ThinRowOfDegree<6>(degreeIndex, avx2, split);
-    case 7: return ThinRowOfDegree<7>(degreeIndex, avx2, split);
-    case 8: return ThinRowOfDegree<8>(degreeIndex, avx2, split);
-    case 9: return ThinRowOfDegree<9>(degreeIndex, avx2, split);
-    case 10: return ThinRowOfDegree<10>(degreeIndex, avx2, split);
-    case 11: return ThinRowOfDegree<11>(degreeIndex, avx2, split);
-    default: return ThinRowOfDegree<12>(degreeIndex, avx2, split);
+    case 1: return ThinRowOfDegree<1>(degreeIndex, avx2, kind);
+    case 2: return ThinRowOfDegree<2>(degreeIndex, avx2, kind);
+    case 3: return ThinRowOfDegree<3>(degreeIndex, avx2, kind);
+    case 4: return ThinRowOfDegree<4>(degreeIndex, avx2, kind);
+    case 5: return ThinRowOfDegree<5>(degreeIndex, avx2, kind);
+    case 6: return ThinRowOfDegree<6>(degreeIndex, avx2, kind);
+    case 7: return ThinRowOfDegree<7>(degreeIndex, avx2, kind);
+    case 8: return ThinRowOfDegree<8>(degreeIndex, avx2, kind);
+    case 9: return ThinRowOfDegree<9>(degreeIndex, avx2, kind);
+    case 10: return ThinRowOfDegree<10>(degreeIndex, avx2, kind);
+    case 11: return ThinRowOfDegree<11>(degreeIndex, avx2, kind);
+    default: return ThinRowOfDegree<12>(degreeIndex, avx2, kind);
   }
 }
 
@@ -1374,7 +1448,21 @@ private:
     RowJob job{ ts.SFront.data(), ts.SBack.data(), ts.Length.data(), ts.DepthFront.data(),
       ts.DepthBack.data(), this->Red.data() + at, this->Green.data() + at, this->Blue.data() + at,
       this->Alpha.data() + at, this->Transmittance.data() + at, &integration.Transfer,
-      &integration.Pieces, ts.Scratch.data(), this->TileSize };
+      &integration.Pieces, ts.Scratch.data(), this->TileSize, 1 };
+    RowKind kind = integration.Split ? RowKind::Split : RowKind::Linear;
+    if (integration.Transfer.Linear && thinnable && depth > this->ThinDepthLimit[kThinMaxOrder] &&
+      this->ThinDepthLimit[kThinMaxOrder] > 0.0)
+    {
+      // Too deep for one piece: equal parts along the ray, each within the series' domain (at
+      // most MaxThickPieces; deeper rows are integrated exactly, and most of their rays stop).
+      const int parts = static_cast<int>(std::ceil(depth / this->ThinDepthLimit[kThinMaxOrder]));
+      if (parts <= MaxThickPieces)
+      {
+        kind = RowKind::Thick;
+        job.ThickPieces = parts;
+        depth /= parts;
+      }
+    }
     if (thinnable && depth <= this->ThinDepthLimit[kThinMaxOrder])
     {
       int order = 1;
@@ -1387,8 +1475,7 @@ private:
       {
         ++degree;
       }
-      const vtkIdType segments =
-        ThinRowKernel(order, degree, this->AVX2, integration.Split)(job, lo, hi);
+      const vtkIdType segments = ThinRowKernel(order, degree, this->AVX2, kind)(job, lo, hi);
       stats.SegmentsIntegrated += segments;
       stats.SegmentsThin += segments;
     }
