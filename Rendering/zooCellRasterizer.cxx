@@ -140,6 +140,25 @@ struct RowJob
   int ThickPieces;          // a thick row's equal parts along the ray
 };
 
+// One thin segment (or part of one) of pixel i, depths a and c, scalars at its near and far end
+// (from the cell's piece's base), composited front to back into the image planes. (No restrict:
+// the loops' parameters carry it.)
+template <int N, int K>
+ZOO_ALWAYS_INLINE void CompositeThin(int i, double a, double c, double sNear, double sFar,
+  double r0, double g0, double b0, double rSlope, double gSlope, double bSlope, double* red,
+  double* green, double* blue, double* alpha, double* transmittance)
+{
+  double front, back, opacity;
+  ThinSegmentWeights<N, K>(a, c, front, back, opacity);
+  const double trans = transmittance[i];
+  const double wf = trans * front, wb = trans * back;
+  red[i] += wf * (r0 + sNear * rSlope) + wb * (r0 + sFar * rSlope);
+  green[i] += wf * (g0 + sNear * gSlope) + wb * (g0 + sFar * gSlope);
+  blue[i] += wf * (b0 + sNear * bSlope) + wb * (b0 + sFar * bSlope);
+  alpha[i] += trans * opacity;
+  transmittance[i] = trans * (1.0 - opacity);
+}
+
 // Thin cells: each pixel's segment by the fixed series of order N and opacity polynomial of
 // degree K (ThinSegmentWeights), composited front to back; straight-line code over the row, so
 // that the compiler vectorizes it. A pixel of length 0 adds exactly nothing (a = c = 0 gives
@@ -159,19 +178,8 @@ ZOO_ALWAYS_INLINE double ThinRowLoop(const CellTransfer& t, const double* __rest
   double segments = 0.0; // a double sum, so that the loop vectorizes in one vector type
   for (int i = lo; i <= hi; ++i)
   {
-    const double sf = sFront[i] - base;
-    const double sb = sBack[i] - base;
-    const double a = depthFront[i];
-    const double c = depthBack[i];
-    double front, back, opacity;
-    ThinSegmentWeights<N, K>(a, c, front, back, opacity);
-    const double trans = transmittance[i];
-    const double wf = trans * front, wb = trans * back;
-    red[i] += wf * (r0 + sf * rSlope) + wb * (r0 + sb * rSlope);
-    green[i] += wf * (g0 + sf * gSlope) + wb * (g0 + sb * gSlope);
-    blue[i] += wf * (b0 + sf * bSlope) + wb * (b0 + sb * bSlope);
-    alpha[i] += trans * opacity;
-    transmittance[i] = trans * (1.0 - opacity);
+    CompositeThin<N, K>(i, depthFront[i], depthBack[i], sFront[i] - base, sBack[i] - base, r0, g0,
+      b0, rSlope, gSlope, bSlope, red, green, blue, alpha, transmittance);
     segments += lengths[i] > 0.0 ? 1.0 : 0.0;
   }
   return segments;
@@ -218,17 +226,9 @@ ZOO_ALWAYS_INLINE double ThickRowLoop(const CellTransfer& t, int pieces,
     {
       const double sf = sFront[i] - base, sb = sBack[i] - base;
       const double a = depthFront[i], c = depthBack[i];
-      const double sNear = sf + (sb - sf) * x0, sFar = sf + (sb - sf) * x1;
-      const double aPiece = (a + (c - a) * x0) * share, cPiece = (a + (c - a) * x1) * share;
-      double front, back, opacity;
-      ThinSegmentWeights<N, K>(aPiece, cPiece, front, back, opacity);
-      const double trans = transmittance[i];
-      const double wf = trans * front, wb = trans * back;
-      red[i] += wf * (r0 + sNear * rSlope) + wb * (r0 + sFar * rSlope);
-      green[i] += wf * (g0 + sNear * gSlope) + wb * (g0 + sFar * gSlope);
-      blue[i] += wf * (b0 + sNear * bSlope) + wb * (b0 + sFar * bSlope);
-      alpha[i] += trans * opacity;
-      transmittance[i] = trans * (1.0 - opacity);
+      CompositeThin<N, K>(i, (a + (c - a) * x0) * share, (a + (c - a) * x1) * share,
+        sf + (sb - sf) * x0, sf + (sb - sf) * x1, r0, g0, b0, rSlope, gSlope, bSlope, red, green,
+        blue, alpha, transmittance);
     }
   }
   double segments = 0.0;
