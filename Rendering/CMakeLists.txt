@@ -9,20 +9,25 @@ set(sources
   zooCellFans.cxx
   zooCellProjection.cxx
   zooCellRasterizer.cxx
-  zooFanCompositor.cxx)
+  zooFanCompositor.cxx
+  zooRowKernels.cxx)
 set(private_headers
   zooCellFans.h
   zooCellProjection.h
   zooCellRasterizer.h
   zooFanCompositor.h
   zooPsiTable.h
+  zooRowKernels.h
+  zooScreenEdges.h
   zooSegmentIntegral.h)
 
-# The software projection's row loops select between lanes instead of branching (every operand
-# finite in every lane); compilers vectorize such loops only when floating-point operations may be
-# taken not to trap.
+# The software projection's row loops (zooRowKernels) select between lanes instead of branching
+# (every operand finite in every lane); compilers vectorize such loops only when floating-point
+# operations may be taken not to trap. The coverage tests (zooScreenEdges.h, in the rasterizer)
+# must round the same in every cell: no multiply and add fused into one there.
 if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  set_source_files_properties(zooCellRasterizer.cxx PROPERTIES COMPILE_OPTIONS "-fno-trapping-math")
+  set_source_files_properties(zooRowKernels.cxx PROPERTIES COMPILE_OPTIONS "-fno-trapping-math")
+  set_source_files_properties(zooCellRasterizer.cxx PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 endif ()
 
 vtk_module_add_module(ZooVolume::Rendering

@@ -1,6 +1,8 @@
 #include "zooCellRasterizer.h"
 
 #include "zooCellTopology.h"
+#include "zooRowKernels.h"
+#include "zooScreenEdges.h"
 #include "zooSegmentIntegral.h"
 
 #include "vtkCellType.h"
@@ -15,35 +17,12 @@
 #include <limits>
 #include <mutex>
 
-// The row loops are compiled twice: for the instruction set the library is built for, and, on
-// x86 with GCC or Clang, for AVX2 with FMA, taken at run time where the processor has them (the
-// same code, four doubles a step instead of two). Only the loops: the coverage tests stay in the
-// baseline code, so that every pixel's coverage is decided by the same instructions everywhere.
-#if (defined(__GNUC__) || defined(__clang__)) && (defined(__x86_64__) || defined(__i386__))
-#define ZOO_HAVE_AVX2_KERNELS 1
-#define ZOO_TARGET_AVX2 __attribute__((target("avx2,fma")))
-#else
-#define ZOO_HAVE_AVX2_KERNELS 0
-#endif
-
 namespace zoo
 {
 namespace
 {
 constexpr int MaxCellPoints = 12;
-
-// Whether this processor runs the AVX2 row loops.
-bool HaveAVX2()
-{
-#if ZOO_HAVE_AVX2_KERNELS
-  static const bool have = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-  return have;
-#else
-  return false;
-#endif
-}
 constexpr int MaxCellTriangles = 32; // 8 faces of up to 6 corners: at most 4 triangles each
-constexpr int MaxThickPieces = 8;    // a row's segments cut into at most this many parts
 
 // A hint to fetch the cache line at p; the cells come in visibility order, so their types, ids,
 // scalars and projected corners are scattered over memory and each would otherwise be a miss.
@@ -56,363 +35,12 @@ inline void Prefetch(const void* p)
 #endif
 }
 
-// floor and ceil of a pixel coordinate inside the guard band (|x| < 2^30), without the library
-// call they take where the processor has no rounding instruction.
-inline int FloorToInt(double x)
-{
-  const int i = static_cast<int>(x); // towards zero
-  return i - (x < i ? 1 : 0);
-}
-inline int CeilToInt(double x)
-{
-  const int i = static_cast<int>(x);
-  return i + (x > i ? 1 : 0);
-}
-
 // Per-pixel entry or exit of the current cell: the distance along the ray and the scalar there.
 struct Sample
 {
   double T;
   double S;
 };
-
-// An edge of a cell's face triangles in its fixed direction (the corner of lower point id first),
-// shared by the triangles on it. Its test at pixel centre (x, y), DX (y - Y0) - DY (x - X0) > 0 or
-// = 0 with the top-left rule on that direction, is the one test of coverage: the two triangles
-// sharing an edge (in this cell and in its neighbour) decide each pixel on it identically, bit
-// for bit. Along a row the test is monotone in x (x - X0, its product with DY and the difference
-// from the row's term are each monotone under rounding), so it holds on a half-line of pixels.
-struct ScreenEdge
-{
-  int From, To;   // the cell's corners
-  double X0, Y0, DX, DY;
-  double Slope;   // dx/dy, for the guess of the crossing
-  bool Inclusive; // a pixel exactly on the edge counts as left of the fixed direction
-  // Of the current row: the test has its value at the box's first column, First, up to column K
-  // and the other value after it.
-  bool First;
-  int K;
-  // Over the rows of the cell's box: how near to the guessed crossing a pixel centre must lie to
-  // be tested (EdgeRow; +inf: always), and the rows of the triangles on the edge.
-  double Margin;
-  int J0, J1;
-
-  bool Left(double x, double y) const
-  {
-    const double value = this->DX * (y - this->Y0) - this->DY * (x - this->X0);
-    return value > 0.0 || (value == 0.0 && this->Inclusive);
-  }
-};
-
-// One triangle of a cell's faces, set up for scan conversion: its edges (into the cell's edge
-// list) and whether it runs each against the edge's fixed direction. A pixel is covered turned
-// towards the eye (front) when it is on the triangle's side of all three edges, turned away
-// (back) when of none.
-struct ScanTriangleSetUp
-{
-  int Edge[3];
-  bool Reversed[3];
-  int Corner[3];      // the cell's corners a, b, c
-  int I0, I1, J0, J1; // the pixels of the cell's box it may cover
-  bool Ready;         // the planes below are set up (at the first row it covers)
-  Plane2 InvW, SW, T; // 1/w, scalar/w and (parallel) the distance, affine on the screen
-};
-
-// The inputs of one row of a cell's pixels, [lo, hi] of the row buffers: per pixel the scalar at
-// entry and exit and the length between them (0 where the cell does not integrate the pixel);
-// the thread's image planes offset so that the row buffer's index is theirs too.
-struct RowJob
-{
-  const double* SFront;
-  const double* SBack;
-  const double* Length;
-  const double* DepthFront; // a = extinction at entry x length (linear cells)
-  const double* DepthBack;  // c, likewise at exit
-  double* Red;
-  double* Green;
-  double* Blue;
-  double* Alpha;
-  double* Transmittance;
-  const CellTransfer* Transfer;
-  const CellPieces* Pieces; // cells cut at nodes: their pieces
-  double* Scratch;          // 7 rows of ScratchStride: a split row's sums per pixel
-  int ScratchStride;
-  int ThickPieces;          // a thick row's equal parts along the ray
-};
-
-// One thin segment (or part of one) of pixel i, depths a and c, scalars at its near and far end
-// (from the cell's piece's base), composited front to back into the image planes. (No restrict:
-// the loops' parameters carry it.)
-template <int N, int K>
-ZOO_ALWAYS_INLINE void CompositeThin(int i, double a, double c, double sNear, double sFar,
-  double r0, double g0, double b0, double rSlope, double gSlope, double bSlope, double* red,
-  double* green, double* blue, double* alpha, double* transmittance)
-{
-  double front, back, opacity;
-  ThinSegmentWeights<N, K>(a, c, front, back, opacity);
-  const double trans = transmittance[i];
-  const double wf = trans * front, wb = trans * back;
-  red[i] += wf * (r0 + sNear * rSlope) + wb * (r0 + sFar * rSlope);
-  green[i] += wf * (g0 + sNear * gSlope) + wb * (g0 + sFar * gSlope);
-  blue[i] += wf * (b0 + sNear * bSlope) + wb * (b0 + sFar * bSlope);
-  alpha[i] += trans * opacity;
-  transmittance[i] = trans * (1.0 - opacity);
-}
-
-// Thin cells: each pixel's segment by the fixed series of order N and opacity polynomial of
-// degree K (ThinSegmentWeights), composited front to back; straight-line code over the row, so
-// that the compiler vectorizes it. A pixel of length 0 adds exactly nothing (a = c = 0 gives
-// Front = Back = Opacity = 0). Returns the segments integrated.
-// The loop itself: restrict on parameters (which compilers honour, unlike on locals or members)
-// lets it vectorize without run-time alias checks.
-template <int N, int K>
-ZOO_ALWAYS_INLINE double ThinRowLoop(const CellTransfer& t, const double* __restrict sFront,
-  const double* __restrict sBack, const double* __restrict lengths,
-  const double* __restrict depthFront, const double* __restrict depthBack, double* __restrict red,
-  double* __restrict green, double* __restrict blue, double* __restrict alpha,
-  double* __restrict transmittance, int lo, int hi)
-{
-  const double base = t.Base;
-  const double r0 = t.Rgb[0], g0 = t.Rgb[1], b0 = t.Rgb[2];
-  const double rSlope = t.RgbSlope[0], gSlope = t.RgbSlope[1], bSlope = t.RgbSlope[2];
-  double segments = 0.0; // a double sum, so that the loop vectorizes in one vector type
-  for (int i = lo; i <= hi; ++i)
-  {
-    CompositeThin<N, K>(i, depthFront[i], depthBack[i], sFront[i] - base, sBack[i] - base, r0, g0,
-      b0, rSlope, gSlope, bSlope, red, green, blue, alpha, transmittance);
-    segments += lengths[i] > 0.0 ? 1.0 : 0.0;
-  }
-  return segments;
-}
-
-template <int N, int K>
-vtkIdType ThinRow(const RowJob& job, int lo, int hi)
-{
-  return static_cast<vtkIdType>(ThinRowLoop<N, K>(*job.Transfer, job.SFront, job.SBack, job.Length,
-    job.DepthFront, job.DepthBack, job.Red, job.Green, job.Blue, job.Alpha, job.Transmittance, lo,
-    hi));
-}
-
-#if ZOO_HAVE_AVX2_KERNELS
-template <int N, int K>
-ZOO_TARGET_AVX2 vtkIdType ThinRowAVX2(const RowJob& job, int lo, int hi)
-{
-  return static_cast<vtkIdType>(ThinRowLoop<N, K>(*job.Transfer, job.SFront, job.SBack, job.Length,
-    job.DepthFront, job.DepthBack, job.Red, job.Green, job.Blue, job.Alpha, job.Transmittance, lo,
-    hi));
-}
-#endif
-
-// Linear cells with segments deeper than the thin series' domain: each pixel's segment is cut
-// into `pieces` equal parts along the ray, each with a + c at most the row's depth over `pieces`
-// (the extinction, and so the depth, is linear along the segment), and the parts are integrated
-// by the thin series of order N and composited front to back, straight into the image planes.
-template <int N, int K>
-ZOO_ALWAYS_INLINE double ThickRowLoop(const CellTransfer& t, int pieces,
-  const double* __restrict sFront, const double* __restrict sBack,
-  const double* __restrict lengths, const double* __restrict depthFront,
-  const double* __restrict depthBack, double* __restrict red, double* __restrict green,
-  double* __restrict blue, double* __restrict alpha, double* __restrict transmittance, int lo,
-  int hi)
-{
-  const double base = t.Base;
-  const double r0 = t.Rgb[0], g0 = t.Rgb[1], b0 = t.Rgb[2];
-  const double rSlope = t.RgbSlope[0], gSlope = t.RgbSlope[1], bSlope = t.RgbSlope[2];
-  const double share = 1.0 / pieces;
-  for (int m = 0; m < pieces; ++m)
-  {
-    const double x0 = m * share, x1 = (m + 1) * share;
-    for (int i = lo; i <= hi; ++i)
-    {
-      const double sf = sFront[i] - base, sb = sBack[i] - base;
-      const double a = depthFront[i], c = depthBack[i];
-      CompositeThin<N, K>(i, (a + (c - a) * x0) * share, (a + (c - a) * x1) * share,
-        sf + (sb - sf) * x0, sf + (sb - sf) * x1, r0, g0, b0, rSlope, gSlope, bSlope, red, green,
-        blue, alpha, transmittance);
-    }
-  }
-  double segments = 0.0;
-  for (int i = lo; i <= hi; ++i)
-  {
-    segments += lengths[i] > 0.0 ? 1.0 : 0.0;
-  }
-  return segments;
-}
-
-template <int N, int K>
-vtkIdType ThickRow(const RowJob& job, int lo, int hi)
-{
-  return static_cast<vtkIdType>(ThickRowLoop<N, K>(*job.Transfer, job.ThickPieces, job.SFront,
-    job.SBack, job.Length, job.DepthFront, job.DepthBack, job.Red, job.Green, job.Blue, job.Alpha,
-    job.Transmittance, lo, hi));
-}
-#if ZOO_HAVE_AVX2_KERNELS
-template <int N, int K>
-ZOO_TARGET_AVX2 vtkIdType ThickRowAVX2(const RowJob& job, int lo, int hi)
-{
-  return static_cast<vtkIdType>(ThickRowLoop<N, K>(*job.Transfer, job.ThickPieces, job.SFront,
-    job.SBack, job.Length, job.DepthFront, job.DepthBack, job.Red, job.Green, job.Blue, job.Alpha,
-    job.Transmittance, lo, hi));
-}
-#endif
-
-// Cells whose scalar range holds nodes of the transfer function: each pixel's segment is cut
-// where its scalar crosses a node, and every piece (affine colour and extinction) is integrated
-// by the thin series of order N. The pieces come in the order of the scalar, which along the
-// ray is front to back where the scalar rises and back to front where it falls, so both sums are
-// kept and each pixel takes its own; the transmittance is their product either way. The bound of
-// the thin series holds piece by piece (their depths are at most the row's bound), so the image
-// error is the same as for linear cells. Loops over the row's pixels inside the loop over the
-// pieces, so that they vectorize.
-template <int N, int K>
-ZOO_ALWAYS_INLINE double SplitRowLoop(const CellPieces& pieces, const double* __restrict sFront,
-  const double* __restrict sBack, const double* __restrict lengths, double* __restrict red,
-  double* __restrict green, double* __restrict blue, double* __restrict alpha,
-  double* __restrict transmittance, double* __restrict frontToBackR,
-  double* __restrict frontToBackG, double* __restrict frontToBackB,
-  double* __restrict backToFrontR, double* __restrict backToFrontG,
-  double* __restrict backToFrontB, double* __restrict through, int lo, int hi)
-{
-  for (int i = lo; i <= hi; ++i)
-  {
-    frontToBackR[i] = frontToBackG[i] = frontToBackB[i] = 0.0;
-    backToFrontR[i] = backToFrontG[i] = backToFrontB[i] = 0.0;
-    through[i] = 1.0;
-  }
-  for (int k = 0; k < pieces.Count; ++k)
-  {
-    const CellTransfer& t = pieces.Piece[k];
-    const double low = pieces.Lower[k], high = pieces.Lower[k + 1];
-    const bool lastPiece = k + 1 == pieces.Count;
-    const double base = t.Base, tau0 = t.Extinction, tauSlope = t.ExtinctionSlope;
-    const double r0 = t.Rgb[0], g0 = t.Rgb[1], b0 = t.Rgb[2];
-    const double rSlope = t.RgbSlope[0], gSlope = t.RgbSlope[1], bSlope = t.RgbSlope[2];
-    for (int i = lo; i <= hi; ++i)
-    {
-      const double sf = sFront[i], sb = sBack[i], d = lengths[i];
-      const double delta = sb - sf;
-      const bool rising = delta > 0.0;
-      const bool flat = delta == 0.0;
-      // The part of the segment whose scalar lies in [low, high] (a constant scalar: all of it
-      // in the piece holding it, the last piece closed above).
-      const double sLow = std::max(low, rising ? sf : sb);
-      const double sHigh = std::min(high, rising ? sb : sf);
-      const double span = std::max(0.0, sHigh - sLow);
-      const bool holds = (sf >= low) & ((sf < high) | lastPiece);
-      const double fraction = flat ? (holds ? 1.0 : 0.0) : span / (flat ? 1.0 : std::fabs(delta));
-      const double length = d * fraction;
-      const double sNear = (flat ? sf : (rising ? sLow : sHigh)) - base;
-      const double sFar = (flat ? sf : (rising ? sHigh : sLow)) - base;
-      const double a = std::max(0.0, tau0 + sNear * tauSlope) * length;
-      const double c = std::max(0.0, tau0 + sFar * tauSlope) * length;
-      double front, back, opacity;
-      ThinSegmentWeights<N, K>(a, c, front, back, opacity);
-      const double cr = front * (r0 + sNear * rSlope) + back * (r0 + sFar * rSlope);
-      const double cg = front * (g0 + sNear * gSlope) + back * (g0 + sFar * gSlope);
-      const double cb = front * (b0 + sNear * bSlope) + back * (b0 + sFar * bSlope);
-      const double zeta = 1.0 - opacity;
-      const double before = through[i];
-      frontToBackR[i] += before * cr;
-      frontToBackG[i] += before * cg;
-      frontToBackB[i] += before * cb;
-      backToFrontR[i] = cr + zeta * backToFrontR[i];
-      backToFrontG[i] = cg + zeta * backToFrontG[i];
-      backToFrontB[i] = cb + zeta * backToFrontB[i];
-      through[i] = before * zeta;
-    }
-  }
-  double segments = 0.0;
-  for (int i = lo; i <= hi; ++i)
-  {
-    const bool rising = sBack[i] > sFront[i];
-    const double trans = transmittance[i];
-    red[i] += trans * (rising ? frontToBackR[i] : backToFrontR[i]);
-    green[i] += trans * (rising ? frontToBackG[i] : backToFrontG[i]);
-    blue[i] += trans * (rising ? frontToBackB[i] : backToFrontB[i]);
-    alpha[i] += trans * (1.0 - through[i]);
-    transmittance[i] = trans * through[i];
-    segments += lengths[i] > 0.0 ? 1.0 : 0.0;
-  }
-  return segments;
-}
-
-#define ZOO_SPLIT_ROW_CALL                                                                         \
-  *job.Pieces, job.SFront, job.SBack, job.Length, job.Red, job.Green, job.Blue, job.Alpha,         \
-    job.Transmittance, job.Scratch, job.Scratch + job.ScratchStride,                               \
-    job.Scratch + 2 * job.ScratchStride, job.Scratch + 3 * job.ScratchStride,                      \
-    job.Scratch + 4 * job.ScratchStride, job.Scratch + 5 * job.ScratchStride,                      \
-    job.Scratch + 6 * job.ScratchStride, lo, hi
-template <int N, int K>
-vtkIdType SplitRow(const RowJob& job, int lo, int hi)
-{
-  return static_cast<vtkIdType>(SplitRowLoop<N, K>(ZOO_SPLIT_ROW_CALL));
-}
-#if ZOO_HAVE_AVX2_KERNELS
-template <int N, int K>
-ZOO_TARGET_AVX2 vtkIdType SplitRowAVX2(const RowJob& job, int lo, int hi)
-{
-  return static_cast<vtkIdType>(SplitRowLoop<N, K>(ZOO_SPLIT_ROW_CALL));
-}
-#endif
-#undef ZOO_SPLIT_ROW_CALL
-
-using RowKernel = vtkIdType (*)(const RowJob&, int, int);
-
-// The three thin kernels: a linear cell's row, a row cut at transfer-function nodes, a thick
-// row cut into equal parts.
-enum class RowKind
-{
-  Linear,
-  Split,
-  Thick
-};
-
-#if ZOO_HAVE_AVX2_KERNELS
-#define ZOO_THIN_ROW(N, K)                                                                         \
-  (kind == RowKind::Split   ? (avx2 ? &SplitRowAVX2<N, K> : &SplitRow<N, K>)                       \
-      : kind == RowKind::Thick ? (avx2 ? &ThickRowAVX2<N, K> : &ThickRow<N, K>)                   \
-                               : (avx2 ? &ThinRowAVX2<N, K> : &ThinRow<N, K>))
-#else
-#define ZOO_THIN_ROW(N, K)                                                                         \
-  (kind == RowKind::Split ? &SplitRow<N, K> : kind == RowKind::Thick ? &ThickRow<N, K> : &ThinRow<N, K>)
-#endif
-
-template <int N>
-RowKernel ThinRowOfDegree(int degreeIndex, bool avx2, RowKind kind)
-{
-  static_assert(kThinOpacityDegreeCount == 5, "one case per opacity degree");
-  (void)avx2;
-  switch (degreeIndex)
-  {
-    case 0: return ZOO_THIN_ROW(N, kThinOpacityDegrees[0]);
-    case 1: return ZOO_THIN_ROW(N, kThinOpacityDegrees[1]);
-    case 2: return ZOO_THIN_ROW(N, kThinOpacityDegrees[2]);
-    case 3: return ZOO_THIN_ROW(N, kThinOpacityDegrees[3]);
-    default: return ZOO_THIN_ROW(N, kThinOpacityDegrees[4]);
-  }
-}
-
-// The thin kernel of series order N (1 .. kThinMaxOrder) and opacity degree index K of a kind,
-// in AVX2 when asked.
-RowKernel ThinRowKernel(int order, int degreeIndex, bool avx2, RowKind kind)
-{
-  static_assert(kThinMaxOrder == 12, "one case per series order");
-  switch (order)
-  {
-    case 1: return ThinRowOfDegree<1>(degreeIndex, avx2, kind);
-    case 2: return ThinRowOfDegree<2>(degreeIndex, avx2, kind);
-    case 3: return ThinRowOfDegree<3>(degreeIndex, avx2, kind);
-    case 4: return ThinRowOfDegree<4>(degreeIndex, avx2, kind);
-    case 5: return ThinRowOfDegree<5>(degreeIndex, avx2, kind);
-    case 6: return ThinRowOfDegree<6>(degreeIndex, avx2, kind);
-    case 7: return ThinRowOfDegree<7>(degreeIndex, avx2, kind);
-    case 8: return ThinRowOfDegree<8>(degreeIndex, avx2, kind);
-    case 9: return ThinRowOfDegree<9>(degreeIndex, avx2, kind);
-    case 10: return ThinRowOfDegree<10>(degreeIndex, avx2, kind);
-    case 11: return ThinRowOfDegree<11>(degreeIndex, avx2, kind);
-    default: return ThinRowOfDegree<12>(degreeIndex, avx2, kind);
-  }
-}
 
 // Runs body(t) on `threads` threads, t = 0 on the calling thread; the body may call Sync(), a
 // barrier that every thread of the team must reach.
@@ -469,6 +97,7 @@ public:
     , RayScale(workspace.RayScale)
     , OpaqueT(workspace.OpaqueT)
     , Projected(workspace.Projected)
+    , Kernels(RowKernelsFor(settings.WideVectors))
   {
     vtkMatrix4x4::Invert(view.Composite, this->Inverse);
     // Cells with a corner projected further out than this are traced: their scan conversion
@@ -492,7 +121,6 @@ public:
     {
       this->OpacityDepthLimit[k] = ThinOpacityDepthLimit(k);
     }
-    this->AVX2 = settings.WideVectors && HaveAVX2();
     this->TileSize = std::max(1, settings.TileSize);
     this->TilesX = (view.Width + this->TileSize - 1) / this->TileSize;
     this->TilesY = (view.Height + this->TileSize - 1) / this->TileSize;
@@ -630,6 +258,8 @@ private:
     std::vector<unsigned char> FrontSet, BackSet;
     std::vector<double> SFront, SBack, Length, DepthFront, DepthBack;
     std::vector<double> Scratch; // 7 rows: a split row's sums
+    RowCover Cover;               // the buffers above, as the samplers take them
+    RowSegments Segments;
   };
 
   // How a cell's segments are integrated: its piece of the transfer function when affine over
@@ -669,6 +299,10 @@ private:
     ts.FrontSet.assign(width, 0);
     ts.BackSet.assign(width, 0);
     ts.Scratch.assign(7 * width, 0.0);
+    ts.Cover = { ts.FrontInvW.data(), ts.FrontSW.data(), ts.FrontT.data(), ts.FrontSet.data(),
+      ts.BackInvW.data(), ts.BackSW.data(), ts.BackT.data(), ts.BackSet.data() };
+    ts.Segments = { ts.SFront.data(), ts.SBack.data(), ts.Length.data(), ts.DepthFront.data(),
+      ts.DepthBack.data() };
     this->PrepareRows(team, index, count);
 
     const vtkIdType chunk = std::max<vtkIdType>(1, this->Settings.ChunkCells);
@@ -889,6 +523,8 @@ private:
       {
         this->OpaqueT.clear();
       }
+      this->Sampling = { this->RayScale.data(), this->OpaqueT.data(), this->Transmittance.data(),
+        this->EyeW, this->StopTransmittance };
     }
     team.Sync();
     const int i0 = this->Region[0], i1 = this->Region[1];
@@ -1111,7 +747,7 @@ private:
     }
     for (int e = 0; e < edgeCount; ++e)
     {
-      SetMargin(edges[e], box);
+      edges[e].BoundRows(box[2], box[3]);
     }
     const int x0 = box[0];
     const int width = box[1] - box[0] + 1;
@@ -1127,7 +763,7 @@ private:
         {
           if (j >= edges[e].J0 && j <= edges[e].J1)
           {
-            this->EdgeRow(edges[e], j, box[0], box[1]);
+            edges[e].AtRow(j, box[0], box[1]);
           }
         }
       }
@@ -1141,11 +777,11 @@ private:
         int frontLo, frontHi, backLo, backHi;
         if (byCrossings)
         {
-          RowSpans(tri, edges, box[0], box[1], frontLo, frontHi, backLo, backHi);
+          TriangleRowSpans(tri, edges, frontLo, frontHi, backLo, backHi);
         }
         else
         {
-          PixelSpans(tri, edges, j, frontLo, frontHi, backLo, backHi);
+          TrianglePixelSpans(tri, edges, j, frontLo, frontHi, backLo, backHi);
         }
         if (frontLo <= frontHi)
         {
@@ -1257,10 +893,8 @@ private:
       {
         std::swap(u, v);
       }
-      const double ex = q[v]->X - q[u]->X, ey = q[v]->Y - q[u]->Y;
-      hull[hullCount] = { u, v, q[u]->X, q[u]->Y, ex, ey, ey != 0.0 ? ex / ey : 0.0,
-        TopLeft(ex, ey), false, 0, 0.0, box[2], box[3] };
-      SetMargin(hull[hullCount], box);
+      hull[hullCount] = ScreenEdge::Between(u, v, *q[u], *q[v], box[2], box[3]);
+      hull[hullCount].BoundRows(box[2], box[3]);
       insideLeft[hullCount] = (sk > 0.0) != flipped;
       ++hullCount;
     }
@@ -1270,9 +904,7 @@ private:
     }
     const int x0 = box[0], x1 = box[1];
     const bool byCrossings = x1 - x0 + 1 >= this->Settings.MinimumSpanWidth;
-    const double* rayScale = parallel ? nullptr : this->RayScale.data();
-    const double* opaque = this->OpaqueT.empty() ? nullptr : this->OpaqueT.data();
-    auto loop = TetRowLoopOf(front.Count, parallel, opaque != nullptr, this->AVX2);
+    const TetRowSampler sample = this->Kernels.Tetrahedron[front.Count - 1][this->Projection()];
     for (int j = box[2]; j <= box[3]; ++j)
     {
       const double y = j + 0.5;
@@ -1281,7 +913,7 @@ private:
       {
         for (int e = 0; e < hullCount; ++e)
         {
-          this->EdgeRow(hull[e], j, x0, x1);
+          hull[e].AtRow(j, x0, x1);
           if (hull[e].First == insideLeft[e])
           {
             hi = std::min(hi, hull[e].K);
@@ -1331,107 +963,11 @@ private:
         }
       }
       const std::size_t at = this->Local(x0, j);
-      const double deepest = loop(&planes[0][0][0], &planes[1][0][0], x0 + 0.5,
-        rayScale ? rayScale + at : nullptr, opaque ? opaque + at : nullptr,
-        this->Transmittance.data() + at, this->EyeW, this->StopTransmittance, sampling.Base,
-        sampling.Extinction, sampling.ExtinctionSlope, ts.SFront.data(), ts.SBack.data(),
-        ts.Length.data(), ts.DepthFront.data(), ts.DepthBack.data(), lo - x0, hi - x0);
+      const double deepest = sample(&planes[0][0][0], &planes[1][0][0], x0 + 0.5,
+        this->Sampling, at, sampling, ts.Segments, lo - x0, hi - x0);
       this->CompositeRow(ts, at, lo - x0, hi - x0, deepest, integration, stats);
     }
     return true;
-  }
-
-  using TetRowFunction = double (*)(const double*, const double*, double, const double*,
-    const double*, const double*, double, double, double, double, double, double*, double*,
-    double*, double*, double*, int, int);
-
-#define ZOO_TET_ROW_ARGUMENTS                                                                      \
-  const double *frontPlanes, const double *backPlanes, double x0c, const double *rayScale,        \
-    const double *opaque, const double *trans, double eyeW, double stop, double base, double tau0, \
-    double tauSlope, double *sFront, double *sBack, double *length, double *depthFront,            \
-    double *depthBack, int lo, int hi
-#define ZOO_TET_ROW_CALL                                                                           \
-  frontPlanes, backPlanes, x0c, rayScale, opaque, trans, eyeW, stop, base, tau0, tauSlope, sFront, \
-    sBack, length, depthFront, depthBack, lo, hi
-  template <int F, bool Parallel, bool Opaque>
-  static double TetRowLoop(ZOO_TET_ROW_ARGUMENTS)
-  {
-    return TetRowBody<F, Parallel, Opaque>(ZOO_TET_ROW_CALL);
-  }
-#if ZOO_HAVE_AVX2_KERNELS
-  template <int F, bool Parallel, bool Opaque>
-  static ZOO_TARGET_AVX2 double TetRowLoopAVX2(ZOO_TET_ROW_ARGUMENTS)
-  {
-    return TetRowBody<F, Parallel, Opaque>(ZOO_TET_ROW_CALL);
-  }
-#endif
-#undef ZOO_TET_ROW_ARGUMENTS
-#undef ZOO_TET_ROW_CALL
-
-  static TetRowFunction TetRowLoopOf(int frontFaces, bool parallel, bool opaque, bool avx2)
-  {
-#if ZOO_HAVE_AVX2_KERNELS
-    if (avx2)
-    {
-      switch (frontFaces * 4 + (parallel ? 2 : 0) + (opaque ? 1 : 0))
-      {
-        case 4: return &TetRowLoopAVX2<1, false, false>;
-        case 5: return &TetRowLoopAVX2<1, false, true>;
-        case 6: return &TetRowLoopAVX2<1, true, false>;
-        case 7: return &TetRowLoopAVX2<1, true, true>;
-        case 8: return &TetRowLoopAVX2<2, false, false>;
-        case 9: return &TetRowLoopAVX2<2, false, true>;
-        case 10: return &TetRowLoopAVX2<2, true, false>;
-        case 11: return &TetRowLoopAVX2<2, true, true>;
-        case 12: return &TetRowLoopAVX2<3, false, false>;
-        case 13: return &TetRowLoopAVX2<3, false, true>;
-        case 14: return &TetRowLoopAVX2<3, true, false>;
-        default: return &TetRowLoopAVX2<3, true, true>;
-      }
-    }
-#else
-    (void)avx2;
-#endif
-    switch (frontFaces * 4 + (parallel ? 2 : 0) + (opaque ? 1 : 0))
-    {
-      case 4: return &TetRowLoop<1, false, false>;
-      case 5: return &TetRowLoop<1, false, true>;
-      case 6: return &TetRowLoop<1, true, false>;
-      case 7: return &TetRowLoop<1, true, true>;
-      case 8: return &TetRowLoop<2, false, false>;
-      case 9: return &TetRowLoop<2, false, true>;
-      case 10: return &TetRowLoop<2, true, false>;
-      case 11: return &TetRowLoop<2, true, true>;
-      case 12: return &TetRowLoop<3, false, false>;
-      case 13: return &TetRowLoop<3, false, true>;
-      case 14: return &TetRowLoop<3, true, false>;
-      default: return &TetRowLoop<3, true, true>;
-    }
-  }
-
-  // A tetrahedron's row samples, [lo, hi] from the box's first column (x0c: its pixel centre's
-  // x): F front planes and 4 - F back planes, each {C, X} of 1/w, scalar/w and the distance at
-  // this row. The farthest front plane (least 1/w; parallel: the largest distance) gives the
-  // entry, the nearest back plane the exit; then as RowSamplesLoop.
-  template <int F, bool Parallel, bool Opaque>
-  static ZOO_ALWAYS_INLINE double TetRowBody(const double* __restrict frontPlanes,
-    const double* __restrict backPlanes, double x0c, const double* __restrict rayScale,
-    const double* __restrict opaque, const double* __restrict trans, double eyeW, double stop,
-    double base, double tau0, double tauSlope, double* __restrict sFront,
-    double* __restrict sBack, double* __restrict length, double* __restrict depthFront,
-    double* __restrict depthBack, int lo, int hi)
-  {
-    constexpr int B = 4 - F;
-    for (int i = lo; i <= hi; ++i)
-    {
-      const double x = x0c + i;
-      double iwF, swF, tF, iwB, swB, tB;
-      PickPlane<F, Parallel, true>(frontPlanes, x, iwF, swF, tF);
-      PickPlane<B, Parallel, false>(backPlanes, x, iwB, swB, tB);
-      StoreSegment<Parallel, Opaque>(i, true, iwF, swF, tF, iwB, swB, tB, rayScale, opaque, trans,
-        eyeW, stop, base, tau0, tauSlope, sFront, sBack, length, depthFront, depthBack);
-    }
-    return DeepestSegment(depthFront, depthBack, lo, hi);
   }
 
   // Integrates and composites one row of a cell whose samples are in the thread's row buffers:
@@ -1475,17 +1011,17 @@ private:
       {
         ++degree;
       }
-      const vtkIdType segments = ThinRowKernel(order, degree, this->AVX2, kind)(job, lo, hi);
+      const RowKernel thin = this->Kernels.Thin[static_cast<int>(kind)][order - 1][degree];
+      const vtkIdType segments = thin(job, lo, hi);
       stats.SegmentsIntegrated += segments;
       stats.SegmentsThin += segments;
     }
     else
     {
-      stats.SegmentsIntegrated += this->ExactRow(job, lo, hi);
+      const bool byPiece = integration.Transfer.Linear && this->Settings.Tolerance > 0.0;
+      stats.SegmentsIntegrated += ExactRow(job, this->TF, byPiece, lo, hi);
     }
   }
-
-  static bool TopLeft(double dx, double dy) { return dy < 0.0 || (dy == 0.0 && dx > 0.0); }
 
   // Sets up triangle (a, b, c) of a face (outward order) for the pixel centres of `box`, adding
   // its edges to the cell's list where they are not in it yet; false when it has no area on the
@@ -1526,13 +1062,10 @@ private:
       int found = edgeOf[u][v];
       if (found < 0)
       {
-        const ProjectedPoint& from = this->Projected[ids[u]];
-        const ProjectedPoint& to = this->Projected[ids[v]];
-        const double dx = to.X - from.X, dy = to.Y - from.Y;
         found = edgeCount;
         edgeOf[u][v] = static_cast<signed char>(edgeCount);
-        edges[edgeCount++] = { u, v, from.X, from.Y, dx, dy, dy != 0.0 ? dx / dy : 0.0,
-          TopLeft(dx, dy), false, 0, 0.0, tri.J0, tri.J1 };
+        edges[edgeCount++] =
+          ScreenEdge::Between(u, v, this->Projected[ids[u]], this->Projected[ids[v]], tri.J0, tri.J1);
       }
       else
       {
@@ -1569,135 +1102,6 @@ private:
         this->Measure(x + 3 * ids[c]));
     }
     tri.Ready = true;
-  }
-
-  // Where edge e's test changes along row j over columns [i0, i1]: its value at i0 (First) and
-  // the last column K that has it. The test is monotone along the row, so K follows from where
-  // the edge's line crosses it: the crossing's guess g decides every pixel centre farther from
-  // it than the rounding of the guess and of the test allows (the usual case), and the test
-  // itself settles the rest (a step or two); either way the columns are exactly those the test
-  // gives one by one. A horizontal edge has one value all along the row.
-  //
-  // The bound: with u = 2^-53, P = (y - Y0) Slope and g = X0 + P as computed, |g - x*| <=
-  // u (4.1 |P| + 1.1 |X0|) for the exact crossing x*, and the computed test, DX (y - Y0) -
-  // DY (x - X0), is within 2.1 u (|DX (y - Y0)| + |DY (x - X0)|) of the exact value, so its sign
-  // is the exact one wherever |x - x*| > 2.1 u (|P| + |x - X0|). A centre x with |x - g| >
-  // 2^-49 (|P| + |X0| + 2) (16 u, more than the two bounds' sum for |x - g| < 2; |P| the largest
-  // over the box's rows, SetMargin) is decided by the side of g it lies on.
-  // The margin of EdgeRow's bound for the rows of `box` (the largest |P| over them; +inf where a
-  // guess may not be finite there).
-  static void SetMargin(ScreenEdge& e, const int box[4])
-  {
-    const double p = std::max(std::fabs((box[2] + 0.5 - e.Y0) * e.Slope),
-      std::fabs((box[3] + 0.5 - e.Y0) * e.Slope));
-    const double margin = 0x1p-49 * (p + std::fabs(e.X0) + 2.0);
-    e.Margin = std::isfinite(margin) && margin < 0.25 ? margin
-                                                      : std::numeric_limits<double>::infinity();
-  }
-
-  void EdgeRow(ScreenEdge& e, int j, int i0, int i1) const
-  {
-    const double y = j + 0.5;
-    if (e.DY == 0.0)
-    {
-      e.First = e.Left(i0 + 0.5, y);
-      e.K = i1;
-      return;
-    }
-    // DX (y - Y0) - DY (x - X0) falls with x when DY > 0: left of the edge up to the crossing.
-    e.First = e.DY > 0.0;
-    const double c = e.X0 + (y - e.Y0) * e.Slope - 0.5; // the crossing: centre i + 0.5 <=> i
-    const double margin = e.Margin;
-    if (margin < std::numeric_limits<double>::infinity())
-    {
-      if (c >= i1 + margin)
-      {
-        e.K = i1; // every centre of the row before the crossing
-        return;
-      }
-      if (c < i0 - margin)
-      {
-        e.K = i0 - 1; // every centre after it
-        return;
-      }
-      const int k = FloorToInt(c); // c is within the row here
-      const double below = c - k;  // from centre k to the crossing
-      if (below > margin && 1.0 - below > margin)
-      {
-        e.K = k;
-        return;
-      }
-    }
-    double guess = c;
-    if (!(guess > i0 - 1))
-    {
-      guess = i0 - 1;
-    }
-    if (!(guess < i1))
-    {
-      guess = i1;
-    }
-    int k = FloorToInt(guess);
-    while (k < i1 && e.Left(k + 1.5, y) == e.First)
-    {
-      ++k;
-    }
-    while (k >= i0 && e.Left(k + 0.5, y) != e.First)
-    {
-      --k;
-    }
-    e.K = k;
-  }
-
-  // The pixels of the current row the triangle covers turned towards the eye, [frontLo,
-  // frontHi], and turned away, [backLo, backHi] (empty when lo > hi), from its edges' EdgeRow
-  // over [i0, i1]: the intersection of three half-lines each, within the triangle's columns.
-  static void RowSpans(const ScanTriangleSetUp& tri, const ScreenEdge* edges, int i0, int i1,
-    int& frontLo, int& frontHi, int& backLo, int& backHi)
-  {
-    frontLo = backLo = tri.I0;
-    frontHi = backHi = tri.I1;
-    for (int k = 0; k < 3; ++k)
-    {
-      const ScreenEdge& e = edges[tri.Edge[k]];
-      // On the triangle's side over [i0, e.K] when the test's first value is its side, else
-      // over [e.K + 1, i1].
-      const bool prefix = e.First != tri.Reversed[k];
-      frontHi = std::min(frontHi, prefix ? e.K : tri.I1);
-      backLo = std::max(backLo, prefix ? e.K + 1 : tri.I0);
-      frontLo = std::max(frontLo, prefix ? tri.I0 : e.K + 1);
-      backHi = std::min(backHi, prefix ? tri.I1 : e.K);
-    }
-    (void)i0;
-    (void)i1;
-  }
-
-  // The same spans by testing every pixel of the triangle's columns (RasterSettings::
-  // MinimumSpanWidth: the tests compare the two).
-  static void PixelSpans(const ScanTriangleSetUp& tri, const ScreenEdge* edges, int j,
-    int& frontLo, int& frontHi, int& backLo, int& backHi)
-  {
-    const double y = j + 0.5;
-    frontLo = backLo = tri.I1 + 1;
-    frontHi = backHi = tri.I0 - 1;
-    for (int i = tri.I0; i <= tri.I1; ++i)
-    {
-      int side = 0;
-      for (int k = 0; k < 3; ++k)
-      {
-        side += edges[tri.Edge[k]].Left(i + 0.5, y) != tri.Reversed[k] ? 1 : 0;
-      }
-      if (side == 3)
-      {
-        frontLo = std::min(frontLo, i);
-        frontHi = i;
-      }
-      else if (side == 0)
-      {
-        backLo = std::min(backLo, i);
-        backHi = i;
-      }
-    }
   }
 
   // Writes the triangle's values over pixels [lo, hi] of row j into the front or back buffers
@@ -1776,198 +1180,15 @@ private:
   // linear).
   double RowSamples(ThreadState& ts, std::size_t at, int lo, int hi, const CellTransfer& transfer)
   {
-    const double* rayScale = this->View.Parallel ? nullptr : this->RayScale.data() + at;
-    const double* opaque = this->OpaqueT.empty() ? nullptr : this->OpaqueT.data() + at;
-    const int which = (this->View.Parallel ? 2 : 0) + (opaque ? 1 : 0);
-#if ZOO_HAVE_AVX2_KERNELS
-    static constexpr RowSamplesFunction wide[4] = { &RowSamplesLoopAVX2<false, false>,
-      &RowSamplesLoopAVX2<false, true>, &RowSamplesLoopAVX2<true, false>,
-      &RowSamplesLoopAVX2<true, true> };
-#endif
-    static constexpr RowSamplesFunction baseline[4] = { &RowSamplesLoop<false, false>,
-      &RowSamplesLoop<false, true>, &RowSamplesLoop<true, false>, &RowSamplesLoop<true, true> };
-#if ZOO_HAVE_AVX2_KERNELS
-    const RowSamplesFunction loop = this->AVX2 ? wide[which] : baseline[which];
-#else
-    const RowSamplesFunction loop = baseline[which];
-#endif
-    const double deepest = loop(ts.FrontInvW.data(), ts.FrontSW.data(), ts.FrontT.data(),
-      ts.BackInvW.data(), ts.BackSW.data(), ts.BackT.data(), ts.FrontSet.data(), ts.BackSet.data(),
-      rayScale, opaque, this->Transmittance.data() + at, this->EyeW, this->StopTransmittance,
-      transfer.Base, transfer.Extinction, transfer.ExtinctionSlope, ts.SFront.data(),
-      ts.SBack.data(), ts.Length.data(), ts.DepthFront.data(), ts.DepthBack.data(), lo, hi);
-    return deepest;
+    return this->Kernels.Cover[this->Projection()](
+      ts.Cover, this->Sampling, at, transfer, ts.Segments, lo, hi);
   }
 
-  using RowSamplesFunction = double (*)(const double*, const double*, const double*,
-    const double*, const double*, const double*, const unsigned char*, const unsigned char*,
-    const double*, const double*, const double*, double, double, double, double, double, double*,
-    double*, double*, double*, double*, int, int);
-#define ZOO_ROW_SAMPLES_ARGUMENTS                                                                  \
-  const double *fInvW, const double *fSW, const double *fT, const double *bInvW,                   \
-    const double *bSW, const double *bT, const unsigned char *fSet, const unsigned char *bSet,     \
-    const double *rayScale, const double *opaque, const double *trans, double eyeW, double stop,   \
-    double base, double tau0, double tauSlope, double *sFront, double *sBack, double *length,      \
-    double *depthFront, double *depthBack, int lo, int hi
-#define ZOO_ROW_SAMPLES_CALL                                                                       \
-  fInvW, fSW, fT, bInvW, bSW, bT, fSet, bSet, rayScale, opaque, trans, eyeW, stop, base, tau0,     \
-    tauSlope, sFront, sBack, length, depthFront, depthBack, lo, hi
-  template <bool Parallel, bool Opaque>
-  static double RowSamplesLoop(ZOO_ROW_SAMPLES_ARGUMENTS)
+  // The samplers' index of this frame's projection: parallel or perspective, with or without
+  // opaque geometry.
+  int Projection() const
   {
-    return RowSamplesBody<Parallel, Opaque>(ZOO_ROW_SAMPLES_CALL);
-  }
-#if ZOO_HAVE_AVX2_KERNELS
-  template <bool Parallel, bool Opaque>
-  static ZOO_TARGET_AVX2 double RowSamplesLoopAVX2(ZOO_ROW_SAMPLES_ARGUMENTS)
-  {
-    return RowSamplesBody<Parallel, Opaque>(ZOO_ROW_SAMPLES_CALL);
-  }
-#endif
-#undef ZOO_ROW_SAMPLES_ARGUMENTS
-#undef ZOO_ROW_SAMPLES_CALL
-
-  // RowSamples' loop (restrict parameters and the projection's kind fixed, so that it
-  // vectorizes); every operand stays finite in every lane, the lanes left out are selected away.
-  template <bool Parallel, bool Opaque>
-  static ZOO_ALWAYS_INLINE double RowSamplesBody(const double* __restrict fInvW, const double* __restrict fSW,
-    const double* __restrict fT, const double* __restrict bInvW, const double* __restrict bSW,
-    const double* __restrict bT, const unsigned char* __restrict fSet,
-    const unsigned char* __restrict bSet, const double* __restrict rayScale,
-    const double* __restrict opaque, const double* __restrict trans, double eyeW, double stop,
-    double base, double tau0, double tauSlope, double* __restrict sFront,
-    double* __restrict sBack, double* __restrict length, double* __restrict depthFront,
-    double* __restrict depthBack, int lo, int hi)
-  {
-    for (int i = lo; i <= hi; ++i)
-    {
-      StoreSegment<Parallel, Opaque>(i, (fSet[i] & bSet[i]) != 0, fInvW[i], fSW[i],
-        Parallel ? fT[i] : 0.0, bInvW[i], bSW[i], Parallel ? bT[i] : 0.0, rayScale, opaque, trans,
-        eyeW, stop, base, tau0, tauSlope, sFront, sBack, length, depthFront, depthBack);
-    }
-    return DeepestSegment(depthFront, depthBack, lo, hi);
-  }
-
-  // Of `Count` planes ({C, X} of 1/w, scalar/w and the distance at the current row, six values
-  // each) at pixel x: the farthest (least 1/w; parallel: the largest distance) or the nearest.
-  template <int Count, bool Parallel, bool Farthest>
-  static ZOO_ALWAYS_INLINE void PickPlane(
-    const double* planes, double x, double& invW, double& sw, double& t)
-  {
-    invW = planes[0] + planes[1] * x;
-    sw = planes[2] + planes[3] * x;
-    t = Parallel ? planes[4] + planes[5] * x : 0.0;
-    ZOO_UNROLL
-    for (int f = 1; f < Count; ++f)
-    {
-      const double* p = planes + 6 * f;
-      const double iwf = p[0] + p[1] * x, swf = p[2] + p[3] * x;
-      const double tf = Parallel ? p[4] + p[5] * x : 0.0;
-      const bool take = Parallel ? (Farthest ? tf > t : tf < t) : (Farthest ? iwf < invW : iwf > invW);
-      invW = take ? iwf : invW;
-      sw = take ? swf : sw;
-      t = take ? tf : t;
-    }
-  }
-
-  // Pixel i's segment of the current cell, from its entry (1/w, scalar/w and, parallel, the
-  // distance along the ray) and its exit: the scalars at both ends and the length, cut at opaque
-  // geometry, and the optical depths a and c over the cell's piece of the transfer function.
-  // Where the cell does not integrate the pixel (not covered, nothing left of the segment, or
-  // the pixel's transmittance at the stop) the length and depths are 0 and the scalars `base`.
-  // Selects, not branches (bitwise, not short-circuit), so that the loops around it vectorize;
-  // every operand stays finite in every lane.
-  template <bool Parallel, bool Opaque>
-  // (No restrict here: the loops' own parameters carry it, and restrict on an inlined function's
-  // parameters keeps the compiler from vectorizing them.)
-  static ZOO_ALWAYS_INLINE void StoreSegment(int i, bool covered, double iwF, double swF,
-    double tF, double iwB, double swB, double tB, const double* rayScale, const double* opaque,
-    const double* trans, double eyeW, double stop, double base, double tau0, double tauSlope,
-    double* sFront, double* sBack, double* length, double* depthFront, double* depthBack)
-  {
-    const double wf = 1.0 / iwF;
-    const double wb = 1.0 / iwB;
-    double sf = swF * wf;
-    double sb = swB * wb;
-    const double tf = Parallel ? tF : (wf - eyeW) * rayScale[i];
-    double tb = Parallel ? tB : (wb - eyeW) * rayScale[i];
-    bool live = covered & (trans[i] > stop) & (tb > tf);
-    if (Opaque)
-    {
-      const double o = opaque[i];
-      live = live & (o > tf);
-      const bool cut = live & (o < tb);
-      const double end = cut ? o : tb;
-      const double fraction = (end - tf) / (live ? tb - tf : 1.0);
-      sb = cut ? sf + (sb - sf) * fraction : sb;
-      tb = end;
-    }
-    const double d = live ? tb - tf : 0.0;
-    sf = live ? sf : base;
-    sb = live ? sb : base;
-    length[i] = d;
-    sFront[i] = sf;
-    sBack[i] = sb;
-    depthFront[i] = std::max(0.0, tau0 + (sf - base) * tauSlope) * d;
-    depthBack[i] = std::max(0.0, tau0 + (sb - base) * tauSlope) * d;
-  }
-
-  // The largest a + c of a row, apart from the loops: a max reduction over doubles does not
-  // vectorize without assuming there are no NaNs.
-  static double DeepestSegment(const double* depthFront, const double* depthBack, int lo, int hi)
-  {
-    double deepest = 0.0;
-    for (int i = lo; i <= hi; ++i)
-    {
-      deepest = std::max(deepest, depthFront[i] + depthBack[i]);
-    }
-    return deepest;
-  }
-
-  // A row of a cell that is not thin: each segment exactly, over the cell's piece of the
-  // transfer function where it has one (LinearSegmentWeights), else split at the nodes inside
-  // (IntegrateLinearSegment).
-  vtkIdType ExactRow(const RowJob& job, int lo, int hi) const
-  {
-    const CellTransfer& t = *job.Transfer;
-    vtkIdType segments = 0;
-    for (int i = lo; i <= hi; ++i)
-    {
-      const double length = job.Length[i];
-      if (!(length > 0.0))
-      {
-        continue;
-      }
-      double seg[4];
-      double transmittance;
-      if (t.Linear && this->Settings.Tolerance > 0.0)
-      {
-        double rgbF[3], rgbB[3], tau;
-        t.Evaluate(job.SFront[i], rgbF, tau);
-        t.Evaluate(job.SBack[i], rgbB, tau);
-        const SegmentWeights<double> w =
-          LinearSegmentWeights<double>(job.DepthFront[i], job.DepthBack[i]);
-        for (int k = 0; k < 3; ++k)
-        {
-          seg[k] = rgbF[k] * w.Front + rgbB[k] * w.Back;
-        }
-        seg[3] = w.Opacity;
-        transmittance = w.Transmittance;
-      }
-      else
-      {
-        IntegrateLinearSegment(this->TF, job.SFront[i], job.SBack[i], length, seg);
-        transmittance = 1.0 - seg[3];
-      }
-      const double trans = job.Transmittance[i];
-      job.Red[i] += trans * seg[0];
-      job.Green[i] += trans * seg[1];
-      job.Blue[i] += trans * seg[2];
-      job.Alpha[i] += trans * seg[3];
-      job.Transmittance[i] = trans * transmittance;
-      ++segments;
-    }
-    return segments;
+    return (this->View.Parallel ? 2 : 0) + (this->OpaqueT.empty() ? 0 : 1);
   }
 
   // Row j's distance to opaque geometry (+inf where there is none).
@@ -2182,7 +1403,6 @@ private:
   double EyeW = 0.0; // perspective: w of the eye, which every ray starts from
   double SeriesTolerance = 0.0;
   double StopTransmittance = 0.0;
-  bool AVX2 = false; // the row loops in AVX2 with FMA
   int TileSize = 32;
   int TilesX = 0, TilesY = 0;
   const vtkIdType* Order = nullptr;
@@ -2199,6 +1419,8 @@ private:
   double ThinDepthLimit[kThinMaxOrder + 1];
   double OpacityDepthLimit[kThinOpacityDegreeCount];
   std::vector<ProjectedPoint>& Projected;
+  const RowKernels& Kernels; // AVX2 or baseline row loops
+  SamplingFrame Sampling{}; // the planes above as the samplers read them (PrepareRows)
   std::atomic<bool> Aborted{ false };
 };
 }
