@@ -1,8 +1,9 @@
-// Software cell projection of vtkZooProjectedCellMapper (plain C++, testable alone): cells arrive
-// back to front; for each one the front faces are scan-converted into a front buffer and the back
-// faces into a back buffer (scalar and distance along the ray per pixel), and every pixel covered
-// by both integrates the ray segment between them exactly (zooSegmentIntegral.h) and composites it
-// over what lies behind.
+// Software cell projection of vtkZooProjectedCellMapper (plain C++, testable alone): cells are
+// taken front to back (whichever way the visibility order is handed over); for each one the front
+// faces are scan-converted into a front buffer and the back faces into a back buffer (scalar and
+// distance along the ray per pixel), and every pixel covered by both integrates the ray segment
+// between them exactly (zooSegmentIntegral.h) and composites it under what lies in front. Edge
+// tests live in zooScreenEdges.h, the per-row sampling kernels in zooRowKernels.h.
 //
 // Coverage is decided by edge functions evaluated with each edge's corners in a fixed order (lower
 // point id first) and a top-left rule on that direction, so the two triangles sharing an edge
@@ -104,8 +105,10 @@ struct RasterWorkspace
   std::vector<ProjectedPoint> Projected;
 };
 
-// Projects the cells `order[0..n)` (back to front) and composites them into `rgba` (Width x Height
-// x 4, premultiplied, row 0 at the bottom), which holds what lies behind them (zeros to start).
+// Projects the cells `order[0..n)` (back to front, or front to back with
+// RasterSettings::OrderFrontToBack) and composites them into `rgba` (Width x Height x 4,
+// premultiplied, row 0 at the bottom), which holds what lies behind them (zeros to start; see
+// RasterSettings::OverBlack).
 RasterStatistics RasterizeCells(const RasterMesh& mesh, const vtkIdType* order, vtkIdType n,
   const LinearTransferFunction& tf, const RasterView& view, const RasterSettings& settings,
   std::vector<double>& rgba);
