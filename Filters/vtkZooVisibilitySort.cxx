@@ -177,6 +177,22 @@ struct vtkZooVisibilitySort::vtkInternals
   std::vector<Index> Predecessors;
   std::vector<Index> ExtraOffsets;         // SXMPVO edges, CSR by source cell
   std::vector<Index> ExtraTargets;
+  // The SXMPVO pass's buffers, kept from view to view: per band of rows its fragment buckets
+  // and edges, then all edges.
+  struct SxmpvoFragment
+  {
+    double Depth;
+    Index Rank; // position in the back-to-front face order
+  };
+  struct SxmpvoBand
+  {
+    std::vector<std::uint32_t> Start;
+    std::vector<std::uint32_t> Fill;
+    std::vector<SxmpvoFragment> Fragments;
+    std::vector<std::uint64_t> Edges;
+  };
+  std::vector<SxmpvoBand> Bands;
+  std::vector<std::uint64_t> Edges;
 
   void CheckConvexity(vtkDataSet* data);
   // The SXMPVO edges into ExtraOffsets/ExtraTargets, by source cell (reverse: by target, each
@@ -495,8 +511,10 @@ void vtkZooVisibilitySort::vtkInternals::AddSxmpvoEdges(vtkDataSet* data,
   // Scan-convert the faces: every fragment (pixel, depth at the pixel centre, rank of the face)
   // is visited twice, once to count the fragments of each pixel and once to file those of the
   // pixels with three or more (only they give edges: the first entry of a list is skipped) into
-  // one bucket per pixel; no global sort of the fragments.
-  auto forEachFragment = [&](auto&& visit) {
+  // one bucket per pixel; no global sort of the fragments. The image is cut into bands of rows,
+  // each with its own buckets and edges, done in parallel: a pixel's list does not depend on the
+  // band it falls in, so the edges are the same however the rows are cut.
+  auto forEachFragment = [&](int rowBegin, int rowEnd, auto&& visit) {
     for (Index rank = 0; rank < static_cast<Index>(faces.size()); ++rank)
     {
       const Index e = faces[rank].Face;
@@ -512,21 +530,66 @@ void vtkZooVisibilitySort::vtkInternals::AddSxmpvoEdges(vtkDataSet* data,
         {
           continue;
         }
-        const double xmin = std::min({ s0[0], s1[0], s2[0] });
-        const double xmax = std::max({ s0[0], s1[0], s2[0] });
         const double ymin = std::min({ s0[1], s1[1], s2[1] });
         const double ymax = std::max({ s0[1], s1[1], s2[1] });
+        const int j0 = std::max(rowBegin, static_cast<int>(std::ceil(ymin - 0.5)));
+        const int j1 = std::min(rowEnd - 1, static_cast<int>(std::floor(ymax - 0.5)));
+        if (j0 > j1)
+        {
+          continue;
+        }
+        const double xmin = std::min({ s0[0], s1[0], s2[0] });
+        const double xmax = std::max({ s0[0], s1[0], s2[0] });
         const int i0 = std::max(0, static_cast<int>(std::ceil(xmin - 0.5)));
         const int i1 = std::min(width - 1, static_cast<int>(std::floor(xmax - 0.5)));
-        const int j0 = std::max(0, static_cast<int>(std::ceil(ymin - 0.5)));
-        const int j1 = std::min(height - 1, static_cast<int>(std::floor(ymax - 0.5)));
         const double slack = 1e-9 * std::fabs(area); // edges inclusive by a hair
         const double sign = area < 0.0 ? -1.0 : 1.0;
         const double a = std::fabs(area);
+        // Along a row each edge function is linear in x; pixels farther outside an edge than a
+        // bound on the rounding of its test (the largest product it forms times 1e-8, some
+        // 10^7 ulps) plus a pixel are skipped, and the test decides the rest as before.
+        const double* corner[3] = { s0, s1, s2 };
+        const double reach = (std::fabs(xmin) + std::fabs(xmax) + width + 1.0) *
+          (std::fabs(ymin) + std::fabs(ymax) + height + 1.0);
+        const double cut = -slack - 1e-8 * reach;
         for (int j = j0; j <= j1; ++j)
         {
           const double y = j + 0.5;
-          for (int i = i0; i <= i1; ++i)
+          double lo = i0, hi = i1;
+          for (int k = 0; k < 3 && lo <= hi; ++k)
+          {
+            // Edge k, from corner k+1 to k+2: value sign*(c + slope*x) at the pixel centre x.
+            const double* p = corner[(k + 1) % 3];
+            const double* q = corner[(k + 2) % 3];
+            const double c = sign * (p[0] * (q[1] - y) - q[0] * (p[1] - y));
+            const double slope = sign * (p[1] - q[1]);
+            if (slope == 0.0)
+            {
+              if (c < cut)
+              {
+                hi = lo - 1.0;
+              }
+              continue;
+            }
+            const double x = (cut - c) / slope; // the function equals cut there
+            if (!(std::fabs(x) < 1e15))
+            {
+              continue; // far off the image (or not a number): the bounding box decides
+            }
+            if (slope > 0.0)
+            {
+              lo = std::max(lo, std::ceil(x - 0.5) - 1.0);
+            }
+            else
+            {
+              hi = std::min(hi, std::floor(x - 0.5) + 1.0);
+            }
+          }
+          if (lo > hi)
+          {
+            continue;
+          }
+          for (int i = static_cast<int>(lo); i <= static_cast<int>(hi); ++i)
           {
             const double x = i + 0.5;
             const double w0 = sign * ((s1[0] - x) * (s2[1] - y) - (s2[0] - x) * (s1[1] - y));
@@ -536,80 +599,94 @@ void vtkZooVisibilitySort::vtkInternals::AddSxmpvoEdges(vtkDataSet* data,
             {
               continue;
             }
-            visit(static_cast<std::size_t>(j) * width + i,
+            visit(static_cast<std::size_t>(j - rowBegin) * width + i,
               [&] { return (w0 * s0[2] + w1 * s1[2] + w2 * s2[2]) / a; }, rank);
           }
         }
       }
     }
   };
-  struct Fragment
-  {
-    double Depth;
-    Index Rank; // position in the back-to-front face order
-  };
-  const std::size_t pixels = static_cast<std::size_t>(width) * height;
-  std::vector<std::uint32_t> start(pixels + 1, 0); // counts, then each bucket's first entry
-  forEachFragment([&](std::size_t pixel, auto&&, Index) { ++start[pixel + 1]; });
-  for (std::size_t p = 0; p < pixels; ++p)
-  {
-    const std::uint32_t count = start[p + 1];
-    start[p + 1] = start[p] + (count >= 3 ? count : 0);
-  }
-  std::vector<Fragment> fragments(start[pixels]);
-  std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-  forEachFragment([&](std::size_t pixel, auto&& depth, Index rank) {
-    if (start[pixel + 1] > start[pixel])
+  const int bandCount =
+    std::max(1, std::min(height, 4 * std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads())));
+  this->Bands.resize(static_cast<std::size_t>(bandCount));
+  vtkSMPTools::For(0, bandCount, 1, [&](vtkIdType firstBand, vtkIdType endBand) {
+    for (vtkIdType b = firstBand; b < endBand; ++b)
     {
-      fragments[fill[pixel]++] = { depth(), rank };
-    }
-  });
-
-  // Per pixel: the fragments back to front (ties by rank); coincident faces (a seam) put the
-  // face turned towards the eye first (its cell is behind); then skip the first entry and link
-  // successive pairs.
-  std::vector<std::uint64_t> edges;
-  for (std::size_t p = 0; p < pixels; ++p)
-  {
-    if (start[p + 1] == start[p])
-    {
-      continue;
-    }
-    Fragment* list = fragments.data() + start[p];
-    const std::size_t n = start[p + 1] - start[p];
-    std::sort(list, list + n, [](const Fragment& a, const Fragment& b) {
-      return a.Depth != b.Depth ? a.Depth > b.Depth : a.Rank < b.Rank;
-    });
-    for (std::size_t pass = 0; pass < n; ++pass)
-    {
-      bool swapped = false;
-      for (std::size_t i = 0; i + 1 < n; ++i)
+      SxmpvoBand& band = this->Bands[static_cast<std::size_t>(b)];
+      const int rowBegin = static_cast<int>(b * height / bandCount);
+      const int rowEnd = static_cast<int>((b + 1) * height / bandCount);
+      const std::size_t pixels = static_cast<std::size_t>(rowEnd - rowBegin) * width;
+      std::vector<std::uint32_t>& start = band.Start; // counts, then each bucket's first entry
+      start.assign(pixels + 1, 0);
+      forEachFragment(rowBegin, rowEnd, [&](std::size_t pixel, auto&&, Index) { ++start[pixel + 1]; });
+      for (std::size_t p = 0; p < pixels; ++p)
       {
-        const double gap = std::fabs(list[i].Depth - list[i + 1].Depth);
-        const double scale = 1e-9 * (1.0 + std::fabs(list[i].Depth));
-        if (gap <= scale && !faces[list[i].Rank].Facing && faces[list[i + 1].Rank].Facing)
+        const std::uint32_t count = start[p + 1];
+        start[p + 1] = start[p] + (count >= 3 ? count : 0);
+      }
+      std::vector<SxmpvoFragment>& fragments = band.Fragments;
+      fragments.resize(start[pixels]);
+      band.Fill.assign(start.begin(), start.end() - 1);
+      forEachFragment(rowBegin, rowEnd, [&](std::size_t pixel, auto&& depth, Index rank) {
+        if (start[pixel + 1] > start[pixel])
         {
-          std::swap(list[i], list[i + 1]);
-          swapped = true;
+          fragments[band.Fill[pixel]++] = { depth(), rank };
+        }
+      });
+
+      // Per pixel: the fragments back to front (ties by rank); coincident faces (a seam) put
+      // the face turned towards the eye first (its cell is behind); then skip the first entry
+      // and link successive pairs.
+      band.Edges.clear();
+      for (std::size_t p = 0; p < pixels; ++p)
+      {
+        if (start[p + 1] == start[p])
+        {
+          continue;
+        }
+        SxmpvoFragment* list = fragments.data() + start[p];
+        const std::size_t n = start[p + 1] - start[p];
+        std::sort(list, list + n, [](const SxmpvoFragment& x, const SxmpvoFragment& y) {
+          return x.Depth != y.Depth ? x.Depth > y.Depth : x.Rank < y.Rank;
+        });
+        for (std::size_t pass = 0; pass < n; ++pass)
+        {
+          bool swapped = false;
+          for (std::size_t i = 0; i + 1 < n; ++i)
+          {
+            const double gap = std::fabs(list[i].Depth - list[i + 1].Depth);
+            const double scale = 1e-9 * (1.0 + std::fabs(list[i].Depth));
+            if (gap <= scale && !faces[list[i].Rank].Facing && faces[list[i + 1].Rank].Facing)
+            {
+              std::swap(list[i], list[i + 1]);
+              swapped = true;
+            }
+          }
+          if (!swapped)
+          {
+            break;
+          }
+        }
+        for (std::size_t i = 1; i + 1 < n; ++i)
+        {
+          const Index from0 = adj.ExteriorCell[faces[list[i].Rank].Face];
+          const Index to0 = adj.ExteriorCell[faces[list[i + 1].Rank].Face];
+          if (from0 != to0)
+          {
+            const Index from = reverse ? to0 : from0, to = reverse ? from0 : to0;
+            band.Edges.push_back(
+              (static_cast<std::uint64_t>(static_cast<std::uint32_t>(from)) << 32) |
+              static_cast<std::uint32_t>(to));
+          }
         }
       }
-      if (!swapped)
-      {
-        break;
-      }
     }
-    for (std::size_t i = 1; i + 1 < n; ++i)
-    {
-      const Index a = adj.ExteriorCell[faces[list[i].Rank].Face];
-      const Index b = adj.ExteriorCell[faces[list[i + 1].Rank].Face];
-      if (a != b)
-      {
-        const Index from = reverse ? b : a, to = reverse ? a : b;
-        edges.push_back(
-          (static_cast<std::uint64_t>(static_cast<std::uint32_t>(from)) << 32) |
-          static_cast<std::uint32_t>(to));
-      }
-    }
+  });
+  std::vector<std::uint64_t>& edges = this->Edges;
+  edges.clear();
+  for (const SxmpvoBand& band : this->Bands)
+  {
+    edges.insert(edges.end(), band.Edges.begin(), band.Edges.end());
   }
   std::sort(edges.begin(), edges.end());
   edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
