@@ -28,6 +28,7 @@
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
+#include "vtkPropCollection.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
@@ -57,6 +58,32 @@ double SecondsSince(std::chrono::steady_clock::time_point start)
 
 // Samples per segment of a transfer function whose segments are not linear.
 constexpr int NonLinearSamples = 64;
+
+// Whether the window's depth buffer can hold anything but the cleared far value where the volume
+// is drawn: when the renderer keeps what was drawn before it (PreserveDepthBuffer, or no erase),
+// draws through a render pass (which may bring depth of its own), or holds another visible prop
+// that may have opaque geometry (vtkProp's own answer is yes: other volumes and 2D actors count).
+// Otherwise reading it (a full-viewport glReadPixels, a few milliseconds on a CPU rasterizer)
+// would only find the far plane.
+bool DepthMayHoldGeometry(vtkRenderer* ren, vtkProp* self)
+{
+  vtkRenderWindow* window = ren->GetRenderWindow();
+  if (ren->GetPreserveDepthBuffer() || !ren->GetErase() || !window->GetErase() || ren->GetPass())
+  {
+    return true;
+  }
+  vtkPropCollection* props = ren->GetViewProps();
+  vtkCollectionSimpleIterator it;
+  props->InitTraversal(it);
+  while (vtkProp* prop = props->GetNextProp(it))
+  {
+    if (prop != self && prop->GetVisibility() && prop->HasOpaqueGeometry())
+    {
+      return true;
+    }
+  }
+  return false;
+}
 }
 
 struct vtkZooProjectedCellMapper::vtkInternals
@@ -163,6 +190,10 @@ struct vtkZooProjectedCellMapper::vtkInternals
   OrderKey LastOrderKey;
   std::vector<double> Image;
   std::vector<unsigned short> DisplayImage;
+  std::vector<float> Depth; // the window's depth over the viewport, when read
+  // The pixels the last render wrote into FloatImage and DisplayImage (x0, x1, y0, y1, inclusive;
+  // empty when x1 < x0): zero elsewhere, so only they are cleared for the next render.
+  int WrittenRegion[4] = { 0, -1, 0, -1 };
   zoo::RasterWorkspace Workspace; // the software projection's per-pixel planes, reused
   vtkNew<vtkImageData> FloatImage;
   bool HaveImage = false;
@@ -559,15 +590,15 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   view.Parallel = camera->GetParallelProjection() != 0;
   camera->GetPosition(view.Eye);
   camera->GetDirectionOfProjection(view.ViewDirection);
-  std::vector<float> depth;
-  if (this->UseDepthBuffer && ren->GetRenderWindow())
+  this->LastDepthBufferRead = false;
+  if (this->UseDepthBuffer && ren->GetRenderWindow() && DepthMayHoldGeometry(ren, vol))
   {
-    float* z = ren->GetRenderWindow()->GetZbufferData(x0, y0, x0 + width - 1, y0 + height - 1);
-    if (z)
+    in.Depth.resize(static_cast<std::size_t>(width) * height);
+    if (ren->GetRenderWindow()->GetZbufferData(
+          x0, y0, x0 + width - 1, y0 + height - 1, in.Depth.data()) != 0)
     {
-      depth.assign(z, z + static_cast<std::size_t>(width) * height);
-      delete[] z;
-      view.OpaqueDepth = depth.data();
+      view.OpaqueDepth = in.Depth.data();
+      this->LastDepthBufferRead = true;
     }
   }
 
@@ -823,24 +854,42 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 
   // 6. The float image, and the same drawn over the scene: only the region the projection
   // changed is converted and drawn; the float image is transparent black elsewhere.
-  in.FloatImage->SetDimensions(width, height, 1);
+  int dimensions[3];
+  in.FloatImage->GetDimensions(dimensions);
   const vtkIdType pixels = static_cast<vtkIdType>(width) * height;
   vtkSmartPointer<vtkFloatArray> rgba =
     vtkFloatArray::SafeDownCast(in.FloatImage->GetPointData()->GetScalars());
-  if (!rgba || rgba->GetNumberOfTuples() != pixels || rgba->GetNumberOfComponents() != 4)
+  // The texture is the whole viewport, as VTK's helper resamples it (by (n - 1)/n texels) for
+  // the size it is given: a smaller one would move its pixels.
+  const bool sameSize = rgba && dimensions[0] == width && dimensions[1] == height &&
+    rgba->GetNumberOfTuples() == pixels && rgba->GetNumberOfComponents() == 4 &&
+    in.DisplayImage.size() == 4 * static_cast<std::size_t>(pixels);
+  if (!sameSize)
   {
+    in.FloatImage->SetDimensions(width, height, 1);
     rgba = vtkSmartPointer<vtkFloatArray>::New();
     rgba->SetName("RGBA");
     rgba->SetNumberOfComponents(4);
     rgba->SetNumberOfTuples(pixels);
+    std::fill(rgba->GetPointer(0), rgba->GetPointer(0) + 4 * pixels, 0.0f);
+    in.DisplayImage.assign(4 * static_cast<std::size_t>(pixels), 0);
+  }
+  else
+  {
+    // Both are zero outside what the last render wrote: only that is cleared.
+    const int* last = in.WrittenRegion;
+    for (int j = last[2]; j <= last[3] && last[0] <= last[1]; ++j)
+    {
+      const std::size_t at = 4 * (static_cast<std::size_t>(j) * width + last[0]);
+      const std::size_t n = 4 * static_cast<std::size_t>(last[1] - last[0] + 1);
+      std::fill_n(rgba->GetPointer(0) + at, n, 0.0f);
+      std::fill_n(in.DisplayImage.data() + at, n, static_cast<unsigned short>(0));
+    }
   }
   float* out = rgba->GetPointer(0);
-  std::fill(out, out + 4 * pixels, 0.0f);
   const int regionWidth = std::max(0, region[1] - region[0] + 1);
   const int regionHeight = std::max(0, region[3] - region[2] + 1);
-  // The texture is the whole viewport, as VTK's helper resamples it (by (n - 1)/n texels) for
-  // the size it is given: a smaller one would move its pixels.
-  in.DisplayImage.assign(4 * static_cast<std::size_t>(pixels), 0);
+  std::copy(region, region + 4, in.WrittenRegion);
   // Split over the projection's threads; rounding to nearest by adding a half (the value is in
   // [0, 65535]), not by a library call.
   const int converters = std::max(1, std::min({ this->NumberOfThreads, 16, regionHeight }));
@@ -894,6 +943,7 @@ void vtkZooProjectedCellMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SortMode: " << sortNames[this->SortMode] << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "UseDepthBuffer: " << (this->UseDepthBuffer ? "On" : "Off") << "\n";
+  os << indent << "LastDepthBufferRead: " << (this->LastDepthBufferRead ? "yes" : "no") << "\n";
   os << indent << "FragmentColors: " << (this->FragmentColors ? "On" : "Off") << "\n";
   os << indent << "IntegrationTolerance: " << this->IntegrationTolerance << "\n";
   os << indent << "OverlapSortAndProjection: " << (this->OverlapSortAndProjection ? "On" : "Off")

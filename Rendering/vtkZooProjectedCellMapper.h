@@ -165,11 +165,15 @@ public:
   ///@{
   /**
    * Whether opaque geometry already drawn hides the volume behind it (default on): the
-   * window's depth buffer is read before the cells are projected.
+   * window's depth buffer is read before the cells are projected. It is not read where it can
+   * hold nothing but the far plane: the renderer erases and keeps no earlier depth
+   * (PreserveDepthBuffer off), draws without a render pass, and holds no other visible prop
+   * that may have opaque geometry. GetLastDepthBufferRead() says whether the last render read it.
    */
   vtkSetMacro(UseDepthBuffer, bool);
   vtkGetMacro(UseDepthBuffer, bool);
   vtkBooleanMacro(UseDepthBuffer, bool);
+  vtkGetMacro(LastDepthBufferRead, bool);
   ///@}
 
   ///@{
@@ -254,6 +258,7 @@ protected:
   int SortMode = SORT_AUTO;
   int NumberOfThreads = 1;
   bool UseDepthBuffer = true;
+  bool LastDepthBufferRead = false;
   bool OverlapSortAndProjection = true;
   bool FragmentColors = true;
   double IntegrationTolerance = 1e-6;

@@ -22,6 +22,7 @@
 #include "vtkRenderer.h"
 #include "vtkSphereSource.h"
 #include "vtkTestUtilities.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
@@ -174,6 +175,43 @@ int TestZooProjectedCellMapper(int argc, char* argv[])
   mapper->SetProjectionModeToSoftware();
   window->Render();
   const std::vector<float> software = Pixels(mapper->GetFloatImage());
+  ZOO_CHECK(!mapper->GetLastDepthBufferRead(),
+    "the volume alone: the window's depth is not read (it can only hold the far plane)");
+  renderer->PreserveDepthBufferOn();
+  window->Render();
+  ZOO_CHECK(mapper->GetLastDepthBufferRead() && Pixels(mapper->GetFloatImage()) == software,
+    "a renderer keeping earlier depth: the depth is read (here all far: the same image)");
+  renderer->PreserveDepthBufferOff();
+  {
+    // A smaller view after a larger one: only the pixels the last render wrote are cleared, and
+    // the image (float and in the window) is the one a fresh mapper draws.
+    vtkCamera* camera = renderer->GetActiveCamera();
+    camera->Zoom(0.4);
+    window->Render();
+    const std::vector<float> smaller = Pixels(mapper->GetFloatImage());
+    vtkNew<vtkUnsignedCharArray> shown;
+    window->GetRGBACharPixelData(0, 0, 299, 299, 0, shown);
+    vtkNew<vtkZooProjectedCellMapper> fresh;
+    fresh->SetInputConnection(reader->GetOutputPort());
+    fresh->SetProjectionModeToSoftware();
+    volume->SetMapper(fresh);
+    window->Render();
+    vtkNew<vtkUnsignedCharArray> freshShown;
+    window->GetRGBACharPixelData(0, 0, 299, 299, 0, freshShown);
+    ZOO_CHECK(Pixels(fresh->GetFloatImage()) == smaller && TotalAlpha(smaller) > 0.0 &&
+        TotalAlpha(smaller) < TotalAlpha(software),
+      "a smaller view after a larger one: the same float image as a fresh mapper's");
+    bool sameShown = shown->GetNumberOfValues() == freshShown->GetNumberOfValues();
+    for (vtkIdType i = 0; sameShown && i < shown->GetNumberOfValues(); ++i)
+    {
+      sameShown = shown->GetValue(i) == freshShown->GetValue(i);
+    }
+    ZOO_CHECK(sameShown, "a smaller view after a larger one: the same window as a fresh mapper's");
+    volume->SetMapper(mapper);
+    camera->Zoom(1.0 / 0.4);
+    window->Render();
+    ZOO_CHECK(Pixels(mapper->GetFloatImage()) == software, "back to the first view: its image");
+  }
   mapper->SetProjectionModeToHardware();
   window->Render();
   ZOO_CHECK(mapper->GetLastProjectionMode() == vtkZooProjectedCellMapper::PROJECTION_HARDWARE,
@@ -337,6 +375,7 @@ int TestZooProjectedCellMapper(int argc, char* argv[])
   renderer->AddActor(sphereActor);
   renderer->ResetCameraClippingRange();
   window->Render();
+  ZOO_CHECK(mapper->GetLastDepthBufferRead(), "an opaque actor beside it: the depth is read");
   const std::vector<float> withSphere = Pixels(mapper->GetFloatImage());
   const double sphereAlpha = TotalAlpha(withSphere);
   std::cout << "with the sphere: total alpha " << sphereAlpha << "\n";
