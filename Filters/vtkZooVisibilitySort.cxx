@@ -187,11 +187,21 @@ struct vtkZooVisibilitySort::vtkInternals
   struct SxmpvoBand
   {
     std::vector<std::uint32_t> Start;
+    std::vector<std::int32_t> Runs;
     std::vector<std::uint32_t> Fill;
     std::vector<SxmpvoFragment> Fragments;
     std::vector<std::uint64_t> Edges;
   };
   std::vector<SxmpvoBand> Bands;
+  struct SxmpvoTriangle
+  {
+    const double* Corner[3]; // screen x, y and NDC z
+    Index Rank;              // of its face, back to front
+    int Rows[2], Columns[2]; // the pixel centres of its bounding box, inclusive, in the image
+    double Sign, Area, Slack, CutOut, CutIn;
+    double C[3], Cy[3], Slope[3], InverseSlope[3];
+  };
+  std::vector<SxmpvoTriangle> Triangles;
   std::vector<std::uint64_t> Edges;
 
   void CheckConvexity(vtkDataSet* data);
@@ -514,83 +524,129 @@ void vtkZooVisibilitySort::vtkInternals::AddSxmpvoEdges(vtkDataSet* data,
   // one bucket per pixel; no global sort of the fragments. The image is cut into bands of rows,
   // each with its own buckets and edges, done in parallel: a pixel's list does not depend on the
   // band it falls in, so the edges are the same however the rows are cut.
-  auto forEachFragment = [&](int rowBegin, int rowEnd, auto&& visit) {
-    for (Index rank = 0; rank < static_cast<Index>(faces.size()); ++rank)
+  //
+  // Along a row each edge function is linear in x, so the row's pixels fall in three kinds:
+  // those outside an edge by more than a bound on the rounding of its test (1e-8 of the largest
+  // product the test forms, some 10^7 ulps) plus a pixel, skipped; those inside every edge by
+  // more than twice that bound plus a pixel, which the test is sure to take (`run`: counted
+  // without it); and the rest, decided by the test. So the fragments are the test's.
+  // Each triangle of the fans, once: its corners, the test's terms and, per edge, the row-wise
+  // linear form of its function (value sign*(C + Cy*y + Slope*x), so the row's cuts are one
+  // multiplication by 1/Slope each; their rounding is covered by the pixel of margin).
+  std::vector<SxmpvoTriangle>& triangles = this->Triangles;
+  triangles.clear();
+  for (Index rank = 0; rank < static_cast<Index>(faces.size()); ++rank)
+  {
+    const Index e = faces[rank].Face;
+    const Index begin = adj.ExteriorOffsets[e];
+    const Index n = adj.ExteriorOffsets[e + 1] - begin;
+    const double* s0 = &screen[3 * static_cast<std::size_t>(begin)];
+    for (Index t = 1; t + 1 < n; ++t)
     {
-      const Index e = faces[rank].Face;
-      const Index begin = adj.ExteriorOffsets[e];
-      const Index n = adj.ExteriorOffsets[e + 1] - begin;
-      const double* s0 = &screen[3 * static_cast<std::size_t>(begin)];
-      for (Index t = 1; t + 1 < n; ++t)
+      SxmpvoTriangle tri;
+      tri.Corner[0] = s0;
+      tri.Corner[1] = &screen[3 * static_cast<std::size_t>(begin + t)];
+      tri.Corner[2] = &screen[3 * static_cast<std::size_t>(begin + t + 1)];
+      const double* s1 = tri.Corner[1];
+      const double* s2 = tri.Corner[2];
+      const double area = (s1[0] - s0[0]) * (s2[1] - s0[1]) - (s2[0] - s0[0]) * (s1[1] - s0[1]);
+      if (area == 0.0 || !std::isfinite(area))
       {
-        const double* s1 = &screen[3 * static_cast<std::size_t>(begin + t)];
-        const double* s2 = &screen[3 * static_cast<std::size_t>(begin + t + 1)];
-        const double area = (s1[0] - s0[0]) * (s2[1] - s0[1]) - (s2[0] - s0[0]) * (s1[1] - s0[1]);
-        if (area == 0.0 || !std::isfinite(area))
+        continue;
+      }
+      const double ymin = std::min({ s0[1], s1[1], s2[1] });
+      const double ymax = std::max({ s0[1], s1[1], s2[1] });
+      const double xmin = std::min({ s0[0], s1[0], s2[0] });
+      const double xmax = std::max({ s0[0], s1[0], s2[0] });
+      tri.Rows[0] = std::max(0, static_cast<int>(std::ceil(ymin - 0.5)));
+      tri.Rows[1] = std::min(height - 1, static_cast<int>(std::floor(ymax - 0.5)));
+      tri.Columns[0] = std::max(0, static_cast<int>(std::ceil(xmin - 0.5)));
+      tri.Columns[1] = std::min(width - 1, static_cast<int>(std::floor(xmax - 0.5)));
+      if (tri.Rows[0] > tri.Rows[1] || tri.Columns[0] > tri.Columns[1])
+      {
+        continue;
+      }
+      tri.Rank = rank;
+      tri.Slack = 1e-9 * std::fabs(area); // edges inclusive by a hair
+      tri.Sign = area < 0.0 ? -1.0 : 1.0;
+      tri.Area = std::fabs(area);
+      const double bound = 1e-8 * (std::fabs(xmin) + std::fabs(xmax) + width + 1.0) *
+        (std::fabs(ymin) + std::fabs(ymax) + height + 1.0);
+      tri.CutOut = -tri.Slack - bound;
+      tri.CutIn = -tri.Slack + 2.0 * bound;
+      for (int k = 0; k < 3; ++k)
+      {
+        // Edge k, from corner k+1 to k+2: sign*((p0 - x)(q1 - y) - (q0 - x)(p1 - y)).
+        const double* p = tri.Corner[(k + 1) % 3];
+        const double* q = tri.Corner[(k + 2) % 3];
+        tri.C[k] = tri.Sign * (p[0] * q[1] - q[0] * p[1]);
+        tri.Cy[k] = tri.Sign * (q[0] - p[0]);
+        tri.Slope[k] = tri.Sign * (p[1] - q[1]);
+        tri.InverseSlope[k] = tri.Slope[k] != 0.0 ? 1.0 / tri.Slope[k] : 0.0;
+      }
+      triangles.push_back(tri);
+    }
+  }
+
+  // Along a row each edge function is linear in x, so the row's pixels fall in three kinds:
+  // those outside an edge by more than a bound on the rounding of its test (1e-8 of the largest
+  // product the test forms, some 10^7 ulps) plus a pixel, skipped; those inside every edge by
+  // more than twice that bound plus a pixel, which the test is sure to take (`run`: counted
+  // without it); and the rest, decided by the test. So the fragments are the test's.
+  auto forEachFragment = [&](int rowBegin, int rowEnd, auto counting, auto&& want, auto&& visit,
+                           auto&& run) {
+    constexpr bool Counting = decltype(counting)::value;
+    for (const SxmpvoTriangle& tri : triangles)
+    {
+      const int j0 = std::max(rowBegin, tri.Rows[0]);
+      const int j1 = std::min(rowEnd - 1, tri.Rows[1]);
+      const double* s0 = tri.Corner[0];
+      const double* s1 = tri.Corner[1];
+      const double* s2 = tri.Corner[2];
+      const double sign = tri.Sign, slack = tri.Slack;
+      for (int j = j0; j <= j1; ++j)
+      {
+        const double y = j + 0.5;
+        double lo = tri.Columns[0], hi = tri.Columns[1], loIn = lo, hiIn = hi;
+        for (int k = 0; k < 3; ++k)
         {
-          continue;
-        }
-        const double ymin = std::min({ s0[1], s1[1], s2[1] });
-        const double ymax = std::max({ s0[1], s1[1], s2[1] });
-        const int j0 = std::max(rowBegin, static_cast<int>(std::ceil(ymin - 0.5)));
-        const int j1 = std::min(rowEnd - 1, static_cast<int>(std::floor(ymax - 0.5)));
-        if (j0 > j1)
-        {
-          continue;
-        }
-        const double xmin = std::min({ s0[0], s1[0], s2[0] });
-        const double xmax = std::max({ s0[0], s1[0], s2[0] });
-        const int i0 = std::max(0, static_cast<int>(std::ceil(xmin - 0.5)));
-        const int i1 = std::min(width - 1, static_cast<int>(std::floor(xmax - 0.5)));
-        const double slack = 1e-9 * std::fabs(area); // edges inclusive by a hair
-        const double sign = area < 0.0 ? -1.0 : 1.0;
-        const double a = std::fabs(area);
-        // Along a row each edge function is linear in x; pixels farther outside an edge than a
-        // bound on the rounding of its test (the largest product it forms times 1e-8, some
-        // 10^7 ulps) plus a pixel are skipped, and the test decides the rest as before.
-        const double* corner[3] = { s0, s1, s2 };
-        const double reach = (std::fabs(xmin) + std::fabs(xmax) + width + 1.0) *
-          (std::fabs(ymin) + std::fabs(ymax) + height + 1.0);
-        const double cut = -slack - 1e-8 * reach;
-        for (int j = j0; j <= j1; ++j)
-        {
-          const double y = j + 0.5;
-          double lo = i0, hi = i1;
-          for (int k = 0; k < 3 && lo <= hi; ++k)
+          const double c = tri.C[k] + tri.Cy[k] * y;
+          if (tri.Slope[k] == 0.0)
           {
-            // Edge k, from corner k+1 to k+2: value sign*(c + slope*x) at the pixel centre x.
-            const double* p = corner[(k + 1) % 3];
-            const double* q = corner[(k + 2) % 3];
-            const double c = sign * (p[0] * (q[1] - y) - q[0] * (p[1] - y));
-            const double slope = sign * (p[1] - q[1]);
-            if (slope == 0.0)
-            {
-              if (c < cut)
-              {
-                hi = lo - 1.0;
-              }
-              continue;
-            }
-            const double x = (cut - c) / slope; // the function equals cut there
-            if (!(std::fabs(x) < 1e15))
-            {
-              continue; // far off the image (or not a number): the bounding box decides
-            }
-            if (slope > 0.0)
-            {
-              lo = std::max(lo, std::ceil(x - 0.5) - 1.0);
-            }
-            else
-            {
-              hi = std::min(hi, std::floor(x - 0.5) + 1.0);
-            }
-          }
-          if (lo > hi)
-          {
+            hi = c < tri.CutOut ? lo - 1.0 : hi;
+            hiIn = c < tri.CutIn ? loIn - 1.0 : hiIn;
             continue;
           }
-          for (int i = static_cast<int>(lo); i <= static_cast<int>(hi); ++i)
+          // Where the function equals each cut; far off the image (or not a number) the
+          // bounding box decides the first, and nothing is sure of the second.
+          const double xOut = (tri.CutOut - c) * tri.InverseSlope[k];
+          const double xIn = (tri.CutIn - c) * tri.InverseSlope[k];
+          const bool outNear = std::fabs(xOut) < 1e15, inNear = std::fabs(xIn) < 1e15;
+          if (tri.Slope[k] > 0.0)
           {
+            lo = outNear ? std::max(lo, std::ceil(xOut - 0.5) - 1.0) : lo;
+            loIn = inNear ? std::max(loIn, std::ceil(xIn - 0.5) + 1.0) : hiIn + 1.0;
+          }
+          else
+          {
+            hi = outNear ? std::min(hi, std::floor(xOut - 0.5) + 1.0) : hi;
+            hiIn = inNear ? std::min(hiIn, std::floor(xIn - 0.5) - 1.0) : loIn - 1.0;
+          }
+        }
+        if (lo > hi)
+        {
+          continue;
+        }
+        loIn = std::max(loIn, lo);
+        hiIn = std::min(hiIn, hi);
+        const std::size_t row = static_cast<std::size_t>(j - rowBegin) * width;
+        auto test = [&](int from, int to) {
+          for (int i = from; i <= to; ++i)
+          {
+            if (!want(row + i))
+            {
+              continue;
+            }
             const double x = i + 0.5;
             const double w0 = sign * ((s1[0] - x) * (s2[1] - y) - (s2[0] - x) * (s1[1] - y));
             const double w1 = sign * ((s2[0] - x) * (s0[1] - y) - (s0[0] - x) * (s2[1] - y));
@@ -599,9 +655,19 @@ void vtkZooVisibilitySort::vtkInternals::AddSxmpvoEdges(vtkDataSet* data,
             {
               continue;
             }
-            visit(static_cast<std::size_t>(j - rowBegin) * width + i,
-              [&] { return (w0 * s0[2] + w1 * s1[2] + w2 * s2[2]) / a; }, rank);
+            visit(row + i, [&] { return (w0 * s0[2] + w1 * s1[2] + w2 * s2[2]) / tri.Area; },
+              tri.Rank);
           }
+        };
+        if (Counting && loIn <= hiIn)
+        {
+          test(static_cast<int>(lo), static_cast<int>(loIn) - 1);
+          run(row + static_cast<std::size_t>(loIn), row + static_cast<std::size_t>(hiIn) + 1);
+          test(static_cast<int>(hiIn) + 1, static_cast<int>(hi));
+        }
+        else
+        {
+          test(static_cast<int>(lo), static_cast<int>(hi));
         }
       }
     }
@@ -616,23 +682,36 @@ void vtkZooVisibilitySort::vtkInternals::AddSxmpvoEdges(vtkDataSet* data,
       const int rowBegin = static_cast<int>(b * height / bandCount);
       const int rowEnd = static_cast<int>((b + 1) * height / bandCount);
       const std::size_t pixels = static_cast<std::size_t>(rowEnd - rowBegin) * width;
-      std::vector<std::uint32_t>& start = band.Start; // counts, then each bucket's first entry
+      // Counts: tested fragments in start[p + 1], sure runs as +1 at their first pixel and -1
+      // after their last in runs; then start becomes each bucket's first entry.
+      std::vector<std::uint32_t>& start = band.Start;
+      std::vector<std::int32_t>& runs = band.Runs;
       start.assign(pixels + 1, 0);
-      forEachFragment(rowBegin, rowEnd, [&](std::size_t pixel, auto&&, Index) { ++start[pixel + 1]; });
+      runs.assign(pixels + 1, 0);
+      forEachFragment(
+        rowBegin, rowEnd, std::true_type(), [](std::size_t) { return true; },
+        [&](std::size_t pixel, auto&&, Index) { ++start[pixel + 1]; },
+        [&](std::size_t first, std::size_t end) {
+          ++runs[first];
+          --runs[end];
+        });
+      std::int32_t inRuns = 0;
       for (std::size_t p = 0; p < pixels; ++p)
       {
-        const std::uint32_t count = start[p + 1];
+        inRuns += runs[p];
+        const std::uint32_t count = start[p + 1] + static_cast<std::uint32_t>(inRuns);
         start[p + 1] = start[p] + (count >= 3 ? count : 0);
       }
       std::vector<SxmpvoFragment>& fragments = band.Fragments;
       fragments.resize(start[pixels]);
       band.Fill.assign(start.begin(), start.end() - 1);
-      forEachFragment(rowBegin, rowEnd, [&](std::size_t pixel, auto&& depth, Index rank) {
-        if (start[pixel + 1] > start[pixel])
-        {
+      forEachFragment(
+        rowBegin, rowEnd, std::false_type(),
+        [&](std::size_t pixel) { return start[pixel + 1] > start[pixel]; },
+        [&](std::size_t pixel, auto&& depth, Index rank) {
           fragments[band.Fill[pixel]++] = { depth(), rank };
-        }
-      });
+        },
+        [](std::size_t, std::size_t) {});
 
       // Per pixel: the fragments back to front (ties by rank); coincident faces (a seam) put
       // the face turned towards the eye first (its cell is behind); then skip the first entry
