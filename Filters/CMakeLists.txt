@@ -16,6 +16,7 @@ set(private_headers
   zooFaceConformity.h
   zooImageMetrics.h
   zooImageRGBA.h
+  zooMeshCheck.h
   zooPolyhedron.h)
 
 vtk_module_add_module(ZooVolume::Filters

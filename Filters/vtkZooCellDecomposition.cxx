@@ -26,6 +26,7 @@
 #include "vtkZooPolyhedronTetrahedralizer.h"
 
 #include "zooCellArrays.h"
+#include "zooMeshCheck.h"
 #include "zooCellTopology.h"
 #include "zooDuplicatePoints.h"
 #include "zooFaceAdjacency.h"
@@ -1587,8 +1588,15 @@ vtkIdType vtkZooCellDecomposition::GetNumberOfOutputCellsOfType(int type) const
 }
 
 //------------------------------------------------------------------------------
+std::string vtkZooCellDecomposition::CheckMesh(vtkDataSet* input)
+{
+  return zoo::CheckMesh(input).Describe();
+}
+
+//------------------------------------------------------------------------------
 void vtkZooCellDecomposition::ResetStatistics()
 {
+  this->InputProblem.clear();
   this->InputCellsOfType.assign(VTK_NUMBER_OF_CELL_TYPES, 0);
   this->OutputCellsOfType.assign(VTK_NUMBER_OF_CELL_TYPES, 0);
   this->NumberOfInputCells = 0;
@@ -1627,9 +1635,17 @@ int vtkZooCellDecomposition::RequestData(
   const vtkIdType numPts = input->GetNumberOfPoints();
   const vtkIdType numCells = input->GetNumberOfCells();
   this->NumberOfInputCells = numCells;
+  // Malformed cells (point ids out of range, sizes that disagree with the type, broken
+  // polyhedron streams) or a NaN or infinite coordinate stop everything before a cell is read.
+  const zoo::MeshCheck check = zoo::CheckMesh(input);
+  if (!check.Valid())
+  {
+    this->InputProblem = check.Describe();
+    vtkErrorMacro("The input mesh is malformed: " << this->InputProblem << "; no output.");
+    return 1;
+  }
 
-  // Coordinates as doubles (the input's own array when it holds doubles); a NaN or infinity
-  // stops everything.
+  // Coordinates as doubles (the input's own array when it holds doubles).
   MeshArrays m;
   m.NumberOfPoints = numPts;
   vtkPoints* inPoints = input->GetPoints();
@@ -1660,35 +1676,6 @@ int vtkZooCellDecomposition::RequestData(
     }
     m.X = m.XCopy.data();
   }
-  {
-    vtkSMPThreadLocal<vtkIdType> firstBad(numPts); // per thread, the lowest bad id it saw
-    const double* x = m.X;
-    vtkSMPTools::For(0, numPts, [&firstBad, x](vtkIdType begin, vtkIdType end) {
-      vtkIdType& first = firstBad.Local();
-      for (vtkIdType i = begin; i < end && i < first; ++i)
-      {
-        if (!std::isfinite(x[3 * i]) || !std::isfinite(x[3 * i + 1]) ||
-          !std::isfinite(x[3 * i + 2]))
-        {
-          first = i;
-          break;
-        }
-      }
-    });
-    vtkIdType bad = numPts;
-    for (vtkIdType first : firstBad)
-    {
-      bad = std::min(bad, first);
-    }
-    if (bad < numPts)
-    {
-      const double* p = x + 3 * bad;
-      vtkErrorMacro("Point " << bad << " has a non-finite coordinate (" << p[0] << ", " << p[1]
-                             << ", " << p[2] << "); no output.");
-      return 1;
-    }
-  }
-
   // Duplicate points: counted, merged only on request.
   std::vector<vtkIdType> canon;
   if (this->MergeDuplicatePoints)

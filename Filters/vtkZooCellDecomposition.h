@@ -109,6 +109,9 @@
 
 #include "vtkSmartPointer.h" // For vtkSmartPointer
 
+class vtkDataSet;
+
+#include <string> // For std::string
 #include <vector> // For std::vector
 
 class vtkZooPolyhedronTetrahedralizer;
@@ -178,6 +181,20 @@ public:
   vtkZooPolyhedronTetrahedralizer* GetPolyhedronTetrahedralizer();
   ///@}
 
+  /**
+   * The one validation every entry point runs before a cell is read: point ids in range, cell
+   * sizes consistent with their types, polyhedron face streams inside their array, finite
+   * coordinates. Returns "" for a well-formed mesh, else one line naming the first bad cell (or
+   * point) and how many there are. RequestData refuses a malformed input with that line as its
+   * error, and GetInputProblem() keeps it.
+   */
+  static std::string CheckMesh(vtkDataSet* input);
+
+  /**
+   * Why the last update refused its input as malformed (CheckMesh's line), or "" when it did not.
+   */
+  const char* GetInputProblem() const { return this->InputProblem.c_str(); }
+
   ///@{
   /**
    * Statistics of the last update (also in the output's field data).
@@ -219,6 +236,7 @@ protected:
   bool SplitAllCells = false;
   bool MergeDuplicatePoints = false;
   std::vector<double> SplitValues;
+  std::string InputProblem;
 
   std::vector<vtkIdType> InputCellsOfType;
   std::vector<vtkIdType> OutputCellsOfType;

@@ -1,6 +1,7 @@
 #include "vtkZooVisibilitySort.h"
 
 #include "zooFaceAdjacency.h"
+#include "zooMeshCheck.h"
 
 #include "vtkCamera.h"
 #include "vtkDataArray.h"
@@ -98,6 +99,7 @@ struct vtkZooVisibilitySort::vtkInternals
   bool HaveAdjacency = false;
   bool BoundaryConvex = true;
   bool BadInputWarned = false;
+  bool InputMalformed = false; // the last input CheckMesh refused
   bool NoViewportWarned = false;
   bool NoCameraWarned = false;
 
@@ -279,9 +281,22 @@ bool vtkZooVisibilitySort::BuildAdjacency()
   if (in.HaveAdjacency && in.AdjacencyInput == this->Input &&
     in.AdjacencyTime > this->Input->GetMTime())
   {
-    return true;
+    return !in.InputMalformed;
   }
   const auto start = std::chrono::steady_clock::now();
+  // A malformed mesh (point ids out of range, ...) is refused before a cell is read.
+  const zoo::MeshCheck check = zoo::CheckMesh(this->Input);
+  in.InputMalformed = !check.Valid();
+  if (in.InputMalformed)
+  {
+    vtkErrorMacro("The input mesh is malformed: " << check.Describe() << "; no order.");
+    in.Adjacency = zoo::FaceAdjacency();
+    in.AdjacencyInput = this->Input;
+    in.HaveAdjacency = true;
+    in.AdjacencyTime.Modified();
+    in.SortedInput = nullptr;
+    return false;
+  }
   zoo::BuildFaceAdjacency(this->Input, in.Adjacency);
   const zoo::FaceAdjacency& adj = in.Adjacency;
   in.AdjacencyInput = this->Input;
@@ -988,7 +1003,14 @@ void vtkZooVisibilitySort::InitTraversal()
     in.SortedInput = nullptr;
     return;
   }
-  this->BuildAdjacency();
+  if (!this->BuildAdjacency())
+  {
+    in.Order->SetNumberOfTuples(0); // malformed: said once by BuildAdjacency, nothing to hand out
+    in.Order->Modified();
+    in.Produced.store(0, std::memory_order_release);
+    in.SortedInput = nullptr;
+    return;
+  }
   const vtkIdType numCells = this->Input->GetNumberOfCells();
   vtkMTimeType cameraTime = this->Camera ? this->Camera->GetMTime() : 0;
   vtkMTimeType modelTime = this->ModelTransform ? this->ModelTransform->GetMTime() : 0;

@@ -109,7 +109,9 @@ public:
 
   /**
    * Builds the view-independent adjacency now if it is missing or older than the input (the
-   * first InitTraversal does it otherwise). Returns false without an input.
+   * first InitTraversal does it otherwise). Returns false without an input or with a malformed one
+   * (point ids out of range, cell sizes that disagree with their types, a broken polyhedron face
+   * stream, a non-finite coordinate): an error names the first bad cell, and no order is made.
    */
   bool BuildAdjacency();
 

@@ -4,6 +4,7 @@
 #include "zooCellFans.h"
 #include "zooCellRasterizer.h"
 #include "zooFanCompositor.h"
+#include "zooMeshCheck.h"
 #include "zooSegmentIntegral.h"
 
 #include "vtkZooCellDecomposition.h"
@@ -462,6 +463,13 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       this->DecompositionSeconds = SecondsSince(start);
     }
     in.Cells = in.Decomposition->GetOutput();
+    if (*in.Decomposition->GetInputProblem())
+    {
+      vtkErrorMacro(<< "The input mesh is malformed: " << in.Decomposition->GetInputProblem()
+                    << ": nothing drawn");
+      this->InvokeEvent(vtkCommand::VolumeMapperRenderEndEvent, nullptr);
+      return;
+    }
     if (in.Decomposition->GetErrorCode() != 0 || in.Cells->GetNumberOfCells() == 0)
     {
       vtkErrorMacro(<< "The decomposition of the input left no cells to draw (see its messages)");
@@ -478,21 +486,7 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     in.TopologyOf = cells;
     in.TopologyTime = cells->GetMTime();
     // A presorted input skips the decomposition, which checks all this for everything else.
-    in.TopologyProblem.clear();
-    const vtkIdType np = cells->GetPoints() ? cells->GetNumberOfPoints() : 0;
-    const vtkIdType nc = cells->GetNumberOfCells();
-    for (vtkIdType c = 0; in.Presorted && c < nc && in.TopologyProblem.empty(); ++c)
-    {
-      for (vtkIdType k = in.OffsetsAt[c]; k < in.OffsetsAt[c + 1]; ++k)
-      {
-        if (in.ConnectivityAt[k] < 0 || in.ConnectivityAt[k] >= np)
-        {
-          in.TopologyProblem = "cell " + std::to_string(c) + " refers to point " +
-            std::to_string(in.ConnectivityAt[k]) + " of " + std::to_string(np);
-          break;
-        }
-      }
-    }
+    in.TopologyProblem = in.Presorted ? zoo::CheckMesh(cells).Describe() : std::string();
   }
   if (!in.TopologyProblem.empty())
   {

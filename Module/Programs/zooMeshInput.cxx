@@ -1,5 +1,6 @@
 #include "zooMeshInput.h"
 
+#include "zooMeshCheck.h"
 #include "zooProgramReport.h"
 
 #include "vtkZooTransferFunction.h"
@@ -337,6 +338,12 @@ MeshInput ReadMeshInput(const std::string& inputOption, const std::string& who)
   {
     Fail("the input mesh '" + input.Path + "' is empty (" + std::to_string(input.Points) +
       " points, " + std::to_string(input.Cells) + " cells)");
+  }
+  // Before anything reads a cell (VTK's own mappers crash on a point id out of range).
+  const zoo::MeshCheck check = zoo::CheckMesh(input.Grid);
+  if (!check.Valid())
+  {
+    Fail("the input mesh '" + input.Path + "' is malformed: " + check.Describe());
   }
   for (vtkIdType c = 0; c < input.Cells; ++c)
   {

@@ -31,8 +31,8 @@ struct MeshInput
   vtkIdType Cells3D = 0;
 };
 
-// Reads `inputOption` (empty: the bundled dataset) and counts its cells; fails on an empty grid or
-// one without 3D cells ("<who> cannot render: no 3D cells ...").
+// Reads `inputOption` (empty: the bundled dataset) and counts its cells; fails on an empty grid, a
+// malformed one (zooMeshCheck.h: point ids out of range, ...) or one without 3D cells ("<who> cannot render: no 3D cells ...").
 MeshInput ReadMeshInput(const std::string& inputOption, const std::string& who);
 
 // The point scalars to render.

@@ -996,7 +996,8 @@ void TestBadInput()
     Run run;
     vtkUnstructuredGrid* out = run.Execute(g);
     ZOO_CHECK(run.Messages->Errors == 1, "NaN: one error");
-    ZOO_CHECK(run.Messages->Last.find("Point 5 ") != std::string::npos, "NaN: names point 5");
+    ZOO_CHECK(run.Messages->Last.find("point 5 has a non-finite coordinate") != std::string::npos,
+      "NaN: names point 5 (" + run.Messages->Last + ")");
     ZOO_CHECK(out->GetNumberOfCells() == 0 && out->GetNumberOfPoints() == 0, "NaN: empty output");
   }
   // Infinity too.
@@ -1007,8 +1008,9 @@ void TestBadInput()
     AddCell(g, VTK_HEXAHEDRON, { 0, 1, 2, 3, 4, 5, 6, 7 });
     Run run;
     vtkUnstructuredGrid* out = run.Execute(g);
-    ZOO_CHECK(run.Messages->Errors == 1 && run.Messages->Last.find("Point 2 ") != std::string::npos,
-      "infinity: one error naming point 2");
+    ZOO_CHECK(run.Messages->Errors == 1 &&
+        run.Messages->Last.find("point 2 has a non-finite coordinate") != std::string::npos,
+      "infinity: one error naming point 2 (" + run.Messages->Last + ")");
     ZOO_CHECK(out->GetNumberOfCells() == 0, "infinity: empty output");
   }
   // Empty input: nothing, silently.

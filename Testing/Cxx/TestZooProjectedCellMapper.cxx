@@ -445,7 +445,10 @@ int TestZooProjectedCellMapper(int argc, char* argv[])
     badCells->GetCells()->ReplaceCellAtId(2, cellPoints);
     bad->SetInputData(badCells);
     window->Render();
-    ZOO_CHECK(messages->Errors == 1 && messages->Last.find("refers to point") != std::string::npos,
+    ZOO_CHECK(messages->Errors == 1 &&
+        messages->Last.find("cell 2 (") != std::string::npos &&
+        messages->Last.find(") has point id " + std::to_string(outside) + ", outside [0, " +
+          std::to_string(outside - 3) + ")") != std::string::npos,
       "a presorted input with a point id out of range is refused: " + messages->Last);
 
     vtkNew<vtkUnstructuredGrid> empty;

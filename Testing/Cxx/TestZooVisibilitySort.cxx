@@ -453,20 +453,36 @@ void TestBadInput()
     g->InsertNextCell(VTK_VERTEX, 1, vertex);
     ExpectValid(g, "unsupported cells", true);
   }
-  // Point ids out of range (beyond the points, negative): those cells are counted with the
-  // unsupported ones and handed out unordered; nothing is read outside the points.
+  // Point ids out of range (beyond the points, negative): the mesh is refused before a cell is
+  // read, with an error naming the first bad cell and the count; no order; the next view of the
+  // same input says nothing more and hands out nothing either; a repaired input sorts again.
   {
     vtkSmartPointer<vtkUnstructuredGrid> g = Block(1);
     const vtkIdType n = g->GetNumberOfPoints();
+    const vtkIdType good = g->GetNumberOfCells();
     const vtkIdType beyond[4] = { 0, 1, 2, n + 1000 }, negative[4] = { -1, 1, 2, 3 };
     g->InsertNextCell(VTK_TETRA, 4, beyond);
     g->InsertNextCell(VTK_TETRA, 4, negative);
-    ExpectValid(g, "point ids out of range", true);
     vtkNew<vtkZooVisibilitySort> sort;
+    vtkNew<MessageCounter> messages;
+    sort->AddObserver(vtkCommand::ErrorEvent, messages);
+    sort->AddObserver(vtkCommand::WarningEvent, messages);
     sort->SetInput(g);
-    sort->BuildAdjacency();
-    ZOO_CHECK(sort->GetNumberOfUnsupportedCells() == 2,
-      "the two cells with ids out of range are left out of the adjacency");
+    sort->SetViewportSize(64, 48);
+    const double eye[3] = { 7, -5, 4 }, focal[3] = { 1, 1, 1 };
+    sort->SetCamera(Camera(eye, focal, false));
+    ZOO_CHECK(Traverse(sort).empty(), "point ids out of range: no order");
+    const std::string expected = "cell " + std::to_string(good) + " (vtkTetra) has point id " +
+      std::to_string(n + 1000) + ", outside [0, " + std::to_string(n) + ") (2 malformed cells in all)";
+    ZOO_CHECK(messages->Errors == 1 && messages->Last.find(expected) != std::string::npos,
+      "point ids out of range: one error naming the first bad cell (" + messages->Last + ")");
+    ZOO_CHECK(!sort->BuildAdjacency(), "point ids out of range: BuildAdjacency says no");
+    ZOO_CHECK(Traverse(sort).empty() && messages->Errors == 1,
+      "point ids out of range: a second traversal, no order and no second error");
+    vtkSmartPointer<vtkUnstructuredGrid> repaired = Block(1);
+    sort->SetInput(repaired);
+    ZOO_CHECK(IsPermutation(Traverse(sort), repaired->GetNumberOfCells()),
+      "a well-formed input after a malformed one sorts");
   }
   // No cells, no points.
   {

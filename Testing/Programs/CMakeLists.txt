@@ -195,6 +195,33 @@ zoo_render_test(SurfaceOnly-vtk-zsweep EXPECT failure
 zoo_render_test(SurfaceOnly-vtk-pt EXPECT failure
   ARGS --input "${_zoo_bad}/surface_only.vtk" --mapper vtk-pt
   CHECKS "-DEXPECT_STDERR=${_e}mapper vtk-pt cannot render: no 3D cells")
+# Malformed meshes (issue 20: VTK's own mappers crash on them): refused by the one validation
+# before any mapper, zoo's or a peer, reads a cell; so are zoo-reference and zoo-sortcheck.
+# (The expected lines as regular expressions: "." stands for the brackets and semicolons.)
+set(_zoo_malformed_files point_id_beyond.vtk point_id_negative.vtk point_id_huge.vtk
+  cell_size_mismatch.vtk unknown_cell_type.vtk nan_points.vtu)
+set(_zoo_malformed_said
+  "cell 1 .vtkTetra. has point id 5, outside .0, 5."
+  "cell 1 .vtkTetra. has point id -1, outside .0, 5."
+  "cell 1 .vtkTetra. has point id 2147483647, outside .0, 5."
+  "cell 1 .vtkTetra. has 3 points, but its type has 4"
+  "cell 1 has cell type 200, which is not a VTK cell type"
+  "point 4 has a non-finite coordinate .nan, 1, 1.")
+foreach (_file _said IN ZIP_LISTS _zoo_malformed_files _zoo_malformed_said)
+  get_filename_component(_stem "${_file}" NAME_WE)
+  string(REPLACE "_" "" _stem "${_stem}")
+  foreach (_mapper zoo vtk-pt vtk-bunyk vtk-zsweep)
+    zoo_render_test(Malformed-${_stem}-${_mapper} EXPECT failure
+      ARGS --input "${_zoo_bad}/${_file}" --mapper ${_mapper} --size 64x64
+      CHECKS "-DEXPECT_STDERR=${_e}the input mesh .*${_file}. is malformed: ${_said}")
+  endforeach ()
+  foreach (_program zoo-reference zoo-sortcheck)
+    add_test(NAME ZooVolume::Programs-${_program}-Malformed-${_stem}
+      COMMAND ${_program} --input "${_zoo_bad}/${_file}" --size 32x32)
+    set_tests_properties(ZooVolume::Programs-${_program}-Malformed-${_stem} PROPERTIES
+      PASS_REGULAR_EXPRESSION "${_program}: error: the input mesh .*${_file}. is malformed: ${_said}")
+  endforeach ()
+endforeach ()
 zoo_render_test(NoScalars EXPECT failure ARGS --input "${_zoo_bad}/no_scalars.vtk"
   CHECKS "-DEXPECT_STDERR=${_e}the input has no scalars at all")
 zoo_render_test(UnknownArray EXPECT failure ARGS --array Bogus

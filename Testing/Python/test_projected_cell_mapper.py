@@ -85,6 +85,60 @@ class ProjectedCellMapperTest(unittest.TestCase):
         self.assertLessEqual(result.GetMaxAbsError(), max_abs,
                              "%s: max abs %g" % (name, result.GetMaxAbsError()))
 
+    def test_malformed_mesh_refused_process_survives(self):
+        # Issue 20: a cell naming a point the mesh does not have killed the Python process. Now
+        # the one validation refuses it (decomposition, sort, mapper, and CheckMesh for scripts)
+        # with an error naming the first bad cell; nothing is drawn, and the process goes on to
+        # render a well-formed mesh with the same mapper.
+        def grid_with(last_id):
+            points = vtk.vtkPoints()
+            for p in [(0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1), (1, 1, 1)]:
+                points.InsertNextPoint(p)
+            grid = vtk.vtkUnstructuredGrid()
+            grid.SetPoints(points)
+            grid.InsertNextCell(vtk.VTK_TETRA, 4, [0, 1, 2, 3])
+            grid.InsertNextCell(vtk.VTK_TETRA, 4, [1, 2, 3, last_id])
+            scalars = vtk.vtkDoubleArray()
+            scalars.SetName("s")
+            for v in [0.0, 0.25, 0.5, 0.75, 1.0]:
+                scalars.InsertNextValue(v)
+            grid.GetPointData().SetScalars(scalars)
+            return grid
+
+        for bad_id in (5, -1, 2147483647):
+            said = zoovolume.vtkZooCellDecomposition.CheckMesh(grid_with(bad_id))
+            self.assertEqual(said, "cell 1 (vtkTetra) has point id %d, outside [0, 5)" % bad_id)
+        self.assertEqual(zoovolume.vtkZooCellDecomposition.CheckMesh(grid_with(4)), "")
+
+        errors = []
+        mapper = zoovolume.vtkZooProjectedCellMapper()
+        mapper.AddObserver(vtk.vtkCommand.ErrorEvent, lambda obj, event: errors.append(event))
+        mapper.SetProjectionModeToSoftware()
+        mapper.SetInputData(grid_with(2147483647))
+        prop = vtk.vtkVolumeProperty()
+        opacity = vtk.vtkPiecewiseFunction()
+        opacity.AddPoint(0.0, 0.5)
+        opacity.AddPoint(1.0, 0.5)
+        prop.SetScalarOpacity(opacity)
+        volume = vtk.vtkVolume()
+        volume.SetMapper(mapper)
+        volume.SetProperty(prop)
+        renderer = vtk.vtkRenderer()
+        renderer.AddVolume(volume)
+        window = zoovolume.vtkZooOSMesaRenderWindow()
+        window.SetSize(32, 32)
+        window.AddRenderer(renderer)
+        renderer.ResetCamera()
+        # The decomposition's own error goes to the output window; the mapper's to the observer.
+        window.Render()
+        self.assertEqual(len(errors), 1)
+        self.assertEqual(mapper.GetNumberOfCellsDrawn(), 0)
+        self.assertIsNone(mapper.GetFloatImage())
+        mapper.SetInputData(grid_with(4))
+        window.Render()
+        self.assertEqual(len(errors), 1)
+        self.assertEqual(mapper.GetNumberOfCellsDrawn(), 2)
+
     def test_matches_baselines(self):
         mapper, window = self.render()
         self.assertEqual(mapper.GetLastProjectionMode(), mapper.PROJECTION_SOFTWARE)

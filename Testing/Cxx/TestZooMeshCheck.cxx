@@ -1,0 +1,240 @@
+// The one mesh validation (zooMeshCheck.h, vtkZooCellDecomposition::CheckMesh) on hand-made
+// malformed meshes: point ids beyond the points, negative and near 2^31; a cell whose size
+// disagrees with its type; a type that is not a VTK cell type; polyhedra without, or with a
+// broken, face stream; non-finite coordinates; 32-bit cell storage; several bad cells counted.
+// Each is refused by the decomposition (one error naming the first bad cell, no output) and by
+// the sort (no order) without reading out of bounds, and a well-formed mesh passes.
+
+#include "vtkCellArray.h"
+#include "vtkCommand.h"
+#include "vtkIdTypeArray.h"
+#include "vtkNew.h"
+#include "vtkPoints.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkZooCellDecomposition.h"
+#include "vtkZooVisibilitySort.h"
+
+#include "zooMeshCheck.h"
+
+#include "zooTestSupport.h"
+
+#include <cmath>
+#include <iostream>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace
+{
+using zootest::MessageCounter;
+
+// Two tetrahedra sharing a face (points 0..4), and whatever cells `add` appends.
+vtkSmartPointer<vtkUnstructuredGrid> Mesh()
+{
+  auto g = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  vtkNew<vtkPoints> p;
+  p->SetDataTypeToDouble();
+  const double x[5][3] = { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 }, { 1, 1, 1 } };
+  for (const auto& q : x)
+  {
+    p->InsertNextPoint(q);
+  }
+  g->SetPoints(p);
+  const vtkIdType a[4] = { 0, 1, 2, 3 }, b[4] = { 1, 2, 3, 4 };
+  g->InsertNextCell(VTK_TETRA, 4, a);
+  g->InsertNextCell(VTK_TETRA, 4, b);
+  return g;
+}
+
+// The grid's cells rebuilt with `ids` (size n) of type `type` appended, bypassing any checking
+// InsertNextCell might do.
+void Append(vtkUnstructuredGrid* g, int type, std::vector<vtkIdType> ids)
+{
+  g->InsertNextCell(type, static_cast<vtkIdType>(ids.size()), ids.data());
+}
+
+// What the check says, what the decomposition and the sort do with it.
+void ExpectRefused(vtkUnstructuredGrid* g, const std::string& what, const std::string& expected)
+{
+  const std::string said = vtkZooCellDecomposition::CheckMesh(g);
+  ZOO_CHECK(said.find(expected) != std::string::npos,
+    what + ": the check says '" + expected + "' (it said '" + said + "')");
+
+  vtkNew<vtkZooCellDecomposition> decomposition;
+  vtkNew<MessageCounter> messages;
+  decomposition->AddObserver(vtkCommand::ErrorEvent, messages);
+  decomposition->AddObserver(vtkCommand::WarningEvent, messages);
+  decomposition->SetInputData(g);
+  decomposition->Update();
+  ZOO_CHECK(messages->Errors == 1 && messages->Last.find("malformed") != std::string::npos &&
+      messages->Last.find(expected) != std::string::npos,
+    what + ": the decomposition gives one error with it (" + messages->Last + ")");
+  ZOO_CHECK(decomposition->GetOutput()->GetNumberOfCells() == 0 &&
+      decomposition->GetOutput()->GetNumberOfPoints() == 0,
+    what + ": the decomposition gives no output");
+  ZOO_CHECK(said == decomposition->GetInputProblem(), what + ": GetInputProblem keeps the line");
+
+  vtkNew<vtkZooVisibilitySort> sort;
+  vtkNew<MessageCounter> sortMessages;
+  sort->AddObserver(vtkCommand::ErrorEvent, sortMessages);
+  sort->SetInput(g);
+  ZOO_CHECK(!sort->BuildAdjacency() && sortMessages->Errors == 1 &&
+      sortMessages->Last.find(expected) != std::string::npos,
+    what + ": the sort refuses it (" + sortMessages->Last + ")");
+}
+
+void TestWellFormed()
+{
+  vtkSmartPointer<vtkUnstructuredGrid> g = Mesh();
+  ZOO_CHECK(vtkZooCellDecomposition::CheckMesh(g).empty(), "two tetrahedra: well formed");
+  ZOO_CHECK(zoo::CheckMesh(g).Valid(), "two tetrahedra: Valid()");
+  vtkNew<vtkZooCellDecomposition> decomposition;
+  decomposition->SetInputData(g);
+  decomposition->Update();
+  ZOO_CHECK(decomposition->GetOutput()->GetNumberOfCells() == 2 &&
+      std::string(decomposition->GetInputProblem()).empty(),
+    "two tetrahedra: decomposed, no problem kept");
+  vtkNew<vtkUnstructuredGrid> empty;
+  ZOO_CHECK(zoo::CheckMesh(empty).Valid() && zoo::CheckMesh(nullptr).Valid(),
+    "an empty grid and no grid have nothing malformed");
+  // Variable-size and higher-order types of any size at least their minimum pass.
+  Append(g, VTK_POLYGON, { 0, 1, 2, 3 });
+  Append(g, VTK_LAGRANGE_TETRAHEDRON, { 0, 1, 2, 3 });
+  Append(g, VTK_QUADRATIC_TETRA, { 0, 1, 2, 3, 4, 0, 1, 2, 3, 4 });
+  ZOO_CHECK(zoo::CheckMesh(g).Valid(), "a polygon, a Lagrange and a quadratic tetrahedron pass");
+}
+
+void TestPointIds()
+{
+  for (vtkIdType bad : { vtkIdType(5), vtkIdType(-1), vtkIdType(2147483647),
+         std::numeric_limits<vtkIdType>::min() })
+  {
+    vtkSmartPointer<vtkUnstructuredGrid> g = Mesh();
+    Append(g, VTK_TETRA, { 0, 1, bad, 3 });
+    ExpectRefused(g, "point id " + std::to_string(bad),
+      "cell 2 (vtkTetra) has point id " + std::to_string(bad) + ", outside [0, 5)");
+  }
+  // Several: the first (lowest id) is named, all are counted.
+  vtkSmartPointer<vtkUnstructuredGrid> g = Mesh();
+  Append(g, VTK_TETRA, { 0, 1, 2, 3 });
+  Append(g, VTK_HEXAHEDRON, { 0, 1, 2, 3, 4, 0, 1, 99 });
+  Append(g, VTK_TETRA, { 0, 1, 2, 3 });
+  Append(g, VTK_WEDGE, { -7, 1, 2, 3, 4, 0 });
+  ExpectRefused(g, "two bad cells",
+    "cell 3 (vtkHexahedron) has point id 99, outside [0, 5) (2 malformed cells in all)");
+}
+
+void TestSizesAndTypes()
+{
+  {
+    vtkSmartPointer<vtkUnstructuredGrid> g = Mesh();
+    Append(g, VTK_TETRA, { 0, 1, 2 });
+    ExpectRefused(g, "a tetrahedron of three points", "cell 2 (vtkTetra) has 3 points, but its type has 4");
+  }
+  {
+    vtkSmartPointer<vtkUnstructuredGrid> g = Mesh();
+    Append(g, VTK_HEXAHEDRON, { 0, 1, 2, 3, 4, 0, 1, 2, 3 });
+    ExpectRefused(g, "a hexahedron of nine points", "has 9 points, but its type has 8");
+  }
+  {
+    vtkSmartPointer<vtkUnstructuredGrid> g = Mesh();
+    Append(g, VTK_POLYGON, { 0, 1 });
+    ExpectRefused(g, "a polygon of two points", "has 2 points, but its type needs at least 3");
+  }
+  {
+    vtkSmartPointer<vtkUnstructuredGrid> g = Mesh();
+    Append(g, 200, { 0, 1, 2, 3 });
+    ExpectRefused(g, "cell type 200", "cell 2 has cell type 200, which is not a VTK cell type");
+  }
+  {
+    vtkSmartPointer<vtkUnstructuredGrid> g = Mesh();
+    Append(g, 18, { 0, 1, 2, 3 }); // between VTK_HEXAGONAL_PRISM and VTK_QUADRATIC_EDGE
+    ExpectRefused(g, "cell type 18", "cell 2 has cell type 18, which is not a VTK cell type");
+  }
+}
+
+void TestPolyhedra()
+{
+  // A well-formed tetrahedron as a polyhedron passes; broken streams are refused.
+  auto polyhedron = [](std::vector<vtkIdType> faces) {
+    vtkSmartPointer<vtkUnstructuredGrid> g = Mesh();
+    const vtkIdType ids[4] = { 0, 1, 2, 3 };
+    g->InsertNextCell(VTK_POLYHEDRON, 4, ids, static_cast<vtkIdType>(faces[0]), faces.data() + 1);
+    return g;
+  };
+  vtkSmartPointer<vtkUnstructuredGrid> good =
+    polyhedron({ 4, 3, 0, 2, 1, 3, 0, 1, 3, 3, 1, 2, 3, 3, 0, 3, 2 });
+  ZOO_CHECK(zoo::CheckMesh(good).Valid(), "a tetrahedral polyhedron: well formed (" +
+      zoo::CheckMesh(good).Describe() + ")");
+  ExpectRefused(polyhedron({ 4, 3, 0, 2, 1, 3, 0, 1, 3, 3, 1, 2, 3, 3, 0, 3, 9 }),
+    "a polyhedron face with point 9", "(polyhedron) has point id 9 in face 3, outside [0, 5)");
+  ExpectRefused(polyhedron({ 2, 3, 0, 2, 1, 3, 0, 1, 3 }), "a polyhedron of two faces",
+    "(polyhedron) has 2 faces, fewer than 4");
+  {
+    // The stream's last face claims more points than the stream holds.
+    vtkSmartPointer<vtkUnstructuredGrid> g =
+      polyhedron({ 4, 3, 0, 2, 1, 3, 0, 1, 3, 3, 1, 2, 3, 3, 0, 3, 2 });
+    vtkIdTypeArray* faces = g->GetFaces();
+    faces->SetValue(faces->GetNumberOfValues() - 4, 1000);
+    ExpectRefused(g, "a polyhedron face running off the stream",
+      "(polyhedron) has a face stream that ends or breaks at face 3");
+  }
+  {
+    // A polyhedron cell whose face location says it has no stream.
+    vtkSmartPointer<vtkUnstructuredGrid> g =
+      polyhedron({ 4, 3, 0, 2, 1, 3, 0, 1, 3, 3, 1, 2, 3, 3, 0, 3, 2 });
+    g->GetFaceLocations()->SetValue(2, -1);
+    ExpectRefused(g, "a polyhedron without faces", "cell 2 (polyhedron) has no face stream");
+  }
+}
+
+void TestCoordinates()
+{
+  vtkSmartPointer<vtkUnstructuredGrid> g = Mesh();
+  g->GetPoints()->SetPoint(3, 0, std::nan(""), 1);
+  g->GetPoints()->SetPoint(4, HUGE_VAL, 1, 1);
+  ExpectRefused(g, "NaN and infinite coordinates",
+    "point 3 has a non-finite coordinate (0, nan, 1) (2 such points in all)");
+  // Float coordinates, read in place.
+  vtkSmartPointer<vtkUnstructuredGrid> f = Mesh();
+  vtkNew<vtkPoints> floats;
+  floats->SetDataTypeToFloat();
+  floats->DeepCopy(f->GetPoints());
+  floats->SetPoint(1, 1, 0, -HUGE_VAL);
+  f->SetPoints(floats);
+  ExpectRefused(f, "a float infinity", "point 1 has a non-finite coordinate");
+}
+
+void TestStorage32()
+{
+  // The same bad cell in 32-bit cell storage.
+  vtkSmartPointer<vtkUnstructuredGrid> g = Mesh();
+  Append(g, VTK_TETRA, { 0, 1, 2, 7 });
+  vtkNew<vtkCellArray> cells;
+  cells->Use32BitStorage();
+  cells->DeepCopy(g->GetCells());
+  cells->ConvertTo32BitStorage();
+  vtkNew<vtkUnsignedCharArray> types;
+  types->DeepCopy(g->GetCellTypesArray());
+  g->SetCells(types, cells);
+  ZOO_CHECK(!g->GetCells()->IsStorage64Bit(), "32-bit storage in use");
+  ExpectRefused(g, "32-bit storage", "cell 2 (vtkTetra) has point id 7, outside [0, 5)");
+}
+}
+
+int TestZooMeshCheck(int, char*[])
+{
+  TestWellFormed();
+  TestPointIds();
+  TestSizesAndTypes();
+  TestPolyhedra();
+  TestCoordinates();
+  TestStorage32();
+  if (zootest::Failures() > 0)
+  {
+    std::cerr << zootest::Failures() << " check(s) failed\n";
+    return 1;
+  }
+  return 0;
+}
