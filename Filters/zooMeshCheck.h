@@ -238,8 +238,8 @@ void ScanCells(vtkIdType begin, vtkIdType end, const Id* offsets, const Id* conn
 }
 
 template <typename Id>
-void ScanGrid(vtkUnstructuredGrid* grid, const Id* offsets, const Id* connectivity,
-  vtkIdType connectivitySize, MeshCheck& check)
+void ScanGrid(vtkUnstructuredGrid* grid, const Id* offsets, vtkIdType offsetsSize,
+  const Id* connectivity, vtkIdType connectivitySize, MeshCheck& check)
 {
   const vtkIdType numCells = grid->GetNumberOfCells();
   const vtkIdType numPoints = grid->GetNumberOfPoints();
@@ -250,9 +250,17 @@ void ScanGrid(vtkUnstructuredGrid* grid, const Id* offsets, const Id* connectivi
       std::to_string(typesArray ? typesArray->GetNumberOfValues() : 0) + " cell types";
     return;
   }
-  if (offsets[0] != 0 || static_cast<vtkIdType>(offsets[numCells]) != connectivitySize)
+  // The cell array may hold more than the grid's cells (ParaView's ghost-cell removal leaves
+  // them there): only the grid's own must be inside it.
+  if (offsetsSize < numCells + 1)
   {
-    check.ArrayProblem = "the offsets do not span the connectivity";
+    check.ArrayProblem = std::to_string(numCells) + " cells but " +
+      std::to_string(std::max<vtkIdType>(0, offsetsSize - 1)) + " in the cell array";
+    return;
+  }
+  if (offsets[0] != 0 || static_cast<vtkIdType>(offsets[numCells]) > connectivitySize)
+  {
+    check.ArrayProblem = "the offsets run past the connectivity";
     return;
   }
   for (vtkIdType c = 0; c < numCells; ++c)
@@ -352,12 +360,14 @@ inline MeshCheck CheckMesh(vtkDataSet* data)
       if (cells->IsStorage64Bit())
       {
         mesh_check_detail::ScanGrid(grid, cells->GetOffsetsArray64()->GetPointer(0),
+          cells->GetOffsetsArray64()->GetNumberOfValues(),
           cells->GetConnectivityArray64()->GetPointer(0),
           cells->GetConnectivityArray64()->GetNumberOfValues(), check);
       }
       else
       {
         mesh_check_detail::ScanGrid(grid, cells->GetOffsetsArray32()->GetPointer(0),
+          cells->GetOffsetsArray32()->GetNumberOfValues(),
           cells->GetConnectivityArray32()->GetPointer(0),
           cells->GetConnectivityArray32()->GetNumberOfValues(), check);
       }

@@ -206,6 +206,33 @@ void TestCoordinates()
   ExpectRefused(f, "a float infinity", "point 1 has a non-finite coordinate");
 }
 
+void TestLongerConnectivity()
+{
+  // A cell array holding more connectivity than the grid's cells use (what ParaView's ghost-cell
+  // removal leaves) is well formed; offsets running past the connectivity are not.
+  vtkSmartPointer<vtkUnstructuredGrid> g = Mesh();
+  vtkNew<vtkIdTypeArray> offsets, connectivity;
+  for (vtkIdType v : { 0, 4, 8 })
+  {
+    offsets->InsertNextValue(v);
+  }
+  for (vtkIdType v : { 0, 1, 2, 3, 1, 2, 3, 4, 0, 0, 0, 0 })
+  {
+    connectivity->InsertNextValue(v);
+  }
+  vtkNew<vtkCellArray> cells;
+  cells->SetData(offsets, connectivity);
+  vtkNew<vtkUnsignedCharArray> types;
+  types->DeepCopy(g->GetCellTypesArray());
+  g->SetCells(types, cells);
+  ZOO_CHECK(zoo::CheckMesh(g).Valid(),
+    "trailing connectivity: well formed (" + zoo::CheckMesh(g).Describe() + ")");
+  offsets->SetValue(2, 13);
+  ZOO_CHECK(zoo::CheckMesh(g).Describe().find("the offsets run past the connectivity") !=
+      std::string::npos,
+    "offsets past the connectivity: refused (" + zoo::CheckMesh(g).Describe() + ")");
+}
+
 void TestStorage32()
 {
   // The same bad cell in 32-bit cell storage.
@@ -230,6 +257,7 @@ int TestZooMeshCheck(int, char*[])
   TestSizesAndTypes();
   TestPolyhedra();
   TestCoordinates();
+  TestLongerConnectivity();
   TestStorage32();
   if (zootest::Failures() > 0)
   {
