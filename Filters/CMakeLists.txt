@@ -10,6 +10,8 @@ set(classes
 # Helpers shared by the classes (and by the tests, which include them from the source tree).
 set(private_headers
   zooCellArrays.h
+  zooCellClassifier.h
+  zooCellSplitter.h
   zooCellTopology.h
   zooDuplicatePoints.h
   zooFaceAdjacency.h
