@@ -824,7 +824,10 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     {
       cells = mesh.NumberOfCells;
       settings.OrderFrontToBack = true;
-      settings.Available = [&in](vtkIdType needed) { in.EnsureOrder(needed); };
+      settings.Available = [&in](vtkIdType needed) {
+        in.EnsureOrder(needed);
+        return in.OrderCount;
+      };
     }
     else
     {

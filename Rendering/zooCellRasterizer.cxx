@@ -137,6 +137,7 @@ public:
     ProjectPoints(this->Mesh, this->View, threads, this->Projected);
     this->Order = order;
     this->Count = n;
+    this->Final = n;
     this->FindRegion();
     // The planes hold the whole image's pixels, but only the region's are ever read: those are
     // set up (PrepareRows), the rest keep whatever they held.
@@ -308,18 +309,25 @@ private:
     const vtkIdType chunk = std::max<vtkIdType>(1, this->Settings.ChunkCells);
     // A sort still running makes each chunk final before it is binned (thread 0 waits; the
     // others wait at the barrier).
+    // If the sort ends short, only the cells it made final are drawn: Final is lowered by thread
+    // 0 before a barrier and read by all after it.
     auto await = [&](vtkIdType cells) {
       if (index == 0 && this->Settings.Available && !this->Aborted)
       {
-        this->Settings.Available(std::min(this->Count, cells));
+        const vtkIdType wanted = std::min(this->Count, cells);
+        const vtkIdType final = this->Settings.Available(wanted);
+        if (final < wanted)
+        {
+          this->Final = std::max<vtkIdType>(0, final);
+        }
       }
     };
     await(chunk);
     team.Sync();
     Binning& mine = this->Bins[index];
-    for (vtkIdType start = 0; start < this->Count; start += chunk)
+    for (vtkIdType start = 0; start < this->Final; start += chunk)
     {
-      const vtkIdType end = std::min(this->Count, start + chunk);
+      const vtkIdType end = std::min<vtkIdType>(this->Final, start + chunk);
       // 1. Bin this thread's share of the chunk (consecutive, so tile lists stay in order).
       const vtkIdType share = end - start;
       const vtkIdType b0 = start + share * index / count;
@@ -373,7 +381,7 @@ private:
           this->Settings.Progress(static_cast<double>(end) / this->Count);
         }
       }
-      if (end < this->Count)
+      if (end < this->Final)
       {
         await(end + chunk);
       }
@@ -1407,6 +1415,7 @@ private:
   int TilesX = 0, TilesY = 0;
   const vtkIdType* Order = nullptr;
   vtkIdType Count = 0;
+  std::atomic<vtkIdType> Final{ 0 }; // of the order, the cells that will be drawn
   // The composite so far, front to back, per pixel (row-major): premultiplied colour and opacity
   // and the transmittance left; the ray scale (perspective) and the distance to opaque geometry
   // (empty when the window holds none).

@@ -71,8 +71,10 @@ struct RasterSettings
   bool OrderFrontToBack = false;
   // A sort still running: called on the calling thread before each chunk with the number of
   // cells of the order the chunk needs (at most n), it returns once at least that many are final
-  // (the order array is filled in order). Empty: the whole order is there.
-  std::function<void(vtkIdType)> Available;
+  // (the order array is filled in order), and returns how many are. Fewer than asked: the sort
+  // ended short (it failed), and the projection stops after those. Empty: the whole order is
+  // there.
+  std::function<vtkIdType(vtkIdType)> Available;
   // The largest error per channel of the premultiplied image allowed for speed, absolute (the
   // image's colours and opacity are at most 1 where the transfer function's colours are): half to
   // the thin-segment series, whose order each cell chooses so that its truncation is below that

@@ -105,6 +105,30 @@ int TestZooCellRasterizer(int, char*[])
       zoo::RasterizeCells(mesh, order.data(), mesh.NumberOfCells, tf, scene.View, settings, threaded);
       ZOO_CHECK(threaded == rgba, "three threads give the same image as one");
 
+      // A sort handing out its order front to back that ends short (it failed after 10 cells):
+      // only those are drawn, the same image as the first 10 cells alone; nothing past them is
+      // read (the rest of the order is garbage here).
+      {
+        const vtkIdType made = 10;
+        std::vector<vtkIdType> partial(order.begin(), order.end());
+        std::fill(partial.begin() + made, partial.end(), vtkIdType(1) << 40);
+        zoo::RasterSettings shortSettings = settings;
+        shortSettings.OrderFrontToBack = true;
+        vtkIdType asked = 0;
+        shortSettings.Available = [&](vtkIdType needed) {
+          asked = std::max(asked, needed);
+          return std::min(needed, made);
+        };
+        std::vector<double> cutShort, firstCells;
+        const zoo::RasterStatistics shortStats = zoo::RasterizeCells(mesh, partial.data(),
+          mesh.NumberOfCells, tf, scene.View, shortSettings, cutShort);
+        shortSettings.Available = nullptr;
+        zoo::RasterizeCells(mesh, partial.data(), made, tf, scene.View, shortSettings, firstCells);
+        ZOO_CHECK(asked > made && shortStats.CellsDrawn + shortStats.CellsCulled <= made &&
+            cutShort == firstCells,
+          "a sort ending short: its cells only, as if the order held only them");
+      }
+
       // Opaque geometry at 35% of the near-far range (through the middle of the box) hides the
       // rest of each ray.
       std::vector<float> depth(static_cast<std::size_t>(scene.View.Width) * scene.View.Height);
