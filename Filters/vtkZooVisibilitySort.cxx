@@ -188,9 +188,9 @@ struct vtkZooVisibilitySort::vtkInternals
   };
   struct SxmpvoBand
   {
-    std::vector<std::uint32_t> Start;
+    std::vector<std::size_t> Start;
     std::vector<std::int32_t> Runs;
-    std::vector<std::uint32_t> Fill;
+    std::vector<std::size_t> Fill;
     std::vector<SxmpvoFragment> Fragments;
     std::vector<std::uint64_t> Edges;
   };
@@ -204,6 +204,7 @@ struct vtkZooVisibilitySort::vtkInternals
     double C[3], Cy[3], Slope[3], InverseSlope[3];
   };
   std::vector<SxmpvoTriangle> Triangles;
+  std::vector<double> Screen; // the exterior faces' corners projected: x, y and NDC z
   std::vector<std::uint64_t> Edges;
 
   void CheckConvexity(vtkDataSet* data);
@@ -479,7 +480,8 @@ void vtkZooVisibilitySort::vtkInternals::AddSxmpvoEdges(vtkDataSet* data,
   };
   std::vector<Projected> faces;
   faces.reserve(numFaces);
-  std::vector<double> screen(3 * adj.ExteriorPoints.size());
+  std::vector<double>& screen = this->Screen; // kept: Triangles point into it
+  screen.assign(3 * adj.ExteriorPoints.size(), 0.0);
   for (Index e = 0; e < numFaces; ++e)
   {
     const Index begin = adj.ExteriorOffsets[e];
@@ -540,11 +542,6 @@ void vtkZooVisibilitySort::vtkInternals::AddSxmpvoEdges(vtkDataSet* data,
   // each with its own buckets and edges, done in parallel: a pixel's list does not depend on the
   // band it falls in, so the edges are the same however the rows are cut.
   //
-  // Along a row each edge function is linear in x, so the row's pixels fall in three kinds:
-  // those outside an edge by more than a bound on the rounding of its test (1e-8 of the largest
-  // product the test forms, some 10^7 ulps) plus a pixel, skipped; those inside every edge by
-  // more than twice that bound plus a pixel, which the test is sure to take (`run`: counted
-  // without it); and the rest, decided by the test. So the fragments are the test's.
   // Each triangle of the fans, once: its corners, the test's terms and, per edge, the row-wise
   // linear form of its function (value sign*(C + Cy*y + Slope*x), so the row's cuts are one
   // multiplication by 1/Slope each; their rounding is covered by the pixel of margin).
@@ -573,10 +570,14 @@ void vtkZooVisibilitySort::vtkInternals::AddSxmpvoEdges(vtkDataSet* data,
       const double ymax = std::max({ s0[1], s1[1], s2[1] });
       const double xmin = std::min({ s0[0], s1[0], s2[0] });
       const double xmax = std::max({ s0[0], s1[0], s2[0] });
-      tri.Rows[0] = std::max(0, static_cast<int>(std::ceil(ymin - 0.5)));
-      tri.Rows[1] = std::min(height - 1, static_cast<int>(std::floor(ymax - 0.5)));
-      tri.Columns[0] = std::max(0, static_cast<int>(std::ceil(xmin - 0.5)));
-      tri.Columns[1] = std::min(width - 1, static_cast<int>(std::floor(xmax - 0.5)));
+      // Clamped to the image as doubles: a corner just in front of the eye projects anywhere.
+      auto pixel = [](double v, int last) {
+        return static_cast<int>(std::min<double>(last + 1, std::max(-1.0, v)));
+      };
+      tri.Rows[0] = std::max(0, pixel(std::ceil(ymin - 0.5), height - 1));
+      tri.Rows[1] = std::min(height - 1, pixel(std::floor(ymax - 0.5), height - 1));
+      tri.Columns[0] = std::max(0, pixel(std::ceil(xmin - 0.5), width - 1));
+      tri.Columns[1] = std::min(width - 1, pixel(std::floor(xmax - 0.5), width - 1));
       if (tri.Rows[0] > tri.Rows[1] || tri.Columns[0] > tri.Columns[1])
       {
         continue;
@@ -699,7 +700,7 @@ void vtkZooVisibilitySort::vtkInternals::AddSxmpvoEdges(vtkDataSet* data,
       const std::size_t pixels = static_cast<std::size_t>(rowEnd - rowBegin) * width;
       // Counts: tested fragments in start[p + 1], sure runs as +1 at their first pixel and -1
       // after their last in runs; then start becomes each bucket's first entry.
-      std::vector<std::uint32_t>& start = band.Start;
+      std::vector<std::size_t>& start = band.Start;
       std::vector<std::int32_t>& runs = band.Runs;
       start.assign(pixels + 1, 0);
       runs.assign(pixels + 1, 0);
@@ -714,7 +715,7 @@ void vtkZooVisibilitySort::vtkInternals::AddSxmpvoEdges(vtkDataSet* data,
       for (std::size_t p = 0; p < pixels; ++p)
       {
         inRuns += runs[p];
-        const std::uint32_t count = start[p + 1] + static_cast<std::uint32_t>(inRuns);
+        const std::size_t count = start[p + 1] + static_cast<std::size_t>(inRuns);
         start[p + 1] = start[p] + (count >= 3 ? count : 0);
       }
       std::vector<SxmpvoFragment>& fragments = band.Fragments;
@@ -722,7 +723,7 @@ void vtkZooVisibilitySort::vtkInternals::AddSxmpvoEdges(vtkDataSet* data,
       band.Fill.assign(start.begin(), start.end() - 1);
       forEachFragment(
         rowBegin, rowEnd, std::false_type(),
-        [&](std::size_t pixel) { return start[pixel + 1] > start[pixel]; },
+        [&](std::size_t pixel) { return band.Fill[pixel] < start[pixel + 1]; },
         [&](std::size_t pixel, auto&& depth, Index rank) {
           fragments[band.Fill[pixel]++] = { depth(), rank };
         },
@@ -738,8 +739,10 @@ void vtkZooVisibilitySort::vtkInternals::AddSxmpvoEdges(vtkDataSet* data,
         {
           continue;
         }
+        // The entries filed (the test's, which the count's sure runs equal: the bound above);
+        // never more than the bucket, and never an entry of an earlier view.
         SxmpvoFragment* list = fragments.data() + start[p];
-        const std::size_t n = start[p + 1] - start[p];
+        const std::size_t n = band.Fill[p] - start[p];
         std::sort(list, list + n, [](const SxmpvoFragment& x, const SxmpvoFragment& y) {
           return x.Depth != y.Depth ? x.Depth > y.Depth : x.Rank < y.Rank;
         });

@@ -999,9 +999,11 @@ private:
     {
       // Too deep for one piece: equal parts along the ray, each within the series' domain (at
       // most MaxThickPieces; deeper rows are integrated exactly, and most of their rays stop).
-      const int parts = static_cast<int>(std::ceil(depth / this->ThinDepthLimit[kThinMaxOrder]));
-      if (parts <= MaxThickPieces)
+      // (Compared as a double: a row's depth has no upper bound, and may be infinite.)
+      const double pieces = std::ceil(depth / this->ThinDepthLimit[kThinMaxOrder]);
+      if (pieces <= MaxThickPieces)
       {
+        const int parts = static_cast<int>(pieces);
         kind = RowKind::Thick;
         job.ThickPieces = parts;
         depth /= parts;
