@@ -105,7 +105,7 @@ vtkIdType vtkZooCellDecomposition::GetNumberOfOutputCellsOfType(int type) const
 //------------------------------------------------------------------------------
 std::string vtkZooCellDecomposition::CheckMesh(vtkDataSet* input)
 {
-  return zoo::CheckMesh(input).Describe();
+  return input ? zoo::CheckMesh(input).Describe() : std::string("there is no mesh (null)");
 }
 
 //------------------------------------------------------------------------------
@@ -143,15 +143,13 @@ int vtkZooCellDecomposition::RequestData(
   vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0]);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
   output->Initialize();
-  if (!input || !input->GetPoints() || input->GetNumberOfPoints() == 0)
+  if (!input)
   {
     return 1;
   }
-  const vtkIdType numPts = input->GetNumberOfPoints();
-  const vtkIdType numCells = input->GetNumberOfCells();
-  this->NumberOfInputCells = numCells;
   // Malformed cells (point ids out of range, sizes that disagree with the type, broken
-  // polyhedron streams) or a NaN or infinite coordinate stop everything before a cell is read.
+  // polyhedron streams) or a NaN or infinite coordinate stop everything before a cell is read;
+  // cells without any points are malformed too (their ids name points that are not there).
   const zoo::MeshCheck check = zoo::CheckMesh(input);
   if (!check.Valid())
   {
@@ -159,6 +157,13 @@ int vtkZooCellDecomposition::RequestData(
     vtkErrorMacro("The input mesh is malformed: " << this->InputProblem << "; no output.");
     return 1;
   }
+  if (!input->GetPoints() || input->GetNumberOfPoints() == 0)
+  {
+    return 1;
+  }
+  const vtkIdType numPts = input->GetNumberOfPoints();
+  const vtkIdType numCells = input->GetNumberOfCells();
+  this->NumberOfInputCells = numCells;
 
   // Coordinates as doubles (the input's own array when it holds doubles).
   MeshArrays m;

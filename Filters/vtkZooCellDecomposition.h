@@ -185,7 +185,7 @@ public:
    * The one validation every entry point runs before a cell is read: point ids in range, cell
    * sizes consistent with their types, polyhedron face streams inside their array, finite
    * coordinates. Returns "" for a well-formed mesh, else one line naming the first bad cell (or
-   * point) and how many there are. RequestData refuses a malformed input with that line as its
+   * point) and how many there are (a null dataset: "there is no mesh (null)"). RequestData refuses a malformed input with that line as its
    * error, and GetInputProblem() keeps it.
    */
   static std::string CheckMesh(vtkDataSet* input);

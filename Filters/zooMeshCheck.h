@@ -148,13 +148,16 @@ struct CellScan
   vtkIdType Bad = 0;
   vtkIdType First = -1;
   std::string Problem;
-  void Note(vtkIdType cell, const std::string& problem)
+  // `describe()` makes the text, only for the lowest bad cell seen (a mesh of millions of bad
+  // cells builds one string, not millions).
+  template <typename Describe>
+  void Note(vtkIdType cell, Describe&& describe)
   {
     ++this->Bad;
     if (this->First < 0 || cell < this->First)
     {
       this->First = cell;
-      this->Problem = problem;
+      this->Problem = describe();
     }
   }
 };
@@ -172,25 +175,34 @@ void ScanCells(vtkIdType begin, vtkIdType end, const Id* offsets, const Id* conn
     const int fixed = FixedSize(type);
     if (fixed == -2)
     {
-      scan.Note(c, "has cell type " + std::to_string(type) + ", which is not a VTK cell type");
+      scan.Note(c, [&] {
+        return "has cell type " + std::to_string(type) + ", which is not a VTK cell type";
+      });
       continue;
     }
     if ((fixed >= 0 && n != fixed) || (fixed == -1 && n < MinimumSize(type)))
     {
-      scan.Note(c, "(" + TypeName(type) + ") has " + std::to_string(n) + " points, but its type " +
-          (fixed >= 0 ? "has " + std::to_string(fixed) : "needs at least " + std::to_string(MinimumSize(type))));
+      scan.Note(c, [&] {
+        return "(" + TypeName(type) + ") has " + std::to_string(n) + " points, but its type " +
+          (fixed >= 0 ? "has " + std::to_string(fixed)
+                      : "needs at least " + std::to_string(MinimumSize(type)));
+      });
       continue;
     }
     const Id* ids = connectivity + offsets[c];
-    for (vtkIdType k = 0; k < n; ++k)
+    vtkIdType k = 0;
+    while (k < n && static_cast<vtkIdType>(ids[k]) >= 0 && static_cast<vtkIdType>(ids[k]) < numPoints)
     {
-      const vtkIdType id = static_cast<vtkIdType>(ids[k]);
-      if (id < 0 || id >= numPoints)
-      {
-        scan.Note(c, "(" + TypeName(type) + ") has point id " + std::to_string(id) +
-            ", outside [0, " + std::to_string(numPoints) + ")");
-        break;
-      }
+      ++k;
+    }
+    if (k < n)
+    {
+      scan.Note(c, [&] {
+        return "(" + TypeName(type) + ") has point id " +
+          std::to_string(static_cast<vtkIdType>(ids[k])) +
+          ", outside [0, " + std::to_string(numPoints) + ")";
+      });
+      continue; // one problem per cell: counted once
     }
     if (type != VTK_POLYHEDRON)
     {
@@ -200,7 +212,7 @@ void ScanCells(vtkIdType begin, vtkIdType end, const Id* offsets, const Id* conn
     const vtkIdType at = faceLocations ? faceLocations[c] : -1;
     if (!faces || at < 0 || at >= facesSize)
     {
-      scan.Note(c, "(polyhedron) has no face stream");
+      scan.Note(c, [] { return std::string("(polyhedron) has no face stream"); });
       continue;
     }
     const vtkIdType numFaces = faces[at];
@@ -232,7 +244,7 @@ void ScanCells(vtkIdType begin, vtkIdType end, const Id* offsets, const Id* conn
     }
     if (!problem.empty())
     {
-      scan.Note(c, problem);
+      scan.Note(c, [&] { return problem; });
     }
   }
 }

@@ -233,6 +233,25 @@ void TestLongerConnectivity()
     "offsets past the connectivity: refused (" + zoo::CheckMesh(g).Describe() + ")");
 }
 
+void TestNoPointsAndNull()
+{
+  // Cells but no points: every id names a point that is not there.
+  vtkNew<vtkUnstructuredGrid> g;
+  const vtkIdType ids[4] = { 0, 1, 2, 3 };
+  g->InsertNextCell(VTK_TETRA, 4, ids);
+  ExpectRefused(g, "cells without points", "cell 0 (vtkTetra) has point id 0, outside [0, 0)");
+  ZOO_CHECK(vtkZooCellDecomposition::CheckMesh(nullptr) == "there is no mesh (null)",
+    "no dataset: said so");
+  // A cell with two problems (an id out of range and a broken stream) is counted once.
+  vtkSmartPointer<vtkUnstructuredGrid> p = Mesh();
+  const vtkIdType polyIds[4] = { 0, 1, 2, 9 };
+  const vtkIdType faces[] = { 3, 0, 2, 1, 3, 0, 1, 9 };
+  p->InsertNextCell(VTK_POLYHEDRON, 4, polyIds, 2, faces);
+  const zoo::MeshCheck check = zoo::CheckMesh(p);
+  ZOO_CHECK(check.BadCells == 1 && check.FirstBadCell == 2,
+    "two problems in one cell: one bad cell (" + check.Describe() + ")");
+}
+
 void TestStorage32()
 {
   // The same bad cell in 32-bit cell storage.
@@ -258,6 +277,7 @@ int TestZooMeshCheck(int, char*[])
   TestPolyhedra();
   TestCoordinates();
   TestLongerConnectivity();
+  TestNoPointsAndNull();
   TestStorage32();
   if (zootest::Failures() > 0)
   {
