@@ -1,0 +1,66 @@
+#!/usr/bin/env python3
+"""What the one mesh validation costs against the decomposition it guards.
+
+    PYTHONPATH=build/lib/python3/dist-packages LD_LIBRARY_PATH=build/lib \
+        /usr/bin/python3 Testing/Benchmarks/mesh_check.py [--data DIR] [--repeats 7]
+
+For each shared dataset: vtkZooCellDecomposition.CheckMesh (zooMeshCheck.h: point ids, cell sizes,
+types, polyhedron streams, finite coordinates) and a whole decomposition (which runs the check
+first), each the best of --repeats runs, and their ratio. A benchmark, not a test.
+"""
+import argparse
+import os
+import sys
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from peers import DATASETS, dataset_path  # noqa: E402
+
+import vtk  # noqa: E402
+import zoovolume  # noqa: E402
+
+
+def best(repeats, run):
+    times = []
+    for _ in range(repeats):
+        start = time.perf_counter()
+        run()
+        times.append(time.perf_counter() - start)
+    return min(times)
+
+
+def main():
+    root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--data", default=os.path.join(root, "..", "shared", "data"))
+    parser.add_argument("--repeats", type=int, default=7)
+    args = parser.parse_args()
+    vtk.vtkObject.GlobalWarningDisplayOff()  # the decomposition's warnings about the meshes
+    machine = "%s (%d cpus)" % (next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo")
+                                      if l.startswith("model name")), "?"), os.cpu_count())
+    print("%s, %s, best of %d\n" % (machine, time.strftime("%Y-%m-%d"), args.repeats))
+    print("| dataset | cells | CheckMesh | decomposition | ratio |")
+    print("|---|---|---|---|---|")
+    for name, _ in DATASETS:
+        path = dataset_path(args.data, name, "mesh_check.py")
+        reader = (vtk.vtkXMLUnstructuredGridReader() if name.endswith(".vtu")
+                  else vtk.vtkUnstructuredGridReader())
+        reader.SetFileName(path)
+        reader.Update()
+        grid = reader.GetOutput()
+        said = zoovolume.vtkZooCellDecomposition.CheckMesh(grid)
+        if said:
+            sys.exit("mesh_check.py: error: %s is malformed: %s" % (name, said))
+        check = best(args.repeats, lambda: zoovolume.vtkZooCellDecomposition.CheckMesh(grid))
+
+        def decompose():
+            decomposition = zoovolume.vtkZooCellDecomposition()
+            decomposition.SetInputData(grid)
+            decomposition.Update()
+        whole = best(max(1, args.repeats // 2), decompose)
+        print("| %s | %d | %.2f ms | %.2f ms | %.1f%% |" % (
+            name, grid.GetNumberOfCells(), 1e3 * check, 1e3 * whole, 100.0 * check / whole))
+
+
+if __name__ == "__main__":
+    main()
