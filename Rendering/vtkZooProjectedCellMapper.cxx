@@ -699,7 +699,6 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     sort->SetMaxCellsReturned(overlap ? vtkZooVisibilitySort::BACKGROUND_BLOCK_CELLS : 1 << 16);
     sort->InitTraversal();
     in.PendingSort = overlap ? in.Sort.GetPointer() : nullptr;
-    in.WaitedSeconds = 0.0;
     if (sort == in.Sort.GetPointer())
     {
       // The exact sort's own order, read where it lies; its blocks only count it in.
