@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <fstream>
 #include <memory>
 #include <sstream>
@@ -269,11 +270,25 @@ bool vtkZooTransferFunction::ReadJSONString(const char* text)
 //------------------------------------------------------------------------------
 bool vtkZooTransferFunction::ParseJSON(const std::string& content, const std::string& where)
 {
+  // Strict JSON (RFC 8259): no comments, nothing after the object, no duplicate keys, no special
+  // floats; and a nesting limit far above what a transfer function needs (depth 3), so that deep
+  // nesting is a parse error, never a stack overflow. jsoncpp reports the limit by throwing.
   Json::CharReaderBuilder builder;
+  Json::CharReaderBuilder::strictMode(&builder.settings_);
+  builder["stackLimit"] = 64;
   std::unique_ptr<Json::CharReader> reader(builder.newCharReader());
   Json::Value root;
   std::string errors;
-  if (!reader->parse(content.data(), content.data() + content.size(), &root, &errors))
+  bool parsed = false;
+  try
+  {
+    parsed = reader->parse(content.data(), content.data() + content.size(), &root, &errors);
+  }
+  catch (const std::exception& e)
+  {
+    errors = std::string(e.what()) + " (nested more than 64 levels deep)";
+  }
+  if (!parsed)
   {
     std::string first = errors;
     std::replace(first.begin(), first.end(), '\n', ' ');
@@ -295,6 +310,16 @@ bool vtkZooTransferFunction::ParseJSON(const std::string& content, const std::st
     {
       why = "the top level must be a JSON object";
       return false;
+    }
+    // A misspelt key would otherwise be ignored in silence (a "unit_distnace" that never applies).
+    for (const std::string& key : root.getMemberNames())
+    {
+      if (key != "range" && key != "color" && key != "opacity" && key != "unit_distance")
+      {
+        why = "unknown key \"" + key +
+          "\" (the keys are \"range\", \"color\", \"opacity\" and \"unit_distance\")";
+        return false;
+      }
     }
     if (root.isMember("range"))
     {

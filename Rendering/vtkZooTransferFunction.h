@@ -17,7 +17,9 @@
  * "range" defaults to "relative"; "unit_distance" may be omitted, in which case the value set with
  * SetUnitDistance() (or the default one, see SetDefault()) is kept. Node positions must be
  * strictly increasing, colour and opacity values lie in [0, 1], the unit distance is > 0 and
- * nothing may be NaN or infinite. A file or string that breaks any of these rules is refused with
+ * nothing may be NaN or infinite. The JSON is strict: no comments, nothing after the object, no
+ * key twice, no key other than these four, at most 64 levels of nesting. "color" and "opacity"
+ * are required. A file or string that breaks any of these rules is refused with
  * an error naming what is wrong, and the function held before is left unchanged.
  *
  * SetDefault() is the preset (see there). Apply() fills a vtkVolumeProperty; GetBreakpoints()

@@ -182,6 +182,27 @@ int TestZooTransferFunction(int argc, char* argv[])
   CheckRefused(tf, catcher, R"({"range": "absolute", "color": [[1e999, 0, 0, 0]],
       "opacity": [[0, 0]]})",
     "is not a number", "overflowing number (jsoncpp refuses it)");
+  // Strict JSON: each of these was accepted (or, nested deep, aborted the process) before.
+  const std::string minimal = R"({"color": [[0, 0, 0, 0]], "opacity": [[0, 0]]})";
+  CheckRefused(tf, catcher, minimal + " x", "not valid JSON", "trailing garbage");
+  CheckRefused(tf, catcher, minimal + minimal, "not valid JSON", "two objects");
+  CheckRefused(tf, catcher, "// a comment\n" + minimal, "not valid JSON", "comment");
+  CheckRefused(tf, catcher,
+    R"({"color": [[0, 0, 0, 0]], "opacity": [[0, 0]], "opacity": [[0, 1]]})", "not valid JSON",
+    "duplicate key");
+  CheckRefused(tf, catcher,
+    R"({"color": [[0, 0, 0, 0]], "opacity": [[0, 0]], "unit_distnace": 2})",
+    "unknown key \"unit_distnace\"", "misspelt key");
+  CheckRefused(tf, catcher, R"({"color": [[0, 0, 0, 0]], "opacity": [[0, NaN]]})",
+    "not valid JSON", "NaN literal");
+  CheckRefused(tf, catcher, "", "not valid JSON", "empty string");
+  for (const int depth : { 65, 1500, 100000 })
+  {
+    const std::string deep = std::string(depth, '[') + std::string(depth, ']');
+    CheckRefused(tf, catcher, deep, "nested more than 64 levels", "nested " + std::to_string(depth));
+    CheckRefused(tf, catcher, R"({"color": )" + deep + R"(, "opacity": [[0, 0]]})",
+      "nested more than 64 levels", "nested colour " + std::to_string(depth));
+  }
   {
     // NaN cannot be written in JSON: check it through SetNodes.
     const auto before = tf->GetColorNodes();
