@@ -9,6 +9,7 @@ set(classes
 
 # Helpers shared by the classes (and by the tests, which include them from the source tree).
 set(private_headers
+  zooAtomicFile.h
   zooCellArrays.h
   zooCellClassifier.h
   zooCellSplitter.h

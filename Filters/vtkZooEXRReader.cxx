@@ -10,6 +10,7 @@
 #include "vtkPointData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
+#include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
 #include <ImfInputFile.h>
@@ -17,6 +18,7 @@
 #include <algorithm>
 #include <exception>
 #include <fstream>
+#include <string>
 #include <vector>
 
 vtkStandardNewMacro(vtkZooEXRReader);
@@ -79,6 +81,51 @@ bool vtkZooEXRReader::ReadExtent(int extent[6])
   {
     Imf::InputFile file(this->FileName);
     const Imath::Box2i& window = file.header().dataWindow();
+    // Refused rather than guessed: a colour channel that is absent (read as 0 it would pass for
+    // black) or holds integers (ids or counts, with no scale to colour).
+    std::string missing, integer, present;
+    const char* names[4] = { "R", "G", "B", "A" };
+    for (int c = 0; c < 4; ++c)
+    {
+      const Imf::Channel* channel = file.header().channels().findChannel(names[c]);
+      if (!channel && c < 3)
+      {
+        missing += missing.empty() ? names[c] : std::string(", ") + names[c];
+      }
+      else if (channel && channel->type == Imf::UINT)
+      {
+        integer += integer.empty() ? names[c] : std::string(", ") + names[c];
+      }
+    }
+    for (auto it = file.header().channels().begin(); it != file.header().channels().end(); ++it)
+    {
+      present += (present.empty() ? "" : " ") + std::string(it.name());
+    }
+    const long long w = static_cast<long long>(window.max.x) - window.min.x + 1;
+    const long long h = static_cast<long long>(window.max.y) - window.min.y + 1;
+    if (!missing.empty())
+    {
+      vtkErrorMacro("Cannot read " << this->FileName << ": channel " << missing
+                                   << " missing (the file has: "
+                                   << (present.empty() ? "none" : present) << ").");
+      this->SetErrorCode(vtkErrorCode::FileFormatError);
+      return false;
+    }
+    if (!integer.empty())
+    {
+      vtkErrorMacro("Cannot read " << this->FileName << ": channel " << integer
+                                   << " holds unsigned integers (UINT), not colours (HALF or "
+                                      "FLOAT are read).");
+      this->SetErrorCode(vtkErrorCode::FileFormatError);
+      return false;
+    }
+    if (w <= 0 || h <= 0 || w * h > (1LL << 28))
+    {
+      vtkErrorMacro("Cannot read " << this->FileName << ": data window " << w << " x " << h
+                                   << " (1 to 2^28 pixels are read).");
+      this->SetErrorCode(vtkErrorCode::FileFormatError);
+      return false;
+    }
     extent[0] = 0;
     extent[1] = window.max.x - window.min.x;
     extent[2] = 0;

@@ -3,8 +3,10 @@
  * @brief   Reads an OpenEXR file as a float RGBA vtkImageData.
  *
  * vtkZooEXRReader reads the first part of a scan-line or tiled OpenEXR file into a vtkImageData
- * with float point scalars of 4 components named "RGBA": channels R, G, B, A (HALF and UINT
- * channels are converted to float; a missing A reads as 1, a missing R, G or B as 0). The extent
+ * with float point scalars of 4 components named "RGBA": channels R, G, B, A (HALF channels are
+ * converted to float; a missing A reads as 1, the image is opaque, as OpenEXR's own RGBA
+ * interface reads it). A file without R, G or B, with a UINT colour channel (integers have no
+ * scale to colour) or with a data window of more than 2^28 pixels is refused. The extent
  * is 0..w-1 x 0..h-1 x 0..0 where w x h is the data window; rows are flipped so that row 0 is the
  * bottom row, as in VTK (the inverse of vtkZooEXRWriter).
  *

@@ -8,7 +8,9 @@
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkUnsignedCharArray.h"
 
+#include "zooAtomicFile.h"
 #include "zooImageRGBA.h"
 
 #include <ImfChannelList.h>
@@ -16,6 +18,7 @@
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
 #include <ImfOutputFile.h>
+#include <ImfStdIO.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -49,7 +52,7 @@ int vtkZooEXRWriter::FillInputPortInformation(int, vtkInformation* info)
 int vtkZooEXRWriter::Write()
 {
   this->SetErrorCode(vtkErrorCode::NoError);
-  if (!this->FileName || !*this->FileName)
+  if (!this->WriteToMemory && (!this->FileName || !*this->FileName))
   {
     vtkErrorMacro("Write: no FileName was set.");
     this->SetErrorCode(vtkErrorCode::NoFileNameError);
@@ -57,7 +60,8 @@ int vtkZooEXRWriter::Write()
   }
   if (this->GetNumberOfInputConnections(0) < 1)
   {
-    vtkErrorMacro("Write: no input image to write to " << this->FileName << ".");
+    vtkErrorMacro("Write: no input image to write to "
+      << (this->WriteToMemory ? "memory" : this->FileName) << ".");
     this->SetErrorCode(vtkErrorCode::UserError);
     return 0;
   }
@@ -95,7 +99,8 @@ int vtkZooEXRWriter::RequestData(
   vtkImageData* input = vtkImageData::GetData(inputVector[0]);
   if (!input)
   {
-    vtkErrorMacro("Write: no input image to write to " << this->FileName << ".");
+    vtkErrorMacro("Write: no input image to write to "
+      << (this->WriteToMemory ? "memory" : this->FileName) << ".");
     this->SetErrorCode(vtkErrorCode::UserError);
     return 1;
   }
@@ -107,11 +112,12 @@ int vtkZooEXRWriter::RequestData(
 //------------------------------------------------------------------------------
 bool vtkZooEXRWriter::WriteImage(vtkImageData* image)
 {
+  const std::string finalName = this->WriteToMemory ? "memory" : this->FileName;
   int dims[3];
   image->GetDimensions(dims);
   if (dims[0] <= 0 || dims[1] <= 0 || dims[2] <= 0)
   {
-    vtkErrorMacro("Cannot write " << this->FileName << ": the input image has an empty extent.");
+    vtkErrorMacro("Cannot write " << finalName << ": the input image has an empty extent.");
     this->SetErrorCode(vtkErrorCode::UserError);
     return false;
   }
@@ -119,7 +125,7 @@ bool vtkZooEXRWriter::WriteImage(vtkImageData* image)
   const int type = scalars ? scalars->GetDataType() : VTK_VOID;
   if (type != VTK_FLOAT && type != VTK_DOUBLE && type != VTK_UNSIGNED_CHAR)
   {
-    vtkErrorMacro("Cannot write " << this->FileName << ": unsupported scalar type "
+    vtkErrorMacro("Cannot write " << finalName << ": unsupported scalar type "
                                   << (scalars ? scalars->GetDataTypeAsString() : "(no scalars)")
                                   << " (float, double and unsigned char are supported).");
     this->SetErrorCode(vtkErrorCode::FileFormatError);
@@ -129,7 +135,7 @@ bool vtkZooEXRWriter::WriteImage(vtkImageData* image)
   std::string why;
   if (!zoo::ImageToRGBA(image, rgba, why))
   {
-    vtkErrorMacro("Cannot write " << this->FileName << ": " << why << ".");
+    vtkErrorMacro("Cannot write " << finalName << ": " << why << ".");
     this->SetErrorCode(vtkErrorCode::FileFormatError);
     return false;
   }
@@ -144,10 +150,17 @@ bool vtkZooEXRWriter::WriteImage(vtkImageData* image)
     std::copy_n(rgba.data() + rowValues * (h - 1 - y), rowValues, topDown.data() + rowValues * y);
   }
 
-  // Write under a temporary name so a failure never leaves a partial file under the real one.
-  const std::string finalName = this->FileName;
-  const std::string tempName = finalName + ".partial";
-  bool opened = false;
+  // Encoded in memory (OpenEXR's own file output does not report a failed last flush), then
+  // written beside the target under a temporary name and renamed over it when complete (see
+  // zooAtomicFile.h): a failure never leaves a partial file, nor touches the old one.
+  zoo::AtomicFile target;
+  if (!this->WriteToMemory && !zoo::PrepareAtomicFile(finalName, target, why))
+  {
+    vtkErrorMacro("Cannot write " << finalName << ": " << why << ".");
+    this->SetErrorCode(vtkErrorCode::CannotOpenFileError);
+    return false;
+  }
+  std::string bytes;
   try
   {
     Imf::Header header(w, h);
@@ -161,30 +174,37 @@ bool vtkZooEXRWriter::WriteImage(vtkImageData* image)
         Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(topDown.data() + c), 4 * sizeof(float),
           rowValues * sizeof(float)));
     }
-    Imf::OutputFile file(tempName.c_str(), header);
-    opened = true;
-    file.setFrameBuffer(frameBuffer);
-    file.writePixels(h);
+    Imf::StdOSStream stream;
+    {
+      Imf::OutputFile file(stream, header);
+      file.setFrameBuffer(frameBuffer);
+      file.writePixels(h);
+    } // the file's destructor writes the line offset table
+    bytes = stream.str();
   }
   catch (const std::exception& e)
   {
-    std::remove(tempName.c_str());
-    if (opened)
-    {
-      vtkErrorMacro("Cannot write " << finalName << ": " << e.what());
-      this->SetErrorCode(vtkErrorCode::OutOfDiskSpaceError);
-    }
-    else
-    {
-      vtkErrorMacro("Cannot open " << finalName << " for writing: " << e.what());
-      this->SetErrorCode(vtkErrorCode::CannotOpenFileError);
-    }
+    vtkErrorMacro("Cannot write " << finalName << ": encoding failed: " << e.what());
+    this->SetErrorCode(vtkErrorCode::UnknownError);
     return false;
   }
-  if (std::rename(tempName.c_str(), finalName.c_str()) != 0)
+  if (this->WriteToMemory)
   {
-    std::remove(tempName.c_str());
-    vtkErrorMacro("Cannot write " << finalName << ": renaming " << tempName << " failed.");
+    this->Result = vtkSmartPointer<vtkUnsignedCharArray>::New();
+    this->Result->SetNumberOfValues(static_cast<vtkIdType>(bytes.size()));
+    std::copy(bytes.begin(), bytes.end(), this->Result->GetPointer(0));
+    return true;
+  }
+  if (!zoo::WriteWholeFile(target.Temp, bytes.data(), bytes.size(), why))
+  {
+    std::remove(target.Temp.c_str());
+    vtkErrorMacro("Cannot write " << finalName << ": " << why << ".");
+    this->SetErrorCode(vtkErrorCode::OutOfDiskSpaceError);
+    return false;
+  }
+  if (!zoo::CommitAtomicFile(target, why))
+  {
+    vtkErrorMacro("Cannot write " << finalName << ": " << why << ".");
     this->SetErrorCode(vtkErrorCode::CannotOpenFileError);
     return false;
   }
@@ -192,8 +212,15 @@ bool vtkZooEXRWriter::WriteImage(vtkImageData* image)
 }
 
 //------------------------------------------------------------------------------
+vtkUnsignedCharArray* vtkZooEXRWriter::GetResult()
+{
+  return this->Result;
+}
+
+//------------------------------------------------------------------------------
 void vtkZooEXRWriter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
+  os << indent << "WriteToMemory: " << this->WriteToMemory << "\n";
 }

@@ -12,8 +12,10 @@
  * shows the image upright and vtkZooEXRReader gives back the same image. Only the first slice
  * (z) of a volume is written.
  *
- * The file is written under a temporary name in the same folder and renamed on success, so a
- * failed write leaves no partial file. Errors set GetErrorCode() (vtkErrorCode).
+ * The file is encoded in memory, then written under a temporary name in the same folder (every
+ * write checked), flushed to the disk and renamed on success, so a failed write leaves no partial file and the old file as it was. A symbolic
+ * link's target is replaced (the link stays); a FileName that exists and is not a regular file
+ * (a device, a folder) is refused. Errors set GetErrorCode() (vtkErrorCode).
  *
  * @sa vtkZooEXRReader vtkZooImageComparison vtkPNGWriter
  */
@@ -21,12 +23,14 @@
 #define vtkZooEXRWriter_h
 
 #include "vtkImageAlgorithm.h"
+#include "vtkSmartPointer.h"           // For vtkSmartPointer
 #include "vtkZooVolumeFiltersModule.h" // For export macro
 
 #if defined(VTK_ABI_NAMESPACE_BEGIN)
 VTK_ABI_NAMESPACE_BEGIN
 #endif
 class vtkImageData;
+class vtkUnsignedCharArray;
 #if defined(VTK_ABI_NAMESPACE_BEGIN)
 VTK_ABI_NAMESPACE_END
 #endif
@@ -46,8 +50,25 @@ public:
   vtkGetFilePathMacro(FileName);
   ///@}
 
+  ///@{
   /**
-   * Writes the file. Returns 1 on success, 0 on failure (see GetErrorCode()).
+   * When on, Write() encodes the image into GetResult() instead of a file (FileName is then not
+   * needed), as vtkPNGWriter's WriteToMemory: for a caller that writes the bytes itself, or keeps
+   * several outputs to replace together. Off by default.
+   */
+  vtkSetMacro(WriteToMemory, bool);
+  vtkGetMacro(WriteToMemory, bool);
+  vtkBooleanMacro(WriteToMemory, bool);
+  ///@}
+
+  /**
+   * The encoded file of the last successful Write() with WriteToMemory on (else null or stale).
+   */
+  vtkUnsignedCharArray* GetResult();
+
+  /**
+   * Writes the file (or, with WriteToMemory, GetResult()). Returns 1 on success, 0 on failure
+   * (see GetErrorCode()).
    */
   virtual int Write();
 
@@ -67,6 +88,8 @@ protected:
   bool WriteImage(vtkImageData* image);
 
   char* FileName = nullptr;
+  bool WriteToMemory = false;
+  vtkSmartPointer<vtkUnsignedCharArray> Result;
 
 private:
   vtkZooEXRWriter(const vtkZooEXRWriter&) = delete;

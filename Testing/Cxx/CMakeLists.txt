@@ -15,6 +15,8 @@ vtk_add_test_cxx(ZooVolumeFiltersCxxTests filters_tests
   TestZooMeshCheck.cxx
   TestZooVisibilitySort.cxx)
 vtk_test_cxx_executable(ZooVolumeFiltersCxxTests filters_tests)
+# TestZooEXRErrors writes the EXR files vtkZooEXRWriter never makes (missing and UINT channels).
+target_link_libraries(ZooVolumeFiltersCxxTests PRIVATE OpenEXR::OpenEXR)
 
 # The background sort running out of memory: a program of its own, as it replaces operator new.
 add_executable(TestZooBackgroundSortFailure TestZooBackgroundSortFailure.cxx)

@@ -10,16 +10,30 @@
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkTestUtilities.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkZooEXRReader.h"
 #include "vtkZooEXRWriter.h"
 
 #include "zooTestSupport.h"
 
+#include <ImfChannelList.h>
+#include <ImfFrameBuffer.h>
+#include <ImfHeader.h>
+#include <ImfOutputFile.h>
+
+#include <algorithm>
+#include <csignal>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <iterator>
 #include <string>
+#include <vector>
+
+#include <dirent.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace
 {
@@ -28,6 +42,22 @@ using ErrorObserver = zootest::MessageCounter;
 bool Exists(const std::string& path)
 {
   return static_cast<bool>(std::ifstream(path));
+}
+
+// Temporary files of an atomic write left in `dir` (".<name>.tmp-<pid>-<n>").
+int LeftoverTemps(const std::string& dir)
+{
+  int count = 0;
+  if (DIR* d = opendir(dir.c_str()))
+  {
+    while (dirent* entry = readdir(d))
+    {
+      const std::string name = entry->d_name;
+      count += name[0] == '.' && name.find(".tmp-") != std::string::npos ? 1 : 0;
+    }
+    closedir(d);
+  }
+  return count;
 }
 
 vtkIdType NumberOfPoints(vtkZooEXRReader* reader)
@@ -55,6 +85,26 @@ vtkNew<vtkImageData> MakeFloatImage(int w, int h)
     data[i] = static_cast<float>(state >> 8) / 65536.0f;
   }
   return image;
+}
+
+// A 4x4 EXR holding the channels `names` (each of `type`), written with OpenEXR directly: the
+// files vtkZooEXRWriter never makes.
+void WriteChannels(const std::string& path, const std::vector<std::string>& names,
+  Imf::PixelType type)
+{
+  Imf::Header header(4, 4);
+  Imf::FrameBuffer frameBuffer;
+  std::vector<unsigned int> values(16 * names.size(), 1u);
+  for (std::size_t c = 0; c < names.size(); ++c)
+  {
+    header.channels().insert(names[c], Imf::Channel(type));
+    frameBuffer.insert(names[c],
+      Imf::Slice(type, reinterpret_cast<char*>(values.data() + 16 * c), sizeof(unsigned int),
+        4 * sizeof(unsigned int)));
+  }
+  Imf::OutputFile file(path.c_str(), header);
+  file.setFrameBuffer(frameBuffer);
+  file.writePixels(4);
 }
 
 void TestReader(const std::string& dir)
@@ -101,6 +151,43 @@ void TestReader(const std::string& dir)
   }
   ZOO_CHECK(reader->CanReadFile(empty.c_str()) == 0);
 
+  // Missing colour channels and integer channels are refused; a missing alpha reads as opaque.
+  struct ChannelCase
+  {
+    std::vector<std::string> Names;
+    Imf::PixelType Type;
+    const char* Expected; // empty: must read
+  };
+  const ChannelCase channelCases[] = {
+    { { "R", "G", "A" }, Imf::FLOAT, "channel B missing (the file has: A G R)" },
+    { { "Y" }, Imf::HALF, "channel R, G, B missing (the file has: Y)" },
+    { { "R", "G", "B", "A" }, Imf::UINT, "channel R, G, B, A holds unsigned integers" },
+    { { "R", "G", "B" }, Imf::HALF, "" },
+  };
+  int channelCase = 0;
+  for (const ChannelCase& c : channelCases)
+  {
+    const std::string path =
+      dir + "/TestZooEXRErrors_channels" + std::to_string(channelCase++) + ".exr";
+    WriteChannels(path, c.Names, c.Type);
+    errors->Reset();
+    reader->SetFileName(path.c_str());
+    reader->Update();
+    if (*c.Expected)
+    {
+      ZOO_CHECK(errors->Errors == 1 && errors->Last.find(c.Expected) != std::string::npos,
+        "refused with '" + std::string(c.Expected) + "', got '" + errors->Last + "'");
+      ZOO_CHECK(reader->GetErrorCode() == vtkErrorCode::FileFormatError);
+      ZOO_CHECK(NumberOfPoints(reader) == 0);
+    }
+    else
+    {
+      ZOO_CHECK(errors->Errors == 0 && NumberOfPoints(reader) == 16, "RGB half reads");
+      vtkDataArray* rgba = reader->GetOutput()->GetPointData()->GetScalars();
+      ZOO_CHECK(rgba && rgba->GetComponent(5, 3) == 1.0, "a missing alpha reads as 1");
+    }
+  }
+
   // A good file reads, then truncated copies of it fail.
   const std::string good = dir + "/TestZooEXRErrors_good.exr";
   vtkNew<vtkZooEXRWriter> writer;
@@ -140,8 +227,12 @@ void TestReader(const std::string& dir)
   }
 }
 
-void TestWriter(const std::string& dir)
+void TestWriter(const std::string& parent)
 {
+  // A folder of its own: other tests write beside it at the same time, and the checks count the
+  // temporary files left in it.
+  const std::string dir = parent + "/TestZooEXRErrors.d";
+  mkdir(dir.c_str(), 0777);
   vtkNew<ErrorObserver> errors;
   vtkNew<vtkZooEXRWriter> writer;
   writer->AddObserver(vtkCommand::ErrorEvent, errors);
@@ -171,7 +262,7 @@ void TestWriter(const std::string& dir)
   ZOO_CHECK(writer->Write() == 0);
   ZOO_CHECK(errors->Errors == 1);
   ZOO_CHECK(writer->GetErrorCode() == vtkErrorCode::CannotOpenFileError);
-  ZOO_CHECK(!Exists(unwritable) && !Exists(unwritable + ".partial"));
+  ZOO_CHECK(!Exists(unwritable) && LeftoverTemps(dir + "/TestZooEXRErrors_no_such_folder") == 0);
 
   // A good write, then failing writes to the same name must leave the good file untouched.
   errors->Reset();
@@ -207,7 +298,81 @@ void TestWriter(const std::string& dir)
   ZOO_CHECK(errors->Errors == 1);
 
   ZOO_CHECK(ReadAll(path) == before);
-  ZOO_CHECK(!Exists(path + ".partial"));
+  ZOO_CHECK(LeftoverTemps(dir) == 0);
+
+  // A write that fails halfway (a file-size limit, as a full disk would): an error, the old file
+  // unchanged, no temporary file left. SIGXFSZ is ignored so that write() returns EFBIG.
+  {
+    const int tempsBefore = LeftoverTemps(dir);
+    errors->Reset();
+    writer->SetInputData(MakeFloatImage(256, 256));
+    struct rlimit old;
+    getrlimit(RLIMIT_FSIZE, &old);
+    struct rlimit small = old;
+    small.rlim_cur = 4096;
+    auto* previous = std::signal(SIGXFSZ, SIG_IGN);
+    setrlimit(RLIMIT_FSIZE, &small);
+    const int written = writer->Write();
+    setrlimit(RLIMIT_FSIZE, &old);
+    std::signal(SIGXFSZ, previous);
+    ZOO_CHECK(written == 0);
+    ZOO_CHECK(errors->Errors == 1);
+    ZOO_CHECK(writer->GetErrorCode() != vtkErrorCode::NoError);
+    ZOO_CHECK(ReadAll(path) == before);
+    ZOO_CHECK(LeftoverTemps(dir) == tempsBefore);
+  }
+
+  // A symbolic link: its target is replaced, the link stays a link.
+  {
+    const std::string target = dir + "/TestZooEXRErrors_link_target.exr";
+    const std::string link = dir + "/TestZooEXRErrors_link.exr";
+    std::remove(link.c_str());
+    { std::ofstream(target) << "old"; }
+    ZOO_CHECK(symlink("TestZooEXRErrors_link_target.exr", link.c_str()) == 0);
+    errors->Reset();
+    writer->SetInputData(MakeFloatImage(8, 8));
+    writer->SetFileName(link.c_str());
+    ZOO_CHECK(writer->Write() == 1);
+    ZOO_CHECK(errors->Errors == 0);
+    struct stat info;
+    ZOO_CHECK(lstat(link.c_str(), &info) == 0 && S_ISLNK(info.st_mode));
+    ZOO_CHECK(ReadAll(target).size() > 100);
+  }
+
+  // A target that is not a regular file is refused, and left as it is.
+  for (const std::string& special : { std::string("/dev/null"), dir })
+  {
+    errors->Reset();
+    writer->SetFileName(special.c_str());
+    ZOO_CHECK(writer->Write() == 0);
+    ZOO_CHECK(errors->Errors == 1);
+    ZOO_CHECK(errors->Last.find("not a regular file") != std::string::npos);
+    ZOO_CHECK(writer->GetErrorCode() == vtkErrorCode::CannotOpenFileError);
+  }
+  struct stat devNull;
+  ZOO_CHECK(stat("/dev/null", &devNull) == 0 && S_ISCHR(devNull.st_mode));
+  writer->SetFileName(path.c_str());
+
+  // WriteToMemory: no file name needed, the same bytes as the file, no file touched.
+  {
+    errors->Reset();
+    vtkNew<vtkZooEXRWriter> memory;
+    memory->AddObserver(vtkCommand::ErrorEvent, errors);
+    memory->SetInputData(MakeFloatImage(16, 8));
+    memory->WriteToMemoryOn();
+    ZOO_CHECK(memory->Write() == 1);
+    ZOO_CHECK(errors->Errors == 0);
+    vtkUnsignedCharArray* bytes = memory->GetResult();
+    ZOO_CHECK(bytes && bytes->GetNumberOfValues() > 100);
+    const std::string file = dir + "/TestZooEXRErrors_memory.exr";
+    memory->WriteToMemoryOff();
+    memory->SetFileName(file.c_str());
+    ZOO_CHECK(memory->Write() == 1);
+    const std::string written = ReadAll(file);
+    ZOO_CHECK(bytes && written.size() == static_cast<std::size_t>(bytes->GetNumberOfValues()) &&
+      std::equal(written.begin(), written.end(), bytes->GetPointer(0),
+        [](char a, unsigned char b) { return static_cast<unsigned char>(a) == b; }));
+  }
 
   // The writer recovers: the next good write succeeds and clears the error code.
   errors->Reset();

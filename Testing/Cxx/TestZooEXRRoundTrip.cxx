@@ -230,16 +230,16 @@ std::string FloatBytes(float f)
   return s;
 }
 
-// A 2x2 uncompressed EXR with a HALF channel G and a FLOAT channel R only (no B, no A). File
-// row 0 (the top) holds R = 1, 2 and G = 0.5, 1; row 1 (the bottom) R = 3, 4 and G = 2, -2.
+// A 2x2 uncompressed EXR with HALF channels B and G and a FLOAT channel R (no A). File row 0
+// (the top) holds R = 1, 2 and G = 0.5, 1; row 1 (the bottom) R = 3, 4 and G = 2, -2; B is 0.
 void TestHandMadeFile(const std::string& dir)
 {
   std::string chlist;
-  for (const char* name : { "G", "R" })
+  for (const char* name : { "B", "G", "R" })
   {
     chlist += name;
     chlist.push_back('\0');
-    Put32(chlist, name[0] == 'G' ? 1 : 2); // HALF, FLOAT
+    Put32(chlist, name[0] == 'R' ? 2 : 1); // FLOAT, HALF
     Put32(chlist, 0);                      // pLinear and reserved
     Put32(chlist, 1);
     Put32(chlist, 1);
@@ -270,7 +270,8 @@ void TestHandMadeFile(const std::string& dir)
   {
     std::string line;
     Put32(line, static_cast<std::uint32_t>(y));
-    Put32(line, 2 * 2 + 2 * 4);
+    Put32(line, 2 * 2 + 2 * 2 + 2 * 4);
+    line.append(4, '\0'); // B: two HALF zeros
     for (int x = 0; x < 2; ++x)
     {
       line.push_back(static_cast<char>(halves[y][x] & 0xff));
