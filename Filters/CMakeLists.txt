@@ -20,6 +20,7 @@ set(private_headers
   zooImageMetrics.h
   zooImageRGBA.h
   zooMeshCheck.h
+  zooPNGDecode.h
   zooPolyhedron.h)
 
 vtk_module_add_module(ZooVolume::Filters

@@ -7,16 +7,19 @@
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
-#include "vtkPNGReader.h"
 #include "vtkPointData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkUnsignedShortArray.h"
 #include "vtkZooEXRReader.h"
 
 #include "zooImageMetrics.h"
 #include "zooImageRGBA.h"
+#include "zooPNGDecode.h"
 
 #include <algorithm>
 #include <cctype>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <vector>
@@ -25,6 +28,33 @@ vtkStandardNewMacro(vtkZooImageComparison);
 
 namespace
 {
+// The bytes of a file of at most 1 GiB; false with `why`.
+bool ReadWholeFile(const std::string& path, std::string& bytes, std::string& why)
+{
+  std::ifstream in(path, std::ios::binary);
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  if (!in || size < 0)
+  {
+    why = "cannot read it (not a regular file?)";
+    return false;
+  }
+  if (size > (std::streamoff(1) << 30))
+  {
+    why = "larger than 1 GiB";
+    return false;
+  }
+  bytes.resize(static_cast<std::size_t>(size));
+  in.seekg(0);
+  in.read(&bytes[0], size);
+  if (in.gcount() != size)
+  {
+    why = "reading it failed";
+    return false;
+  }
+  return true;
+}
+
 // Keeps the first error message of a reader instead of letting VTK print it.
 class ErrorCatcher : public vtkCommand
 {
@@ -231,13 +261,33 @@ vtkSmartPointer<vtkImageData> vtkZooImageComparison::ReadImage(
   }
   else if (extension == ".png")
   {
-    vtkNew<vtkPNGReader> png;
-    if (!png->CanReadFile(name.c_str()))
+    // Decoded here, not by vtkPNGReader, which crashes on a truncated file (zooPNGDecode.h).
+    std::string why;
+    std::string bytes;
+    zoo::PNGImage png;
+    if (!ReadWholeFile(name, bytes, why) || !zoo::DecodePNG(bytes, png, why))
     {
-      message = "cannot read " + name + ": not a PNG file";
+      message = "cannot read " + name + ": " + why;
     }
-    png->SetFileName(name.c_str());
-    reader = png;
+    else
+    {
+      vtkSmartPointer<vtkDataArray> pixels;
+      if (png.BitDepth == 16)
+      {
+        pixels = vtkSmartPointer<vtkUnsignedShortArray>::New();
+      }
+      else
+      {
+        pixels = vtkSmartPointer<vtkUnsignedCharArray>::New();
+      }
+      pixels->SetName("PNGImage");
+      pixels->SetNumberOfComponents(png.Channels);
+      pixels->SetNumberOfTuples(static_cast<vtkIdType>(png.Width) * png.Height);
+      std::memcpy(pixels->GetVoidPointer(0), png.Pixels.data(), png.Pixels.size());
+      image = vtkSmartPointer<vtkImageData>::New();
+      image->SetDimensions(png.Width, png.Height, 1);
+      image->GetPointData()->SetScalars(pixels);
+    }
   }
   else
   {

@@ -22,8 +22,8 @@
  * (NaN where either input is NaN). When the inputs cannot be compared (different sizes, no
  * scalars) an error names the reason, GetValid() is false and the output is empty.
  *
- * ReadImage() reads an .exr (vtkZooEXRReader) or .png (vtkPNGReader) file for tools that compare
- * files, such as zoo-compare.
+ * ReadImage() reads an .exr (vtkZooEXRReader) or .png file for tools that compare files, such as
+ * zoo-compare. 8-bit PNG samples count as value/255, 16-bit ones as value/65535.
  *
  * @sa vtkZooEXRReader vtkZooEXRWriter
  */
@@ -84,9 +84,11 @@ public:
   ///@}
 
   /**
-   * Reads an image file: .exr through vtkZooEXRReader, .png through vtkPNGReader (chosen by
-   * extension, case-insensitive). Returns nullptr with a one-line reason in @p error (when not
-   * null) if the file is missing, of another type or unreadable; nothing is printed.
+   * Reads an image file: .exr through vtkZooEXRReader, .png through libpng (chosen by extension,
+   * case-insensitive; not vtkPNGReader, which crashes on a truncated file). A PNG comes out as
+   * unsigned char or, when 16-bit, unsigned short scalars. Returns nullptr with a one-line reason
+   * in @p error (when not null) if the file is missing, of another type, truncated, corrupt or
+   * unreadable; nothing is printed.
    */
   VTK_WRAPEXCLUDE static vtkSmartPointer<vtkImageData> ReadImage(
     const char* path, std::string* error);

@@ -4,7 +4,8 @@
  *
  * Shared by vtkZooEXRWriter and vtkZooImageComparison so that both read images the same way:
  * 1 component = grey (A = 1), 2 = grey + alpha, 3 = RGB (A = 1), 4 = RGBA; unsigned char is
- * divided by 255, every other type is converted to float unscaled (NaN and Inf kept). Rows stay
+ * divided by 255, unsigned short (16-bit PNG) by 65535, every other type is converted to float
+ * unscaled (NaN and Inf kept). Rows stay
  * in VTK order (row 0 at the bottom).
  *
  * Private header of ZooVolume::Filters (not installed).
@@ -15,7 +16,7 @@
 #include "vtkDataArray.h" // For vtkDataArray
 #include "vtkImageData.h" // For vtkImageData
 #include "vtkPointData.h" // For vtkPointData
-#include "vtkType.h"      // For VTK_UNSIGNED_CHAR
+#include "vtkType.h"      // For VTK_UNSIGNED_CHAR, VTK_UNSIGNED_SHORT
 
 #include <string> // For std::string
 #include <vector> // For std::vector
@@ -79,7 +80,10 @@ inline bool ImageToRGBA(vtkImageData* image, std::vector<float>& rgba, std::stri
     return false;
   }
   rgba.resize(static_cast<std::size_t>(n) * 4);
-  const float scale = scalars->GetDataType() == VTK_UNSIGNED_CHAR ? 255.0f : 1.0f;
+  // Integer images are normalized by their full scale: 8-bit by 255, 16-bit (PNG) by 65535.
+  const float scale = scalars->GetDataType() == VTK_UNSIGNED_CHAR ? 255.0f
+    : scalars->GetDataType() == VTK_UNSIGNED_SHORT                ? 65535.0f
+                                                                  : 1.0f;
   switch (scalars->GetDataType())
   {
     vtkTemplateMacro(ExpandToRGBA(static_cast<const VTK_TT*>(scalars->GetVoidPointer(0)), n, nc,
