@@ -4,11 +4,13 @@
 
 # zooPrograms: the code zoo-render and zoo-reference share, compiled once: reporting
 # (zooProgramReport: "<program>: error: ...", VTK's output window, the crash reporter, peak RSS),
+# the outputs, replaced all together or not at all (zooProgramOutputs),
 # the input (zooMeshInput: the bundled default dataset, reading .vtu/.vtk, the scalars, the
 # transfer function of --tf, cell type names), the camera set-up (zooProgramCamera) and
 # zoo-render's option parser (zooRenderOptions).
 add_library(zooPrograms STATIC
-  zooMeshInput.cxx zooProgramCamera.cxx zooProgramReport.cxx zooRenderOptions.cxx)
+  zooMeshInput.cxx zooProgramCamera.cxx zooProgramOutputs.cxx zooProgramReport.cxx
+  zooRenderOptions.cxx)
 target_include_directories(zooPrograms PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(zooPrograms PUBLIC
   ZooVolume::Rendering VTK::IOXML VTK::IOLegacy VTK::FiltersCore VTK::RenderingCore
@@ -38,7 +40,7 @@ vtk_module_autoinit(TARGETS zoo-render MODULES
   VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle)
 
 add_executable(zoo-compare zooCompare.cxx)
-target_link_libraries(zoo-compare PRIVATE ZooVolume::Filters VTK::jsoncpp)
+target_link_libraries(zoo-compare PRIVATE zooPrograms ZooVolume::Filters VTK::jsoncpp)
 
 install(TARGETS zoo-render zoo-compare RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 

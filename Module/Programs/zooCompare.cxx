@@ -6,8 +6,12 @@
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkSmartPointer.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkZooEXRWriter.h"
 #include "vtkZooImageComparison.h"
+
+#include "zooProgramOutputs.h"
+#include "zooProgramReport.h"
 
 #include <vtk_jsoncpp.h>
 
@@ -21,13 +25,16 @@
 #include <string>
 #include <vector>
 
+using zoo::Fail;
+
 namespace
 {
 const char* const Usage =
   "usage: zoo-compare TEST REFERENCE [--threshold T] [--json FILE] [--diff FILE.exr]\n"
-  "                   [--max-rmse X] [--max-abs X]\n"
+  "                   [--max-rmse X] [--max-abs X] [--ignore-nan]\n"
   "\n"
-  "Compares TEST with REFERENCE (.exr or .png; premultiplied RGBA, 8-bit divided by 255)\n"
+  "Compares TEST with REFERENCE (.exr or .png; premultiplied RGBA; PNG samples divided by\n"
+  "255, or by 65535 when 16-bit; an EXR needs channels R, G, B, A missing reads as 1)\n"
   "and prints rmse, max_abs, psnr (dB, peak 1, inf when identical), pixels_off (pixels with a\n"
   "channel differing by more than T, default 1/255), pixels, nan_pixels (left out of the other\n"
   "metrics) and max_at (x y from the bottom-left of the largest error).\n"
@@ -35,13 +42,11 @@ const char* const Usage =
   "  --diff FILE.exr  write the per-channel absolute difference as float EXR\n"
   "  --max-rmse X     exit 2 when rmse > X\n"
   "  --max-abs X      exit 2 when max_abs > X\n"
+  "  --ignore-nan     let NaN pixels pass the bounds (by default a bound fails when any\n"
+  "                   pixel is NaN in either image: a NaN is never within a bound)\n"
+  "Outputs are written only when the comparison succeeds (a bound exceeded included), each\n"
+  "complete or not at all.\n"
   "Exit status: 0 success, 1 error, 2 a bound exceeded.\n";
-
-int Fail(const std::string& message)
-{
-  std::cerr << "zoo-compare: error: " << message << "\n";
-  return 1;
-}
 
 bool ParseNumber(const char* text, double& value)
 {
@@ -97,7 +102,9 @@ Json::Value JsonNumber(double value)
 
 int main(int argc, char* argv[])
 {
+  zoo::SetProgramName("zoo-compare");
   std::vector<std::string> files;
+  bool ignoreNaN = false;
   double threshold = 1.0 / 255.0;
   double maxRMSE = -1.0;
   double maxAbs = -1.0;
@@ -111,13 +118,18 @@ int main(int argc, char* argv[])
       std::cout << Usage;
       return 0;
     }
+    if (arg == "--ignore-nan")
+    {
+      ignoreNaN = true;
+      continue;
+    }
     const bool takesValue = arg == "--threshold" || arg == "--json" || arg == "--diff" ||
       arg == "--max-rmse" || arg == "--max-abs";
     if (takesValue)
     {
       if (i + 1 >= argc)
       {
-        return Fail(arg + " needs a value (see --help)");
+        Fail(arg + " needs a value (see --help)");
       }
       const char* value = argv[++i];
       double number = 0.0;
@@ -131,7 +143,7 @@ int main(int argc, char* argv[])
       }
       else if (!ParseNumber(value, number))
       {
-        return Fail(arg + " needs a non-negative number, got '" + value + "'");
+        Fail(arg + " needs a non-negative number, got '" + value + "'");
       }
       else if (arg == "--threshold")
       {
@@ -148,7 +160,7 @@ int main(int argc, char* argv[])
     }
     else if (arg.size() > 1 && arg[0] == '-')
     {
-      return Fail("unknown option " + arg + " (see --help)");
+      Fail("unknown option " + arg + " (see --help)");
     }
     else
     {
@@ -157,21 +169,29 @@ int main(int argc, char* argv[])
   }
   if (files.size() != 2)
   {
-    return Fail("expected TEST and REFERENCE image files, got " + std::to_string(files.size()) +
+    Fail("expected TEST and REFERENCE image files, got " + std::to_string(files.size()) +
       " file arguments (see --help)");
+  }
+
+  for (const std::string* output : { &jsonFile, &diffFile })
+  {
+    if (!output->empty())
+    {
+      zoo::StageOutput(*output); // checked now, written at the end (zooProgramOutputs.h)
+    }
   }
 
   std::string why;
   vtkSmartPointer<vtkImageData> test = vtkZooImageComparison::ReadImage(files[0].c_str(), &why);
   if (!test)
   {
-    return Fail(why);
+    Fail(why);
   }
   vtkSmartPointer<vtkImageData> reference =
     vtkZooImageComparison::ReadImage(files[1].c_str(), &why);
   if (!reference)
   {
-    return Fail(why);
+    Fail(why);
   }
 
   vtkNew<vtkZooImageComparison> comparison;
@@ -183,7 +203,7 @@ int main(int argc, char* argv[])
   comparison->Update();
   if (!comparison->GetValid())
   {
-    return Fail(catcher->Message.empty() ? "the images cannot be compared" : catcher->Message);
+    Fail(catcher->Message.empty() ? "the images cannot be compared" : catcher->Message);
   }
 
   int maxAt[2];
@@ -207,6 +227,13 @@ int main(int argc, char* argv[])
     exceeded.push_back("max_abs " + Number(comparison->GetMaxAbsError()) +
       " exceeds --max-abs " + Number(maxAbs));
   }
+  // The metrics leave NaN pixels out; a bound must not pass over them unless asked to.
+  if ((maxRMSE >= 0.0 || maxAbs >= 0.0) && comparison->GetNaNPixels() > 0 && !ignoreNaN)
+  {
+    exceeded.push_back(std::to_string(comparison->GetNaNPixels()) +
+      " pixels are NaN in one image or both, so they are not within the bounds "
+      "(--ignore-nan lets them pass)");
+  }
 
   if (!jsonFile.empty())
   {
@@ -224,15 +251,10 @@ int main(int argc, char* argv[])
     root["max_at"].append(maxAt[0]);
     root["max_at"].append(maxAt[1]);
     root["within_bounds"] = exceeded.empty();
+    root["ignore_nan"] = ignoreNaN;
     Json::StreamWriterBuilder builder;
     builder["indentation"] = "  ";
-    std::ofstream out(jsonFile);
-    out << Json::writeString(builder, root) << "\n";
-    out.close();
-    if (!out)
-    {
-      return Fail("cannot write " + jsonFile);
-    }
+    zoo::WriteStagedText(jsonFile, Json::writeString(builder, root) + "\n");
   }
 
   if (!diffFile.empty())
@@ -241,13 +263,15 @@ int main(int argc, char* argv[])
     vtkNew<ErrorCatcher> writeCatcher;
     writer->AddObserver(vtkCommand::ErrorEvent, writeCatcher);
     writer->SetInputConnection(comparison->GetOutputPort());
-    writer->SetFileName(diffFile.c_str());
-    if (!writer->Write())
+    writer->WriteToMemoryOn();
+    if (!writer->Write() || !writer->GetResult())
     {
-      return Fail(writeCatcher->Message.empty() ? "cannot write " + diffFile
-                                                : writeCatcher->Message);
+      Fail(writeCatcher->Message.empty() ? "cannot write " + diffFile : writeCatcher->Message);
     }
+    zoo::WriteStagedBytes(diffFile, writer->GetResult()->GetPointer(0),
+      static_cast<std::size_t>(writer->GetResult()->GetNumberOfValues()));
   }
+  zoo::CommitOutputs();
 
   for (const std::string& line : exceeded)
   {

@@ -14,6 +14,7 @@
 #include "vtkXMLUnstructuredGridWriter.h"
 #include "vtk_jsoncpp.h"
 
+#include "zooProgramOutputs.h"
 #include "zooProgramReport.h"
 
 #include <chrono>
@@ -131,6 +132,13 @@ int main(int argc, char* argv[])
   }
 
   zoo::CaptureVTKMessages();
+  // Both outputs checked now, written under temporary names, renamed together at the end: a run
+  // that fails (TetGen, a full disk) leaves an earlier mesh and stats as they were.
+  zoo::StageOutput(output);
+  if (!statsFile.empty())
+  {
+    zoo::StageOutput(statsFile);
+  }
   zoo::ReportCrashesAs("meshing");
   const auto start = std::chrono::steady_clock::now();
 
@@ -198,30 +206,22 @@ int main(int argc, char* argv[])
   zoo::FlushVTKWarnings();
   vtkUnstructuredGrid* mesh = mesher->GetOutput();
 
-  // Written complete under a temporary name, then renamed over the output.
-  const std::string partial = output + ".partial";
+  // Encoded in memory and written with every write checked: vtkXMLWriter's file output does not
+  // report the last buffer's failed flush (a full disk left a truncated mesh and a success).
   vtkNew<vtkXMLUnstructuredGridWriter> writer;
   writer->SetInputData(mesh);
-  writer->SetFileName(partial.c_str());
+  writer->WriteToOutputStringOn();
   writer->SetDataModeToAppended();
   writer->EncodeAppendedDataOff();
-  if (!writer->Write())
+  const bool encoded = writer->Write() != 0;
+  const std::string bytes = writer->GetOutputString();
+  if (!encoded || bytes.empty())
   {
-    std::remove(partial.c_str());
     Fail("cannot write " + output + ": " + zoo::LastVTKError("the writer failed"));
   }
-  if (std::rename(partial.c_str(), output.c_str()) != 0)
-  {
-    std::remove(partial.c_str());
-    Fail("cannot write " + output + " (rename failed)");
-  }
+  zoo::WriteStagedText(output, bytes);
   const double total =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-
-  std::cout << "zoo-mesh: " << mesh->GetNumberOfCells() << " tetrahedra, "
-            << mesh->GetNumberOfPoints() << " points (target "
-            << static_cast<long long>(cells) << "), TetGen " << mesher->GetTetGenSeconds()
-            << " s, " << mesher->GetTetGenPeakMemoryMB() << " MiB; wrote " << output << "\n";
 
   if (!statsFile.empty())
   {
@@ -255,12 +255,13 @@ int main(int argc, char* argv[])
     }
     Json::StreamWriterBuilder builder;
     builder["indentation"] = "  ";
-    std::ofstream out(statsFile);
-    out << Json::writeString(builder, stats) << "\n";
-    if (!out)
-    {
-      Fail("cannot write " + statsFile);
-    }
+    zoo::WriteStagedText(statsFile, Json::writeString(builder, stats) + "\n");
   }
+  zoo::CommitOutputs();
+  std::cout << "zoo-mesh: " << mesh->GetNumberOfCells() << " tetrahedra, "
+            << mesh->GetNumberOfPoints() << " points (target "
+            << static_cast<long long>(cells) << "), TetGen " << mesher->GetTetGenSeconds()
+            << " s, " << mesher->GetTetGenPeakMemoryMB() << " MiB; wrote " << output
+            << (statsFile.empty() ? "" : ", " + statsFile) << "\n";
   return 0;
 }

@@ -1,5 +1,7 @@
 #include "zooProgramReport.h"
 
+#include "zooProgramOutputs.h"
+
 #include "vtkLogger.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -107,6 +109,7 @@ extern "C" void ZooOnCrash(int signal)
       pause();
     }
   }
+  zoo::DiscardStagedOutputs();
   const size_t length = std::strlen(CrashMessage);
   if (write(STDERR_FILENO, CrashMessage, length) < 0)
   {
@@ -134,8 +137,15 @@ void CaptureVTKMessages()
 
 void Fail(const std::string& message)
 {
+  DiscardStagedOutputs();
+  std::cout.flush();
+  std::fflush(stdout);
   std::cerr << ProgramName << ": error: " << message << std::endl;
-  std::exit(1);
+  // _exit, not exit: the exit handlers and static destructors are skipped, since after an error
+  // with a render window alive one of them (Mesa's llvmpipe) could wait on a rasterizer thread
+  // for ever (4 of about 250 failing runs hung so). Nothing needs them: every output is written
+  // and flushed, or discarded, by now.
+  _exit(1);
 }
 
 std::string JsonQuoted(const std::string& text)

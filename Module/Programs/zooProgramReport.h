@@ -17,7 +17,8 @@ void SetProgramName(const std::string& name);
 // Routes VTK's messages to the program (call once, before any VTK work) and silences vtkLogger.
 void CaptureVTKMessages();
 
-// Prints "<program>: error: <message>" and exits with status 1.
+// Prints "<program>: error: <message>", discards the staged outputs (zooProgramOutputs.h) and
+// exits with status 1 at once (no exit handlers: see there).
 [[noreturn]] void Fail(const std::string& message);
 
 // Prints "<program>: warning: <message>" and records it for the stats.

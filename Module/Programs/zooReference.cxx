@@ -8,11 +8,13 @@
 #include "zooCellGeometry.h"
 #include "zooMeshInput.h"
 #include "zooProgramCamera.h"
+#include "zooProgramOutputs.h"
 #include "zooProgramReport.h"
 #include "zooRay.h"
 #include "zooReferenceRenderer.h"
 #include "zooRenderOptions.h"
 
+#include "vtkUnsignedCharArray.h"
 #include "vtkZooEXRWriter.h"
 #include "vtkZooTransferFunction.h"
 
@@ -193,6 +195,14 @@ int main(int argc, char* argv[])
   }
 
   zoo::CaptureVTKMessages();
+  // Outputs checked now, written under temporary names, renamed at the end (zooProgramOutputs.h).
+  for (const std::string* output : { &options.EXR, &options.Stats })
+  {
+    if (!output->empty())
+    {
+      zoo::StageOutput(*output);
+    }
+  }
 
   // --- input ---
   const zoo::MeshInput input = zoo::ReadMeshInput(options.Input, "zoo-reference");
@@ -281,22 +291,25 @@ int main(int argc, char* argv[])
   vtkNew<vtkImageData> image;
   image->SetDimensions(options.Width, options.Height, 1);
   image->GetPointData()->SetScalars(pixels);
+  // A blank image fails the run before any output is written (earlier outputs stay as they were).
+  if (result.PixelsHit == 0)
+  {
+    Fail("the rendered image is blank: no ray met a cell");
+  }
   std::string written;
   if (!options.EXR.empty())
   {
     vtkNew<vtkZooEXRWriter> writer;
     writer->SetInputData(image);
-    writer->SetFileName(options.EXR.c_str());
-    if (!writer->Write())
+    writer->WriteToMemoryOn();
+    if (!writer->Write() || !writer->GetResult())
     {
       CheckVTKErrors("writing " + options.EXR);
       Fail("writing " + options.EXR + " failed");
     }
+    zoo::WriteStagedBytes(options.EXR, writer->GetResult()->GetPointer(0),
+      static_cast<std::size_t>(writer->GetResult()->GetNumberOfValues()));
     written += options.EXR;
-  }
-  if (result.PixelsHit == 0)
-  {
-    zoo::RecordWarning("the rendered image is blank");
   }
   if (!options.Stats.empty())
   {
@@ -337,18 +350,10 @@ int main(int argc, char* argv[])
     }
     Json::StreamWriterBuilder builder;
     builder["indentation"] = "  ";
-    std::ofstream out(options.Stats);
-    out << Json::writeString(builder, stats) << "\n";
-    if (!out)
-    {
-      Fail("cannot write " + options.Stats);
-    }
+    zoo::WriteStagedText(options.Stats, Json::writeString(builder, stats) + "\n");
     written += (written.empty() ? "" : ", ") + options.Stats;
   }
-  if (result.PixelsHit == 0)
-  {
-    Fail("the rendered image is blank: no ray met a cell");
-  }
+  zoo::CommitOutputs();
   std::printf("zoo-reference: %lld cells (%lld rendered), %dx%d, %.3f s on %d threads; "
               "convergence estimate %.3g (tolerance %.3g); %lld segments, %lld pixels hit; "
               "wrote %s\n",

@@ -28,6 +28,7 @@
 // - The images are those of the first frame; later frames are timed only.
 
 #include "zooProgramCamera.h"
+#include "zooProgramOutputs.h"
 #include "zooProgramReport.h"
 #include "zooRenderInput.h"
 #include "zooRenderOptions.h"
@@ -44,6 +45,7 @@
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkProjectedTetrahedraMapper.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
@@ -76,6 +78,34 @@ namespace
 // decided by the symbol lookup order at start-up. zoo-render is linked normally (so --window x
 // works) and, for OSMesa, runs itself again once with the preload library and libOSMesa in
 // LD_PRELOAD, which puts them ahead of the glvnd libraries.
+// For --window x: the X display must be named and reachable. VTK's X window aborts the process
+// ("bad X server connection") when it is not, so it is opened here first, through the libX11
+// that VTK's OpenGL window links (looked up at run time: zoo-render itself links no X).
+void CheckXDisplay()
+{
+  const char* display = std::getenv("DISPLAY");
+  if (!display || !*display)
+  {
+    Fail("--window x needs an X display (DISPLAY is not set); use --window osmesa");
+  }
+  void* x11 = dlopen("libX11.so.6", RTLD_NOW | RTLD_GLOBAL);
+  using OpenDisplay = void* (*)(const char*);
+  using CloseDisplay = int (*)(void*);
+  auto* open = x11 ? reinterpret_cast<OpenDisplay>(dlsym(x11, "XOpenDisplay")) : nullptr;
+  auto* close = x11 ? reinterpret_cast<CloseDisplay>(dlsym(x11, "XCloseDisplay")) : nullptr;
+  if (!open || !close)
+  {
+    Fail("--window x needs libX11, which cannot be loaded; use --window osmesa");
+  }
+  void* connection = open(display);
+  if (!connection)
+  {
+    Fail(std::string("--window x: cannot open the X display '") + display +
+      "' (no X server there, or access refused); use --window osmesa");
+  }
+  close(connection);
+}
+
 void ReexecWithOSMesaFirst(char* argv[])
 {
   if (vtkZooOSMesaRenderWindow::CheckEntryPoints().empty() || std::getenv("ZOO_RENDER_REEXEC"))
@@ -178,12 +208,7 @@ ZooRenderView BuildView(const ZooRenderOptions& options, vtkVolume* volume)
   }
   else
   {
-    const char* display = std::getenv("DISPLAY");
-    if (!display || !*display)
-    {
-      Fail("--window x needs an X display (DISPLAY is not set); use --window osmesa");
-    }
-    view.Window = vtkSmartPointer<vtkRenderWindow>::New();
+    view.Window = vtkSmartPointer<vtkRenderWindow>::New(); // the display: CheckXDisplay
   }
   view.Window->SetSize(options.Width, options.Height);
   view.Window->SetAlphaBitPlanes(1);
@@ -419,35 +444,37 @@ void WriteImages(
   {
     vtkSmartPointer<vtkImageData> rgb =
       vtkZooRenderCapture::CompositeOver(frames.Image, options.Background);
+    // Encoded in memory, then written with every write checked (vtkPNGWriter's own file output
+    // does not report a short write).
     vtkNew<vtkPNGWriter> png;
     png->SetInputData(rgb);
-    png->SetFileName(options.Output.c_str());
+    png->WriteToMemoryOn();
     png->Write();
     CheckVTKErrors("writing " + options.Output);
-    if (png->GetErrorCode() != 0)
+    vtkUnsignedCharArray* bytes = png->GetResult();
+    if (png->GetErrorCode() != 0 || !bytes || bytes->GetNumberOfValues() == 0)
     {
-      Fail("writing " + options.Output + " failed");
+      Fail("writing " + options.Output + " failed (the PNG encoder failed)");
     }
+    zoo::WriteStagedBytes(options.Output, bytes->GetPointer(0),
+      static_cast<std::size_t>(bytes->GetNumberOfValues()));
     written.push_back(options.Output);
   }
   if (!options.EXR.empty())
   {
-    if (frames.MapperImage)
-    {
-      // zoo's own float framebuffer: the volume image before it is drawn into the 8-bit window.
-      vtkNew<vtkZooEXRWriter> exr;
-      exr->SetInputData(frames.MapperImage);
-      exr->SetFileName(options.EXR.c_str());
-      exr->Write();
-      if (exr->GetErrorCode() != 0)
-      {
-        Fail("writing " + options.EXR + ": " + zoo::LastVTKError("failed"));
-      }
-    }
-    else if (!frames.Capture->WriteEXR(options.EXR.c_str()))
+    // zoo's own float framebuffer (the volume image before it is drawn into the 8-bit window),
+    // else the window's float capture; encoded in memory, written as the PNG is.
+    vtkNew<vtkZooEXRWriter> exr;
+    exr->SetInputData(frames.MapperImage ? frames.MapperImage.Get() : frames.Capture->GetImage());
+    exr->WriteToMemoryOn();
+    exr->Write();
+    vtkUnsignedCharArray* bytes = exr->GetResult();
+    if (exr->GetErrorCode() != 0 || !bytes)
     {
       Fail("writing " + options.EXR + ": " + zoo::LastVTKError("failed"));
     }
+    zoo::WriteStagedBytes(
+      options.EXR, bytes->GetPointer(0), static_cast<std::size_t>(bytes->GetNumberOfValues()));
     written.push_back(options.EXR);
   }
 }
@@ -525,12 +552,7 @@ void WriteStats(const ZooRenderOptions& options, const ZooRenderInput& input,
   stats["exr"] = options.EXR;
   Json::StreamWriterBuilder builder;
   builder["indentation"] = "  ";
-  std::ofstream out(options.Stats);
-  out << Json::writeString(builder, stats) << "\n";
-  if (!out)
-  {
-    Fail("writing " + options.Stats + " failed");
-  }
+  zoo::WriteStagedText(options.Stats, Json::writeString(builder, stats) + "\n");
   written.push_back(options.Stats);
 }
 }
@@ -625,7 +647,20 @@ int main(int argc, char* argv[])
   {
     ReexecWithOSMesaFirst(argv);
   }
+  else
+  {
+    CheckXDisplay();
+  }
   zoo::CaptureVTKMessages();
+  // Each output checked before the work, written under a temporary name, and all renamed over
+  // their targets at the end: a run that fails touches none of them (zooProgramOutputs.h).
+  for (const std::string* output : { &options.Output, &options.EXR, &options.Stats })
+  {
+    if (!output->empty())
+    {
+      zoo::StageOutput(*output);
+    }
+  }
 
   zoo::ReportCrashesAs("reading the input");
   const ZooRenderInput input = ZooReadRenderInput(options.Input, options.Mapper);
@@ -639,19 +674,16 @@ int main(int argc, char* argv[])
   ZooRenderFrames frames;
   RenderFrames(options, view, frames);
 
-  std::vector<std::string> written;
-  WriteImages(options, frames, written);
-  // A blank image is recorded in the stats, which are still written, and then fails the run.
-  if (frames.NonBackground <= 0.0)
-  {
-    zoo::RecordWarning("the rendered image is blank");
-  }
-  WriteStats(options, input, scalars, cells, volume, frames, written);
+  // A blank image fails the run, and so leaves the outputs of an earlier run as they were.
   if (frames.NonBackground <= 0.0)
   {
     Fail("the rendered image is blank (no pixel above 0.5/255): nothing of the volume was drawn "
          "with " + options.Mapper);
   }
+  std::vector<std::string> written;
+  WriteImages(options, frames, written);
+  WriteStats(options, input, scalars, cells, volume, frames, written);
+  zoo::CommitOutputs();
 
   const std::string files = Join(written);
   std::printf("zoo-render: %s, %lld cells (%lld rendered%s), %dx%d, %d frame%s: first %.3f s, "

@@ -9,6 +9,7 @@
 #include "zooCellGeometry.h"
 #include "zooMeshInput.h"
 #include "zooProgramCamera.h"
+#include "zooProgramOutputs.h"
 #include "zooProgramReport.h"
 #include "zooRay.h"
 #include "zooReferenceRenderer.h"
@@ -68,8 +69,9 @@ std::string Usage()
          "  --help              this text\n"
          "Prints and writes violating_pairs (distinct cell pairs out of order on some ray),\n"
          "violating_pixels, cells_in_cycles, sort_s (the sort alone) and adjacency_s (the\n"
-         "view-independent adjacency, built once per mesh). Exit status 0 on success, 1 on any\n"
-         "error (one line: \"zoo-sortcheck: error: ...\").\n";
+         "view-independent adjacency, built once per mesh). Exit status 0 on success, 2 when\n"
+         "--max-violating-pixels is exceeded, 1 on any error (one line: \"zoo-sortcheck: error:\n"
+         "...\"), a check that no ray met included.\n";
 }
 
 bool ParseCount(const std::string& text, long long& value)
@@ -164,11 +166,19 @@ int main(int argc, char* argv[])
   {
     Fail(error);
   }
+  if (!check && maxViolatingPixels >= 0)
+  {
+    Fail("--max-violating-pixels needs the check: it cannot be used with --no-check");
+  }
   if (!sizeGiven)
   {
     options.Width = options.Height = 256;
   }
   zoo::CaptureVTKMessages();
+  if (!json.empty())
+  {
+    zoo::StageOutput(json); // checked now, written at the end (zooProgramOutputs.h)
+  }
 
   // --- input, decomposed into convex cells with planar faces ---
   const zoo::MeshInput input = zoo::ReadMeshInput(options.Input, "zoo-sortcheck");
@@ -368,9 +378,10 @@ int main(int argc, char* argv[])
       static_cast<long long>(std::unique(pairs.begin(), pairs.end()) - pairs.begin());
     checkSeconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - checkStart).count();
+    // A check that saw nothing proves nothing: an error, not a pass.
     if (pixelsHit == 0)
     {
-      Warn("no ray met a cell: nothing was checked");
+      Fail("no ray met a cell, so nothing was checked (is the camera looking at the mesh?)");
     }
   }
 
@@ -412,13 +423,9 @@ int main(int argc, char* argv[])
     }
     Json::StreamWriterBuilder builder;
     builder["indentation"] = "  ";
-    std::ofstream out(json);
-    out << Json::writeString(builder, stats) << "\n";
-    if (!out)
-    {
-      Fail("cannot write " + json);
-    }
+    zoo::WriteStagedText(json, Json::writeString(builder, stats) + "\n");
   }
+  zoo::CommitOutputs();
   std::printf("zoo-sortcheck: %s (%s) on %lld cells, %dx%d%s: violating_pairs %lld, "
               "violating_pixels %lld of %lld, cells_in_cycles %lld, sort_s %.4f, "
               "adjacency_s %.4f\n",

@@ -32,6 +32,9 @@ function (zoo_render_test name)
     TIMEOUT 300)
 endfunction ()
 
+string(REPEAT "[" 2000 _zoo_nesting)
+string(REPEAT "]" 2000 _zoo_closing)
+file(MAKE_DIRECTORY "${_zoo_out}")
 set(_stats --stats stats.json --output image.png --exr image.exr)
 set(_files "-DEXPECT_FILES=image.png::image.exr::stats.json" -DSTATS=stats.json)
 
@@ -252,6 +255,42 @@ zoo_render_test(TFNotIncreasing EXPECT failure ARGS --tf "${_zoo_bad}/tf_not_inc
 zoo_render_test(BlankImage EXPECT failure ARGS --tf "${_zoo_bad}/tf_transparent.json" ${_stats}
   CHECKS "-DEXPECT_STDERR=${_e}the rendered image is blank")
 
+# --window x: no display named, and a display no X server answers (VTK's window aborted there).
+add_test(NAME ZooVolume::Programs-zoo-render-XNoDisplay
+  COMMAND "${CMAKE_COMMAND}" -E env DISPLAY= $<TARGET_FILE:zoo-render> --window x --size 32x32)
+set_tests_properties(ZooVolume::Programs-zoo-render-XNoDisplay PROPERTIES
+  PASS_REGULAR_EXPRESSION "zoo-render: error: --window x needs an X display .DISPLAY is not set.")
+add_test(NAME ZooVolume::Programs-zoo-render-XUnreachable
+  COMMAND "${CMAKE_COMMAND}" -E env DISPLAY=:4711 $<TARGET_FILE:zoo-render> --window x
+    --size 32x32)
+set_tests_properties(ZooVolume::Programs-zoo-render-XUnreachable PROPERTIES
+  PASS_REGULAR_EXPRESSION "zoo-render: error: --window x: cannot open the X display ':4711'"
+  FAIL_REGULAR_EXPRESSION "crashed|bad X server")
+
+# A transfer function nested deeper than any needs: refused as JSON, no longer an abort.
+file(WRITE "${_zoo_out}/tf_nested.json"
+  "{\"color\": [[0, 0, 0, 0]], \"opacity\": ${_zoo_nesting}[[0, 1]]${_zoo_closing}}")
+zoo_render_test(TFNestedDeep EXPECT failure ARGS --tf "${_zoo_out}/tf_nested.json"
+  CHECKS "-DEXPECT_STDERR=${_e}bad --tf: .*tf_nested.json: not valid JSON: .*nested more than 64")
+
+# Outputs: written whole or not at all, earlier ones kept by a failed run (a late failure and
+# writes that all fail), a symlink's target written, a device or folder refused
+# (Testing/Programs/OutputSafety.sh).
+set(_zoo_output_programs zoo-render zoo-reference zoo-sortcheck zoo-compare)
+if (TARGET zoo-mesh)
+  list(APPEND _zoo_output_programs zoo-mesh)
+endif ()
+foreach (_program IN LISTS _zoo_output_programs)
+  add_test(NAME ZooVolume::Programs-${_program}-OutputSafety
+    COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/OutputSafety.sh" ${_program}
+      "$<TARGET_FILE:${_program}>" "${_zoo_data}"
+      "${CMAKE_BINARY_DIR}/Testing/Temporary/output-safety/${_program}"
+      "$<TARGET_FILE:zoo-render>")
+  set_tests_properties(ZooVolume::Programs-${_program}-OutputSafety PROPERTIES
+    ENVIRONMENT "DISPLAY=" PASS_REGULAR_EXPRESSION "all checks passed"
+    FAIL_REGULAR_EXPRESSION "FAILED" TIMEOUT 300)
+endforeach ()
+
 # The same picture through X (xvfb-run) and through OSMesa.
 if (ZOO_XVFB_RUN)
   add_test(NAME ZooVolume::Programs-zoo-render-XMatchesOSMesa
@@ -271,7 +310,10 @@ zoo_render_test(PeerCrashReported EXPECT failure
 
 # zoo-sortcheck: the exact visibility sort (auto: MPVO on a convex mesh, SXMPVO otherwise) must put
 # no pair of cells out of order on any pixel's ray, from several views, perspective and parallel,
-# the camera outside and inside; VTK's centroid sort runs alongside and reports its violations.
+# the camera outside and inside. VTK's centroid sort runs alongside as the negative control: it is
+# out of order on each of these views (2 to 12138 violating pixels, 2026-12-22), so the check
+# must find at least one violation there; a check that found none anywhere would pass every
+# auto test in silence.
 set(_zoo_sortcheck_out "${CMAKE_BINARY_DIR}/Testing/Temporary/zoo-sortcheck")
 file(MAKE_DIRECTORY "${_zoo_sortcheck_out}")
 set(_zoo_sortcheck_views
@@ -287,15 +329,17 @@ foreach (_mesh vtk_post_tet su2_knowles_beam_mixed disk_out_ref_hex)
     foreach (_sort auto centroid)
       set(_name "ZooVolume::Programs-zoo-sortcheck-${_mesh}-${_view_name}-${_sort}")
       set(_limit "")
+      set(_pass "zoo-sortcheck: centroid .*violating_pixels [1-9][0-9]* of [1-9]")
       if (_sort STREQUAL "auto")
         set(_limit --max-violating-pixels 0)
+        set(_pass "zoo-sortcheck: auto .*violating_pixels 0 of [1-9]")
       endif ()
       add_test(NAME "${_name}"
         COMMAND zoo-sortcheck --input "${_zoo_data}/${_mesh}.vtu" --sort ${_sort} --size 128x96
           --threads 2 ${_view_args} ${_limit}
           --json "${_zoo_sortcheck_out}/${_mesh}-${_view_name}-${_sort}.json")
       set_tests_properties("${_name}" PROPERTIES
-        PASS_REGULAR_EXPRESSION "zoo-sortcheck: ${_sort} .*violating_pixels [0-9]+ of [1-9]"
+        PASS_REGULAR_EXPRESSION "${_pass}"
         FAIL_REGULAR_EXPRESSION "error:|more than the"
         TIMEOUT 300)
     endforeach ()
@@ -331,6 +375,15 @@ endforeach ()
 add_test(NAME ZooVolume::Programs-zoo-sortcheck-Help COMMAND zoo-sortcheck --help)
 set_tests_properties(ZooVolume::Programs-zoo-sortcheck-Help PROPERTIES
   PASS_REGULAR_EXPRESSION "--sort NAME.*centroid")
+# A camera that sees no cell checks nothing: an error, never a pass.
+add_test(NAME ZooVolume::Programs-zoo-sortcheck-NothingChecked
+  COMMAND zoo-sortcheck --input "${_zoo_data}/vtk_post_tet.vtu" --size 32x32 --dolly 0.01)
+set_tests_properties(ZooVolume::Programs-zoo-sortcheck-NothingChecked PROPERTIES
+  PASS_REGULAR_EXPRESSION "zoo-sortcheck: error: no ray met a cell, so nothing was checked")
+add_test(NAME ZooVolume::Programs-zoo-sortcheck-LimitWithoutCheck
+  COMMAND zoo-sortcheck --no-check --max-violating-pixels 0)
+set_tests_properties(ZooVolume::Programs-zoo-sortcheck-LimitWithoutCheck PROPERTIES
+  PASS_REGULAR_EXPRESSION "zoo-sortcheck: error: --max-violating-pixels needs the check")
 add_test(NAME ZooVolume::Programs-zoo-sortcheck-UnknownSort COMMAND zoo-sortcheck --sort bsp)
 set_tests_properties(ZooVolume::Programs-zoo-sortcheck-UnknownSort PROPERTIES
   PASS_REGULAR_EXPRESSION "zoo-sortcheck: error: unknown sort 'bsp'")

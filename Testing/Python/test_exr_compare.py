@@ -195,6 +195,94 @@ class CompareProgramTest(unittest.TestCase):
         self.assertLess(metrics["max_abs"], 1e-7)
         self.assertEqual(metrics["pixels_off"], 0)
 
+    def write_png(self, name, array, values, components=4, width=2, height=3):
+        array.SetNumberOfComponents(components)
+        array.SetNumberOfTuples(width * height)
+        for i, value in enumerate(values):
+            array.SetValue(i, value)
+        image = vtk.vtkImageData()
+        image.SetDimensions(width, height, 1)
+        image.GetPointData().SetScalars(array)
+        path = os.path.join(TEMP, name)
+        writer = vtk.vtkPNGWriter()
+        writer.SetInputData(image)
+        writer.SetFileName(path)
+        writer.Write()
+        return path
+
+    def test_16_bit_png(self):
+        # 16-bit samples are divided by 65535 (they were divided by 255 before).
+        values = [0, 16384, 32768, 65535] * 6
+        png = self.write_png("test_exr_compare_16.png", vtk.vtkUnsignedShortArray(), values)
+        exr = write_exr(make_image(2, 3, [v / 65535.0 for v in values]),
+                        "test_exr_compare_16.exr")
+        result, metrics = self.metrics(png, exr, "--max-abs", "1e-7")
+        self.assertEqual(result.returncode, 0, result.stderr)
+        self.assertLess(metrics["max_abs"], 1e-7)
+
+    def test_truncated_and_corrupt_png(self):
+        # vtkPNGReader crashed on these; each must be one error line and exit status 1.
+        values = [(37 * i) % 256 for i in range(64 * 64 * 4)]
+        good = self.write_png("test_exr_compare_noise.png", vtk.vtkUnsignedCharArray(), values,
+                              width=64, height=64)
+        with open(good, "rb") as f:
+            data = f.read()
+        self.assertEqual(run_compare(good, good).returncode, 0)
+        cases = {"cut%d" % n: data[:n] for n in (8, 20, 40, len(data) // 2, len(data) - 12)}
+        corrupt = bytearray(data)
+        for i in range(60, len(corrupt) - 20, 97):
+            corrupt[i] ^= 0x5A
+        cases["flipped"] = bytes(corrupt)
+        cases["signature_only"] = data[:8] + b"\0" * 100
+        for name, content in cases.items():
+            path = os.path.join(TEMP, "test_exr_compare_bad_%s.png" % name)
+            with open(path, "wb") as f:
+                f.write(content)
+            for args in ([path, good], [good, path]):
+                result = run_compare(*args)
+                self.assertEqual(result.returncode, 1, (name, result.stderr))
+                self.assertTrue(result.stderr.startswith("zoo-compare: error: cannot read"),
+                                (name, result.stderr))
+                self.assertEqual(len(result.stderr.strip().splitlines()), 1, result.stderr)
+
+    def test_nan_pixels_fail_the_bounds(self):
+        values = [0.25, 0.5, 0.75, 1.0] * 6
+        with_nan = list(values)
+        with_nan[4] = float("nan")
+        nan_path = write_exr(make_image(2, 3, with_nan), "test_exr_compare_nan.exr")
+        ref = write_exr(make_image(2, 3, values), "test_exr_compare_nan_ref.exr")
+        result = run_compare(nan_path, ref)
+        self.assertEqual(result.returncode, 0, result.stderr)  # no bound: metrics only
+        self.assertIn("nan_pixels: 1\n", result.stdout)
+        for bound in (["--max-abs", "1"], ["--max-rmse", "1"]):
+            result = run_compare(nan_path, ref, *bound)
+            self.assertEqual(result.returncode, 2, result.stderr)
+            self.assertIn("1 pixels are NaN", result.stderr)
+            result, metrics = self.metrics(nan_path, ref, "--ignore-nan", *bound)
+            self.assertEqual(result.returncode, 0, result.stderr)
+            self.assertTrue(metrics["within_bounds"])
+            self.assertTrue(metrics["ignore_nan"])
+
+    def test_failed_run_touches_no_output(self):
+        # An error (here a missing reference) leaves earlier outputs as they were.
+        json_path = os.path.join(TEMP, "test_exr_compare_keep.json")
+        diff_path = os.path.join(TEMP, "test_exr_compare_keep.exr")
+        for path in (json_path, diff_path):
+            with open(path, "w") as f:
+                f.write("earlier output\n")
+        result = run_compare(self.reference, os.path.join(TEMP, "no_such_image.exr"),
+                             "--json", json_path, "--diff", diff_path)
+        self.assertEqual(result.returncode, 1, result.stderr)
+        for path in (json_path, diff_path):
+            with open(path) as f:
+                self.assertEqual(f.read(), "earlier output\n")
+        leftovers = [n for n in os.listdir(TEMP) if n.startswith(".test_exr_compare_keep")]
+        self.assertEqual(leftovers, [])
+        # A target that is not a regular file is refused before any work.
+        result = run_compare(self.reference, self.reference, "--json", "/dev/null")
+        self.assertEqual(result.returncode, 1)
+        self.assertIn("not a regular file", result.stderr)
+
     def test_help(self):
         result = run_compare("--help")
         self.assertEqual(result.returncode, 0)
