@@ -9,7 +9,8 @@
 #     and never the warning that "convergence_estimate" exceeds "tolerance"
 #   -DPEER=<mapper> -DMAX_RMSE=<x> -DMAX_ABS=<x>  zoo-render with the same arguments, compared
 #     by zoo-compare (TEST the peer, REFERENCE zoo-reference); -DPEER_ARGS=<a>::<b> more
-#     arguments for zoo-render alone (e.g. --projection::software)
+#     arguments for zoo-render alone (e.g. --projection::software: the stats must then say that
+#     this projection ran)
 cmake_minimum_required(VERSION 3.19)
 set(_failures "")
 file(REMOVE_RECURSE "${WORKDIR}")
@@ -62,6 +63,19 @@ if (DEFINED PEER)
       --stats peer.json
       --output ""
     WORKING_DIRECTORY "${WORKDIR}" RESULT_VARIABLE _rc2 OUTPUT_VARIABLE _o2 ERROR_VARIABLE _e2)
+  # A projection asked for must be the one that ran (the auto mode, or a context that cannot do
+  # the hardware one, could otherwise swap it in silence and the comparison test the other).
+  list(FIND _peer_args --projection _at)
+  if (_rc2 EQUAL 0 AND _at GREATER -1)
+    math(EXPR _at "${_at} + 1")
+    list(GET _peer_args ${_at} _asked)
+    file(READ "${WORKDIR}/peer.json" _peer_json)
+    string(JSON _used ERROR_VARIABLE _no_zoo GET "${_peer_json}" zoo projection)
+    message("projection asked ${_asked}, used ${_used}")
+    if (NOT _used STREQUAL _asked)
+      string(APPEND _failures "  - zoo-render ran the '${_used}' projection, not '${_asked}'\n")
+    endif ()
+  endif ()
   if (NOT _rc2 EQUAL 0)
     string(APPEND _failures "  - zoo-render --mapper ${PEER} failed: ${_e2}\n")
   else ()
