@@ -15,6 +15,15 @@ vtk_add_test_cxx(ZooVolumeFiltersCxxTests filters_tests
   TestZooMeshCheck.cxx
   TestZooVisibilitySort.cxx)
 vtk_test_cxx_executable(ZooVolumeFiltersCxxTests filters_tests)
+# The decomposition on the large shared meshes: the same test function with --shared, skipped
+# (not passed) when the shared data folder lacks one.
+add_test(NAME ZooVolume::FiltersCxx-TestZooCellDecompositionSharedMeshes
+  COMMAND ZooVolumeFiltersCxxTests TestZooCellDecompositionMeshes --shared
+    -D "${ZOO_TEST_DATA}" -T "${ZOO_TEST_OUTPUT}")
+set_tests_properties(ZooVolume::FiltersCxx-TestZooCellDecompositionSharedMeshes PROPERTIES
+  ENVIRONMENT "ZOO_DATA_DIR=${ZOO_DATA_DIR_ABS}" SKIP_REGULAR_EXPRESSION "ZOO_SKIP:"
+  TIMEOUT 1500)
+
 # TestZooEXRErrors writes the EXR files vtkZooEXRWriter never makes (missing and UINT channels).
 target_link_libraries(ZooVolumeFiltersCxxTests PRIVATE OpenEXR::OpenEXR)
 
@@ -66,6 +75,3 @@ if (ZOO_XVFB_RUN)
     COMMAND "${ZOO_XVFB_RUN}" -a $<TARGET_FILE:ZooXWindowSmoke>)
 endif ()
 
-# The decomposition's dataset test also reads the large shared meshes, from ZOO_DATA_DIR.
-set_property(TEST ZooVolume::FiltersCxx-TestZooCellDecompositionMeshes APPEND PROPERTY
-  ENVIRONMENT "ZOO_DATA_DIR=${ZOO_DATA_DIR_ABS}")

@@ -1,6 +1,7 @@
 // vtkZooCellDecomposition on every shared mesh: the small ones in Testing/Data always, the large
-// ones from the shared data folder (ZOO_DATA_DIR in the environment, else the build's default
-// ../shared/data beside the source tree), each skipped with a clear line when absent. Checks: the
+// ones from the shared data folder with "--shared" (ZOO_DATA_DIR in the environment, else the
+// build's default ../shared/data beside the source tree; ctest reports that test skipped when a
+// mesh is absent: ZooVolume::FiltersCxx-TestZooCellDecompositionSharedMeshes). Checks: the
 // output is face-conforming (no face used thrice, no flipped pair, no quad/triangle mismatch
 // beyond those of the input), the volume is preserved (1e-9 relative, cell volumes with faces
 // triangulated by the lowest-id rule), every output cell is positive; the same with
@@ -173,35 +174,51 @@ void TestMesh(const std::string& path, const std::string& name)
 
 int TestZooCellDecompositionMeshes(int argc, char* argv[])
 {
-  for (const char* file : { "su2_knowles_beam_mixed.vtu", "vtk_post_tet.vtu",
-         "disk_out_ref_hex.vtu", "PentaHexa.vtk", "Quadratic_CylinderQuadratic.vtk" })
+  // "--shared": the large meshes of the shared data folder, as a test of its own that ctest
+  // reports as skipped when one is absent; else the small ones of Testing/Data.
+  bool shared = false;
+  for (int i = 1; i < argc; ++i)
   {
-    char* path = vtkTestUtilities::ExpandDataFileName(argc, argv, file);
-    TestMesh(path, file);
-    delete[] path;
+    shared = shared || std::string(argv[i]) == "--shared";
   }
-  std::string shared;
-  if (const char* env = std::getenv("ZOO_DATA_DIR"))
+  if (!shared)
   {
-    shared = env;
+    for (const char* file : { "su2_knowles_beam_mixed.vtu", "vtk_post_tet.vtu",
+           "disk_out_ref_hex.vtu", "PentaHexa.vtk", "Quadratic_CylinderQuadratic.vtk" })
+    {
+      char* path = vtkTestUtilities::ExpandDataFileName(argc, argv, file);
+      TestMesh(path, file);
+      delete[] path;
+    }
   }
   else
   {
-    char* root = vtkTestUtilities::GetDataRoot(argc, argv);
-    shared = std::string(root) + "/../../../shared/data";
-    delete[] root;
-  }
-  for (const char* file : { "bluntfin_hex.vtu", "bluntfin_tet5.vtu", "comb_hex.vtu",
-         "heating_coil_fluid_mixed.vtu", "lox_post_tet6.vtu" })
-  {
-    const std::string path = shared + "/" + file;
-    if (!std::ifstream(path).good())
+    std::string folder;
+    if (const char* env = std::getenv("ZOO_DATA_DIR"))
     {
-      std::cout << "SKIPPED " << file << ": not found in " << shared
-                << " (set ZOO_DATA_DIR to the shared data folder)\n";
-      continue;
+      folder = env;
     }
-    TestMesh(path, file);
+    else
+    {
+      char* root = vtkTestUtilities::GetDataRoot(argc, argv);
+      folder = std::string(root) + "/../../../shared/data";
+      delete[] root;
+    }
+    const char* files[] = { "bluntfin_hex.vtu", "bluntfin_tet5.vtu", "comb_hex.vtu",
+      "heating_coil_fluid_mixed.vtu", "lox_post_tet6.vtu" };
+    for (const char* file : files)
+    {
+      if (!std::ifstream(folder + "/" + file).good())
+      {
+        std::cout << "ZOO_SKIP: " << file << " is not in " << folder
+                  << " (set ZOO_DATA_DIR to the shared data folder)\n";
+        return EXIT_SUCCESS;
+      }
+    }
+    for (const char* file : files)
+    {
+      TestMesh(folder + "/" + file, file);
+    }
   }
   if (zootest::Failures())
   {
