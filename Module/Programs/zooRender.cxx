@@ -90,20 +90,19 @@ void CheckXDisplay()
   }
   void* x11 = dlopen("libX11.so.6", RTLD_NOW | RTLD_GLOBAL);
   using OpenDisplay = void* (*)(const char*);
-  using CloseDisplay = int (*)(void*);
   auto* open = x11 ? reinterpret_cast<OpenDisplay>(dlsym(x11, "XOpenDisplay")) : nullptr;
-  auto* close = x11 ? reinterpret_cast<CloseDisplay>(dlsym(x11, "XCloseDisplay")) : nullptr;
-  if (!open || !close)
+  if (!open)
   {
     Fail("--window x needs libX11, which cannot be loaded; use --window osmesa");
   }
-  void* connection = open(display);
+  // Kept open for the life of the process, never closed: an X server that resets when its last
+  // client leaves (Xvfb without -noreset) would refuse VTK's own connection made right after.
+  static void* connection = open(display);
   if (!connection)
   {
     Fail(std::string("--window x: cannot open the X display '") + display +
       "' (no X server there, or access refused); use --window osmesa");
   }
-  close(connection);
 }
 
 void ReexecWithOSMesaFirst(char* argv[])

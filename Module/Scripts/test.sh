@@ -10,10 +10,9 @@ if [ "${ZOO_WITH_PARAVIEW:-1}" != 0 ]; then
 fi
 (cd build && env -u DISPLAY ctest --output-on-failure -j "$(nproc)" "$@")
 if [ "${ZOO_WITH_PARAVIEW:-1}" != 0 ]; then
-  # One private Xvfb for the whole plugin suite (Debian's ParaView is X-only); a server per test
-  # occasionally refused its first connection here. A plugin test that fails is run once more:
-  # one failure in about 20 suite runs here (input-no-scalars, once) has not been explained yet
-  # (see Documents/paraview-plugin.md); a test failing twice fails the job.
-  (cd build-paraview && env -u DISPLAY xvfb-run -a -s "-screen 0 1280x1024x24" \
-    ctest --output-on-failure --repeat until-pass:2 "$@")
+  # One private Xvfb for the whole plugin suite (Debian's ParaView is X-only), with -noreset: an
+  # Xvfb that resets when its last client leaves refuses the next one meanwhile ("bad X server
+  # connection"; see Module/ParaViewPlugin/Testing/zoo_with_display.sh). No test is retried.
+  (cd build-paraview && env -u DISPLAY xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" \
+    ctest --output-on-failure "$@")
 fi

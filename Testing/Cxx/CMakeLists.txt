@@ -72,6 +72,6 @@ if (ZOO_XVFB_RUN)
     VTK::RenderingOpenGL2 VTK::FiltersSources VTK::InteractionStyle)
   vtk_module_autoinit(TARGETS ZooXWindowSmoke MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
   add_test(NAME ZooVolume::RenderingCxx-XWindowSmoke
-    COMMAND "${ZOO_XVFB_RUN}" -a $<TARGET_FILE:ZooXWindowSmoke>)
+    COMMAND "${ZOO_XVFB_RUN}" -a -s "-screen 0 1280x1024x24 -noreset" $<TARGET_FILE:ZooXWindowSmoke>)
 endif ()
 

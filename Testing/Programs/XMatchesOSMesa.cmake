@@ -8,7 +8,8 @@ execute_process(COMMAND env -u DISPLAY "${ZOO_RENDER}" ${common} --exr "${WORK_D
 if (NOT rc EQUAL 0)
   message(FATAL_ERROR "zoo-render --window osmesa failed (${rc})")
 endif ()
-execute_process(COMMAND "${XVFB_RUN}" -a "${ZOO_RENDER}" --window x ${common}
+execute_process(COMMAND "${XVFB_RUN}" -a -s "-screen 0 1280x1024x24 -noreset"
+    "${ZOO_RENDER}" --window x ${common}
   --exr "${WORK_DIR}/x.exr" --output "${WORK_DIR}/x.png" --stats "${WORK_DIR}/x.json"
   RESULT_VARIABLE rc)
 if (NOT rc EQUAL 0)

@@ -31,9 +31,8 @@ function (zoo_add_paraview_test name)
     COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/zoo_with_display.sh" ${_zoo_COMMAND})
   set_tests_properties("${_zoo_test}" PROPERTIES
     ENVIRONMENT "PYTHONPATH=${ZOO_PYTHON3_PARAVIEW_ROOT}/usr/lib/python3/dist-packages"
-    # One test at a time: with DISPLAY unset each starts its own Xvfb, and a server starting
-    # while the last one shuts down was seen to refuse connections ("bad X server connection");
-    # test.sh therefore runs the whole suite under one Xvfb.
+    # One test at a time: each is heavy (pvbatch, MPI ranks), and with DISPLAY unset each
+    # starts its own Xvfb (zoo_with_display.sh); test.sh runs the whole suite under one.
     RESOURCE_LOCK xvfb
     TIMEOUT 300
     FAIL_REGULAR_EXPRESSION "FAIL:|Segmentation fault|SIGSEGV")

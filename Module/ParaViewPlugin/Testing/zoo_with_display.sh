@@ -1,21 +1,15 @@
 #!/bin/sh
 # Runs its arguments with an X display (Debian's ParaView is X-only): the one in DISPLAY when
 # there is one (Module/Scripts/test.sh runs the whole plugin suite under one Xvfb), else a
-# private Xvfb through xvfb-run -a. The shared Xvfb now and then refuses a connection ("bad X
-# server connection", seen twice in a row for one test in about 40 suite runs): the command then
-# runs once more on a private Xvfb. Its output is shown as it comes (and kept to look for that).
+# private Xvfb through xvfb-run -a.
+#
+# Every Xvfb here runs with -noreset. Without it the server resets whenever its last client
+# disconnects and refuses connections while it does: a client connecting then fails with VTK's
+# "bad X server connection". ParaView opens and closes the display before it opens it for good,
+# and the ranks of an MPI run and successive tests come and go, so that race hit about one test
+# run in five. Measured here (2026-12-22): two processes opening and closing a display 300 times
+# each, 93 of 600 connections refused without -noreset, none with it.
 if [ -z "$DISPLAY" ]; then
-  exec xvfb-run -a "$@"
+  exec xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" "$@"
 fi
-log=$(mktemp)
-status=$(mktemp)
-trap 'rm -f "$log" "$status"' EXIT
-{ "$@" 2>&1; echo $? > "$status"; } | tee "$log"
-rc=$(cat "$status")
-if [ "$rc" -ne 0 ] && grep -q "bad X server connection" "$log"; then
-  echo "zoo_with_display.sh: the shared X display refused the connection; again on a private Xvfb"
-  unset DISPLAY
-  xvfb-run -a "$@"
-  exit $?
-fi
-exit "$rc"
+exec "$@"

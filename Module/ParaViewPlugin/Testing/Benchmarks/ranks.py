@@ -57,7 +57,8 @@ def main():
                         "--tf", tf, "--size", "%dx%d" % (args.size, args.size), "--output", "",
                         "--exr", "", "--stats", stats], check=True, stdout=subprocess.DEVNULL)
         for ranks in (1, 2):
-            command = ["xvfb-run", "-a"]
+            # -noreset: see zoo_with_display.sh
+            command = ["xvfb-run", "-a", "-s", "-screen 0 1280x1024x24 -noreset"]
             if ranks > 1:
                 command += ["mpirun", "-np", str(ranks), "--allow-run-as-root",
                             "--oversubscribe", "-x", "DISPLAY", "-x", "XAUTHORITY",
