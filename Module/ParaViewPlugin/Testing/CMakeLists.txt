@@ -110,6 +110,13 @@ foreach (_zoo_case IN ITEMS no-scalars cell-scalars multiblock ghost-cells)
       --camera "${_zoo_out}/view-mixed/zoo-render.json"
     FIXTURES_REQUIRED zoo_view_mixed)
 endforeach ()
+# A malformed grid (a point id out of range) on one rank only: ParaView's own redistribution
+# of a parallel run reads the cells before the mapper can check them.
+zoo_add_paraview_test(input-malformed
+  COMMAND "${ZOO_PVBATCH}" "${_zoo_script}" --plugin "${_zoo_plugin}" --case malformed
+    --out "${_zoo_out}/input" --input "${_zoo_mixed}" --tf "${_zoo_tf}"
+    --camera "${_zoo_out}/view-mixed/zoo-render.json"
+  FIXTURES_REQUIRED zoo_view_mixed)
 zoo_add_paraview_test(input-multiblock-missing-array
   COMMAND "${ZOO_PVBATCH}" "${_zoo_script}" --plugin "${_zoo_plugin}"
     --case multiblock-missing-array --out "${_zoo_out}/input" --input "${_zoo_mixed}"

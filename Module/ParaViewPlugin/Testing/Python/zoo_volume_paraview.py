@@ -322,6 +322,13 @@ def case_bad_input(args):
         if args.case == "multiblock":
             second.Transform.Translate = [0.0, 0.0, 1.5]
         source = GroupDatasets(Input=[source, second])
+    elif args.case == "malformed":
+        # One point id of one cell past the last point (a corrupt file, a buggy filter): the
+        # mapper's mesh check refuses the grid with a message, nothing is drawn, pvbatch lives.
+        source = ProgrammableFilter(Input=source)
+        source.Script = ("out = self.GetOutput(); out.DeepCopy(self.GetInput())\n"
+                         "ids = out.GetCells().GetConnectivityArray()\n"
+                         "ids.SetValue(ids.GetNumberOfValues() // 2, out.GetNumberOfPoints() + 5)")
     elif args.case == "ghost-cells":
         # Mark every other cell as a duplicate (ghost) cell: the mapper must not draw those.
         source = ProgrammableFilter(Input=source)
@@ -360,12 +367,14 @@ def case_bad_input(args):
     print("%s (%d ranks): mapper input %d cells on all ranks (file %d), non-black fraction %.4f"
           % (args.case, size, cells, file_cells, covered))
     text = messages.GetOutput()
-    if args.case in ("no-scalars", "multiblock-missing-array"):
+    if args.case in ("no-scalars", "multiblock-missing-array", "malformed"):
         print("messages: %s" % text.strip().replace("\n", " | ")[:400])
         if covered > 0.0:
-            fail("%s: an input without the scalars drew something" % args.case)
-        expected = ("no array is selected" if args.case == "no-scalars"
-                    else 'array "%s" is missing from the merged grid' % args.array)
+            fail("%s: an input the mapper refuses drew something" % args.case)
+        expected = {"no-scalars": "no array is selected",
+                    "multiblock-missing-array":
+                        'array "%s" is missing from the merged grid' % args.array,
+                    "malformed": "outside [0, "}[args.case]
         if expected not in text:
             fail("%s: no clear message (expected one with '%s')" % (args.case, expected))
     elif args.case == "ghost-cells":
