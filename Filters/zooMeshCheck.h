@@ -275,14 +275,6 @@ void ScanGrid(vtkUnstructuredGrid* grid, const Id* offsets, vtkIdType offsetsSiz
     check.ArrayProblem = "the offsets run past the connectivity";
     return;
   }
-  for (vtkIdType c = 0; c < numCells; ++c)
-  {
-    if (offsets[c + 1] < offsets[c])
-    {
-      check.ArrayProblem = "the offsets decrease at cell " + std::to_string(c);
-      return;
-    }
-  }
   vtkIdTypeArray* facesArray = grid->GetFaces();
   vtkIdTypeArray* locationsArray = grid->GetFaceLocations();
   const vtkIdType* faces = facesArray ? facesArray->GetPointer(0) : nullptr;
@@ -308,13 +300,11 @@ void ScanGrid(vtkUnstructuredGrid* grid, const Id* offsets, vtkIdType offsetsSiz
   };
   static const Table table;
   vtkSMPThreadLocal<char> anyBad;
+  // Decreasing offsets need no pass of their own: a cell whose offsets decrease has a negative
+  // size, which no type allows, so this pass flags it; until the slow pass has looked, the ids
+  // read are only those inside the connectivity array.
   vtkSMPTools::For(0, numCells, [&](vtkIdType begin, vtkIdType end) {
     bool bad = false;
-    Id low = 0, high = 0;
-    if (offsets[end] > offsets[begin])
-    {
-      low = high = connectivity[offsets[begin]];
-    }
     for (vtkIdType c = begin; c < end; ++c)
     {
       const vtkIdType n = static_cast<vtkIdType>(offsets[c + 1] - offsets[c]);
@@ -322,12 +312,16 @@ void ScanGrid(vtkUnstructuredGrid* grid, const Id* offsets, vtkIdType offsetsSiz
       bad |= fixed >= 0 ? n != fixed : (fixed == -2 || n < table.Minimum[types[c]]);
       bad |= types[c] == VTK_POLYHEDRON;
     }
-    for (vtkIdType k = offsets[begin]; k < static_cast<vtkIdType>(offsets[end]); ++k)
+    const vtkIdType first = std::max<vtkIdType>(0, offsets[begin]);
+    const vtkIdType last = std::min<vtkIdType>(connectivitySize, offsets[end]);
+    Id low = first < last ? connectivity[first] : 0;
+    Id high = low;
+    for (vtkIdType k = first; k < last; ++k)
     {
       low = std::min(low, connectivity[k]);
       high = std::max(high, connectivity[k]);
     }
-    bad |= offsets[end] > offsets[begin] &&
+    bad |= first < last &&
       (static_cast<vtkIdType>(low) < 0 || static_cast<vtkIdType>(high) >= numPoints);
     anyBad.Local() |= bad;
   });
@@ -339,6 +333,14 @@ void ScanGrid(vtkUnstructuredGrid* grid, const Id* offsets, vtkIdType offsetsSiz
   if (!suspect)
   {
     return; // polyhedra are always looked at below: their streams need the full pass
+  }
+  for (vtkIdType c = 0; c < numCells; ++c)
+  {
+    if (offsets[c + 1] < offsets[c])
+    {
+      check.ArrayProblem = "the offsets decrease at cell " + std::to_string(c);
+      return;
+    }
   }
   vtkSMPThreadLocal<CellScan> scans;
   vtkSMPTools::For(0, numCells, [&](vtkIdType begin, vtkIdType end) {

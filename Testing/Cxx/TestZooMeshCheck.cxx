@@ -231,6 +231,16 @@ void TestLongerConnectivity()
   ZOO_CHECK(zoo::CheckMesh(g).Describe().find("the offsets run past the connectivity") !=
       std::string::npos,
     "offsets past the connectivity: refused (" + zoo::CheckMesh(g).Describe() + ")");
+  // Offsets that decrease inside the array, to below zero and beyond its end: refused, and
+  // nothing is read outside the connectivity on the way (the sanitizer build would say).
+  for (vtkIdType wild : { vtkIdType(-6), vtkIdType(9), vtkIdType(1) << 40 })
+  {
+    offsets->SetValue(1, wild);
+    offsets->SetValue(2, 8);
+    ZOO_CHECK(zoo::CheckMesh(g).Describe().find("the offsets decrease at cell") !=
+        std::string::npos,
+      "offset " + std::to_string(wild) + ": refused (" + zoo::CheckMesh(g).Describe() + ")");
+  }
 }
 
 void TestNoPointsAndNull()
