@@ -24,6 +24,33 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
 set(CMAKE_INSTALL_RPATH "\$ORIGIN/../${CMAKE_INSTALL_LIBDIR};\$ORIGIN/../../..")
 
 option(ZOO_WRAP_PYTHON "Build the Python package zoovolume" ON)
+
+# AddressSanitizer + UndefinedBehaviorSanitizer over all of ZooVolume (Module/Scripts/test.sh
+# builds build-asan with it and runs the C++ and program tests there). Any undefined behaviour
+# aborts (no recovery), so a test that meets it fails. VTK, Mesa and Python are not instrumented:
+# the Python package is left out (a Python that does not load the ASan runtime first cannot import
+# it) and Testing/Sanitizers/ holds the options and the suppressions of their leaks.
+option(ZOO_ENABLE_SANITIZERS "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if (ZOO_ENABLE_SANITIZERS)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+    -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+  # For the tests whose leaks lie in libraries that cannot be suppressed by name: those that draw
+  # through X (Mesa's GLX driver is unloaded before LeakSanitizer looks at exit) and those that
+  # read files VTK's readers leak on (Testing/Sanitizers/lsan.supp says why). Leak detection is
+  # off for those alone; memory errors and undefined behaviour are still checked.
+  set(ZOO_SANITIZERS_NO_LEAKS_ENVIRONMENT
+    "ASAN_OPTIONS=detect_leaks=0:verify_asan_link_order=0:abort_on_error=1")
+endif ()
+# The libFuzzer harnesses of Testing/Fuzz (Clang only): every object gets libFuzzer's coverage
+# instrumentation; the harnesses link its driver. test.sh builds build-asan with both options.
+option(ZOO_ENABLE_FUZZING "Build the libFuzzer harnesses (Testing/Fuzz; needs Clang)" OFF)
+if (ZOO_ENABLE_FUZZING)
+  if (NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "ZOO_ENABLE_FUZZING needs Clang (configure with CC=clang CXX=clang++)")
+  endif ()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif ()
 set(ZOO_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" CACHE PATH
   "Folder holding the large shared meshes (tests that need one report when it is absent)")
 

@@ -30,6 +30,9 @@ if (TARGET ZooVolume::FiltersTetGen)
   add_subdirectory(TetGen)
 endif ()
 add_subdirectory(Benchmarks)
+if (ZOO_ENABLE_FUZZING)
+  add_subdirectory(Fuzz)
+endif ()
 
 # The installed package, consumed by a separate project (Examples/) and by Python.
 add_test(NAME ZooVolume::Install-FindPackageAndPython

@@ -9,6 +9,10 @@ set_target_properties(ZooVolumeOSMesaPreload PROPERTIES
   SOVERSION 1
   C_VISIBILITY_PRESET default)
 target_link_libraries(ZooVolumeOSMesaPreload PRIVATE "-Wl,--no-as-needed" "${ZOO_OSMESA_LIBRARY}")
+# Never instrumented (ZOO_ENABLE_SANITIZERS, ZOO_ENABLE_FUZZING): zoo-render puts it in
+# LD_PRELOAD, which every child inherits (the sanitizers' own symbolizer among them), and a child
+# without the sanitizer runtime cannot load an instrumented library.
+set_target_properties(ZooVolumeOSMesaPreload PROPERTIES COMPILE_OPTIONS "" LINK_OPTIONS "")
 install(TARGETS ZooVolumeOSMesaPreload EXPORT ZooVolumeOSMesa
   LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}")
 install(EXPORT ZooVolumeOSMesa NAMESPACE ZooVolume::

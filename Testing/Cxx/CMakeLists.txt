@@ -73,5 +73,9 @@ if (ZOO_XVFB_RUN)
   vtk_module_autoinit(TARGETS ZooXWindowSmoke MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
   add_test(NAME ZooVolume::RenderingCxx-XWindowSmoke
     COMMAND "${ZOO_XVFB_RUN}" -a -s "-screen 0 1280x1024x24 -noreset" $<TARGET_FILE:ZooXWindowSmoke>)
+  if (ZOO_ENABLE_SANITIZERS)
+    set_property(TEST ZooVolume::RenderingCxx-XWindowSmoke APPEND PROPERTY ENVIRONMENT
+      "${ZOO_SANITIZERS_NO_LEAKS_ENVIRONMENT}")
+  endif ()
 endif ()
 

@@ -31,8 +31,9 @@
 int TestZooCaptureVolume(int argc, char* argv[])
 {
   char* meshPath = vtkTestUtilities::ExpandDataFileName(argc, argv, "vtk_post_tet.vtu");
-  const std::string temp =
-    vtkTestUtilities::GetArgOrEnvOrDefault("-T", argc, argv, "VTK_TEMP_DIR", ".");
+  char* tempDir = vtkTestUtilities::GetArgOrEnvOrDefault("-T", argc, argv, "VTK_TEMP_DIR", ".");
+  const std::string temp = tempDir;
+  delete[] tempDir;
   vtkNew<vtkXMLUnstructuredGridReader> reader;
   reader->SetFileName(meshPath);
   delete[] meshPath;

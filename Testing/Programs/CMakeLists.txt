@@ -299,6 +299,10 @@ if (ZOO_XVFB_RUN)
       "-DWORK_DIR=${CMAKE_BINARY_DIR}/Testing/Temporary/x-matches-osmesa"
       "-DINPUT=${ZOO_TEST_DATA}/vtk_post_tet.vtu"
       -P "${CMAKE_CURRENT_SOURCE_DIR}/XMatchesOSMesa.cmake")
+  if (ZOO_ENABLE_SANITIZERS)
+    set_property(TEST ZooVolume::Programs-zoo-render-XMatchesOSMesa APPEND PROPERTY ENVIRONMENT
+      "${ZOO_SANITIZERS_NO_LEAKS_ENVIRONMENT}")
+  endif ()
 endif ()
 
 # A peer that crashes inside VTK (partial pre-integration on a slab seen head-on, where every side

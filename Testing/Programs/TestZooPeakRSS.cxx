@@ -1,5 +1,5 @@
 // zooProgramReport's memory figures across a reset of the high-water mark: after a block of
-// 96 MiB is touched and freed and the mark is reset, PeakRSSMegabytes still reports the
+// 96 MiB is mapped, touched and unmapped and the mark is reset, PeakRSSMegabytes still reports the
 // process's peak so far (the block included), while RSSHighWaterMegabytes reports only what
 // followed the reset. Exit 77 (skipped) where the kernel cannot reset the mark.
 #include "zooProgramReport.h"
@@ -7,12 +7,16 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include <sys/mman.h>
+
 int main()
 {
   const std::size_t bytes = std::size_t(96) << 20;
   {
-    // malloc serves a block this large by mmap, so free gives it back to the system.
-    char* block = static_cast<char*>(std::malloc(bytes));
+    // Mapped and unmapped directly, so that the pages go back to the system at once (free may
+    // keep them: AddressSanitizer's quarantine does).
+    void* mapped = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    char* block = mapped == MAP_FAILED ? nullptr : static_cast<char*>(mapped);
     if (!block)
     {
       std::puts("TestZooPeakRSS: could not allocate 96 MiB");
@@ -26,7 +30,7 @@ int main()
     }
     std::printf("with the block: resident %.1f MiB, high-water %.1f MiB\n",
       zoo::CurrentRSSMegabytes(), zoo::RSSHighWaterMegabytes());
-    std::free(block);
+    munmap(block, bytes);
   }
   const double peakWithBlock = zoo::PeakRSSMegabytes();
   if (!zoo::ResetRSSHighWater())

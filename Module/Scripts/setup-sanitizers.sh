@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# The second configuration of the test job: installs what is missing of Debian's Clang and its
+# libFuzzer runtime, then configures and builds ZooVolume in ./build-asan with Clang,
+# AddressSanitizer + UndefinedBehaviorSanitizer (ZOO_ENABLE_SANITIZERS) and the libFuzzer
+# harnesses (ZOO_ENABLE_FUZZING), without the Python package (see CMakeLists.txt). Run after
+# setup.sh. Idempotent.
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+
+packages=(clang libclang-rt-14-dev)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "zoovolume: installing ${missing[*]}"
+  sudo_cmd=()
+  [ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
+  "${sudo_cmd[@]}" apt-get update -q
+  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends \
+    "${missing[@]}"
+fi
+
+if [ ! -f build-asan/build.ninja ]; then
+  CC=clang CXX=clang++ cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DZOO_ENABLE_SANITIZERS=ON -DZOO_ENABLE_FUZZING=ON -DZOO_WRAP_PYTHON=OFF
+fi
+cmake --build build-asan -j "$(nproc)"
