@@ -16,8 +16,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <exception>
 #include <fstream>
 #include <iostream>
+#include <new>
 #include <sstream>
 #include <string>
 
@@ -100,6 +102,9 @@ char CrashMessage[512] = "zoo: error: crashed\n";
 
 std::atomic_flag CrashReported = ATOMIC_FLAG_INIT;
 
+// What the program was doing (ReportCrashesAs), for an exception nothing caught.
+char CrashStage[256] = "running";
+
 extern "C" void ZooOnCrash(int signal)
 {
   if (CrashReported.test_and_set())
@@ -117,6 +122,53 @@ extern "C" void ZooOnCrash(int signal)
   }
   _exit(128 + signal);
 }
+
+// An exception nothing caught (VTK's readers let std::bad_alloc through when a file asks for
+// more memory than there is): one error line and exit status 1, like every other error, instead
+// of std::terminate's abort. Written from fixed buffers: after bad_alloc nothing may allocate.
+void ZooOnTerminate()
+{
+  char message[768];
+  const char* what = "an exception nothing caught";
+  try
+  {
+    if (std::exception_ptr thrown = std::current_exception())
+    {
+      std::rethrow_exception(thrown);
+    }
+  }
+  catch (const std::bad_alloc&)
+  {
+    what = nullptr;
+  }
+  catch (const std::exception& e)
+  {
+    what = e.what();
+  }
+  catch (...)
+  {
+  }
+  if (what)
+  {
+    std::snprintf(message, sizeof(message), "%s: error: %s while %s\n", ProgramName.c_str(),
+      what, CrashStage);
+  }
+  else
+  {
+    std::snprintf(message, sizeof(message),
+      "%s: error: out of memory while %s (more than this machine can give was asked for)\n",
+      ProgramName.c_str(), CrashStage);
+  }
+  if (!CrashReported.test_and_set())
+  {
+    zoo::DiscardStagedOutputs();
+    if (write(STDERR_FILENO, message, std::strlen(message)) < 0)
+    {
+      // nothing more can be done
+    }
+  }
+  _exit(1);
+}
 }
 
 namespace zoo
@@ -125,6 +177,7 @@ void SetProgramName(const std::string& name)
 {
   ProgramName = name;
   std::snprintf(CrashMessage, sizeof(CrashMessage), "%s: error: crashed\n", name.c_str());
+  std::set_terminate(ZooOnTerminate);
 }
 
 void CaptureVTKMessages()
@@ -229,9 +282,20 @@ void ReportCrashesAs(const std::string& stage)
   std::snprintf(CrashMessage, sizeof(CrashMessage),
     "%s: error: crashed (fatal signal) while %s (a fault inside VTK)\n", ProgramName.c_str(),
     stage.c_str());
+  std::snprintf(CrashStage, sizeof(CrashStage), "%s", stage.c_str());
+  std::set_terminate(ZooOnTerminate);
   for (int signal : { SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT })
   {
     std::signal(signal, ZooOnCrash);
+  }
+}
+
+void StopReportingCrashes()
+{
+  std::snprintf(CrashStage, sizeof(CrashStage), "running");
+  for (int signal : { SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT })
+  {
+    std::signal(signal, SIG_DFL);
   }
 }
 

@@ -39,8 +39,13 @@ std::string LastVTKError(const std::string& fallback);
 // VTK warnings become the program's warnings (each distinct one once).
 void FlushVTKWarnings();
 
-// From now on a fatal signal prints "crashed (fatal signal) while <stage>" as the program's error.
+// From now on a fatal signal prints "crashed (fatal signal) while <stage>" as the program's error,
+// and an exception nothing caught "<what> while <stage>" (std::bad_alloc: "out of memory while
+// <stage>"), exit status 1 (SetProgramName installs the latter, "while running").
 void ReportCrashesAs(const std::string& stage);
+
+// Fatal signals are the system's again, and uncaught exceptions are said to happen "while running".
+void StopReportingCrashes();
 
 // `text` as a JSON string, quotes included (", \ and control characters escaped), for the
 // programs that write their JSON by hand.

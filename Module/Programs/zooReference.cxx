@@ -205,7 +205,9 @@ int main(int argc, char* argv[])
   }
 
   // --- input ---
+  zoo::ReportCrashesAs("reading the input");
   const zoo::MeshInput input = zoo::ReadMeshInput(options.Input, "zoo-reference");
+  zoo::StopReportingCrashes();
   vtkUnstructuredGrid* grid = input.Grid;
   vtkIdType unsupported = 0;
   std::string unsupportedTypes;

@@ -181,7 +181,9 @@ int main(int argc, char* argv[])
   }
 
   // --- input, decomposed into convex cells with planar faces ---
+  zoo::ReportCrashesAs("reading the input");
   const zoo::MeshInput input = zoo::ReadMeshInput(options.Input, "zoo-sortcheck");
+  zoo::StopReportingCrashes();
   vtkNew<vtkZooCellDecomposition> decomposition;
   decomposition->SetInputData(input.Grid);
   decomposition->Update();

@@ -188,6 +188,32 @@ zoo_render_test(CorruptVTK EXPECT failure ARGS --input "${_zoo_bad}/corrupt.vtk"
   CHECKS "-DEXPECT_STDERR=${_e}cannot read input file .*corrupt.vtk.: not a legacy VTK file")
 zoo_render_test(TruncatedVTK EXPECT failure ARGS --input "${_zoo_bad}/truncated.vtk"
   CHECKS "-DEXPECT_STDERR=${_e}.*truncated.vtk.* (is empty|cannot read)")
+# Found by the fuzz harness FuzzMesh (RELIABILITY.md): polyhedron faces whose compressed data is
+# broken. VTK's XML reader leaks what it had allocated, hence no leak check in the sanitizer build.
+zoo_render_test(FuzzFacesZlibError EXPECT failure
+  ARGS --input "${CMAKE_CURRENT_SOURCE_DIR}/../Fuzz/Regressions/FuzzMesh/faces_zlib_error.vtu"
+  CHECKS "-DEXPECT_STDERR=${_e}cannot read input file .*faces_zlib_error.vtu.: .*Zlib error")
+if (ZOO_ENABLE_SANITIZERS)
+  set_property(TEST ZooVolume::Programs-zoo-render-FuzzFacesZlibError APPEND PROPERTY ENVIRONMENT
+    "${ZOO_SANITIZERS_NO_LEAKS_ENVIRONMENT}")
+endif ()
+# Two more of FuzzMesh's findings, faults of VTK 9.1's readers (RELIABILITY.md): a legacy cell
+# count running past its CELLS section (read beyond by the reader; AddressSanitizer stops there,
+# hence not in that build), and an XML compression header asking for 6 GB, given 4 GB of address
+# space: std::bad_alloc from inside the reader becomes the program's one error line.
+if (NOT ZOO_ENABLE_SANITIZERS)
+  zoo_render_test(FuzzLegacyCellsOverrun EXPECT failure
+    ARGS --input "${_zoo_bad}/fuzz/legacy_cells_overrun.vtk"
+    CHECKS "-DEXPECT_STDERR=${_e}.*legacy_cells_overrun.vtk.* (is empty|cannot read)")
+  add_test(NAME ZooVolume::Programs-zoo-render-FuzzOutOfMemory
+    COMMAND bash -c "ulimit -v 4000000 && exec \"$0\" \"$@\"" $<TARGET_FILE:zoo-render>
+      --input "${_zoo_bad}/fuzz/xml_compression_header_huge.vtu" --size 32x32 --output ""
+      --exr "" --stats "")
+  set_tests_properties(ZooVolume::Programs-zoo-render-FuzzOutOfMemory PROPERTIES
+    ENVIRONMENT "DISPLAY="
+    PASS_REGULAR_EXPRESSION "zoo-render: error: out of memory while reading the input"
+    FAIL_REGULAR_EXPRESSION "terminate called|crashed")
+endif ()
 zoo_render_test(UnsupportedExtension EXPECT failure ARGS --input "${_zoo_bad}/tf_bad_syntax.json"
   CHECKS "-DEXPECT_STDERR=${_e}input file .* has an unsupported extension")
 zoo_render_test(EmptyMesh EXPECT failure ARGS --input "${_zoo_bad}/empty.vtk"
