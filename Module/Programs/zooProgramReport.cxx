@@ -129,11 +129,12 @@ extern "C" void ZooOnCrash(int signal)
 void ZooOnTerminate()
 {
   char message[768];
-  const char* what = "an exception nothing caught";
+  const char* what = "std::terminate was called without an exception";
   try
   {
     if (std::exception_ptr thrown = std::current_exception())
     {
+      what = "an exception nothing caught";
       std::rethrow_exception(thrown);
     }
   }
