@@ -31,6 +31,7 @@
 #include <cmath>
 #include <sstream>
 #include <string>
+#include <type_traits>
 
 namespace zoo
 {
@@ -300,14 +301,19 @@ void ScanGrid(vtkUnstructuredGrid* grid, const Id* offsets, vtkIdType offsetsSiz
   };
   static const Table table;
   vtkSMPThreadLocal<char> anyBad;
-  // Decreasing offsets need no pass of their own: a cell whose offsets decrease has a negative
-  // size, which no type allows, so this pass flags it; until the slow pass has looked, the ids
-  // read are only those inside the connectivity array.
+  // Decreasing offsets are flagged here, in the same parallel pass (the slow pass then names the
+  // first); until they are known not to decrease, sizes are taken in unsigned arithmetic (no
+  // overflow whatever the offsets hold) and only ids inside the connectivity array are read.
+  using Unsigned = typename std::make_unsigned<Id>::type;
   vtkSMPTools::For(0, numCells, [&](vtkIdType begin, vtkIdType end) {
     bool bad = false;
     for (vtkIdType c = begin; c < end; ++c)
     {
-      const vtkIdType n = static_cast<vtkIdType>(offsets[c + 1] - offsets[c]);
+      bad |= offsets[c + 1] < offsets[c];
+      const Unsigned size = static_cast<Unsigned>(
+        static_cast<Unsigned>(offsets[c + 1]) - static_cast<Unsigned>(offsets[c]));
+      const vtkIdType n =
+        size > static_cast<Unsigned>(VTK_ID_MAX) ? VTK_ID_MAX : static_cast<vtkIdType>(size);
       const int fixed = table.Fixed[types[c]];
       bad |= fixed >= 0 ? n != fixed : (fixed == -2 || n < table.Minimum[types[c]]);
       bad |= types[c] == VTK_POLYHEDRON;

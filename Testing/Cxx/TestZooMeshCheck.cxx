@@ -1,13 +1,16 @@
 // The one mesh validation (zooMeshCheck.h, vtkZooCellDecomposition::CheckMesh) on hand-made
 // malformed meshes: point ids beyond the points, negative and near 2^31; a cell whose size
 // disagrees with its type; a type that is not a VTK cell type; polyhedra without, or with a
-// broken, face stream; non-finite coordinates; 32-bit cell storage; several bad cells counted.
+// broken, face stream; non-finite coordinates; 32-bit cell storage; several bad cells counted;
+// wild offsets in many chunks of the parallel pass.
 // Each is refused by the decomposition (one error naming the first bad cell, no output) and by
 // the sort (no order) without reading out of bounds, and a well-formed mesh passes.
 
 #include "vtkCellArray.h"
 #include "vtkCommand.h"
 #include "vtkIdTypeArray.h"
+#include "vtkTypeInt32Array.h"
+#include "vtkTypeInt64Array.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
 #include "vtkUnsignedCharArray.h"
@@ -279,6 +282,80 @@ void TestStorage32()
 }
 }
 
+// Many tetrahedra (so that the parallel pass cuts them into many chunks) with offsets set to wild
+// values at many places, chunk boundaries among them: below zero, far beyond the connectivity,
+// and the extremes of the storage type, whose differences overflow. Each is refused as
+// decreasing offsets, and nothing outside the arrays is read (the sanitizer build checks that).
+template <typename Array, typename Value>
+void ExpectWildOffsetsRefused(const char* storage, Value wild)
+{
+  const vtkIdType n = 200000;
+  vtkSmartPointer<vtkUnstructuredGrid> g = Mesh();
+  vtkNew<Array> offsets, connectivity;
+  offsets->SetNumberOfValues(n + 1);
+  connectivity->SetNumberOfValues(4 * n);
+  for (vtkIdType c = 0; c <= n; ++c)
+  {
+    offsets->SetValue(c, static_cast<Value>(4 * c));
+  }
+  for (vtkIdType k = 0; k < 4 * n; ++k)
+  {
+    connectivity->SetValue(k, static_cast<Value>(k % 4));
+  }
+  vtkNew<vtkCellArray> cells;
+  cells->SetData(offsets, connectivity);
+  vtkNew<vtkUnsignedCharArray> types;
+  types->SetNumberOfValues(n);
+  types->FillValue(VTK_TETRA);
+  g->SetCells(types, cells);
+  ZOO_CHECK(zoo::CheckMesh(g).Valid(), std::string(storage) + ": the untouched grid is well formed");
+  for (vtkIdType c = 997; c < n; c += 997)
+  {
+    offsets->SetValue(c, wild);
+  }
+  const std::string said = zoo::CheckMesh(g).Describe();
+  ZOO_CHECK(said.find("the offsets decrease at cell 99") != std::string::npos,
+    std::string(storage) + " offsets set to " + std::to_string(static_cast<long long>(wild)) +
+      ": refused at the first (" + said + ")");
+}
+
+void TestWildOffsets()
+{
+  for (vtkTypeInt64 wild : { vtkTypeInt64(-6), vtkTypeInt64(1) << 40, VTK_TYPE_INT64_MAX,
+         VTK_TYPE_INT64_MIN })
+  {
+    ExpectWildOffsetsRefused<vtkTypeInt64Array>("64-bit", wild);
+  }
+  for (vtkTypeInt32 wild : { vtkTypeInt32(-6), VTK_TYPE_INT32_MAX, VTK_TYPE_INT32_MIN })
+  {
+    ExpectWildOffsetsRefused<vtkTypeInt32Array>("32-bit", wild);
+  }
+  // Offsets whose differences wrap to sizes the types allow (a polygon of 2^63 - 3 points, a
+  // hexahedron of 8, ...): decreasing, so refused all the same.
+  vtkSmartPointer<vtkUnstructuredGrid> g = Mesh();
+  vtkNew<vtkTypeInt64Array> offsets, connectivity;
+  for (vtkTypeInt64 v : { vtkTypeInt64(0), VTK_TYPE_INT64_MAX - 3, VTK_TYPE_INT64_MIN + 4,
+         vtkTypeInt64(-10), vtkTypeInt64(8) })
+  {
+    offsets->InsertNextValue(v);
+  }
+  for (vtkTypeInt64 v = 0; v < 8; ++v)
+  {
+    connectivity->InsertNextValue(v % 5);
+  }
+  vtkNew<vtkCellArray> cells;
+  cells->SetData(offsets, connectivity);
+  vtkNew<vtkUnsignedCharArray> types;
+  for (unsigned char t : { VTK_POLYGON, VTK_HEXAHEDRON, VTK_POLYGON, VTK_POLYGON })
+  {
+    types->InsertNextValue(t);
+  }
+  g->SetCells(types, cells);
+  ZOO_CHECK(zoo::CheckMesh(g).Describe().find("the offsets decrease at cell 1") !=
+      std::string::npos,
+    "offsets wrapping to allowed sizes: refused (" + zoo::CheckMesh(g).Describe() + ")");
+}
+
 int TestZooMeshCheck(int, char*[])
 {
   TestWellFormed();
@@ -289,6 +366,7 @@ int TestZooMeshCheck(int, char*[])
   TestLongerConnectivity();
   TestNoPointsAndNull();
   TestStorage32();
+  TestWildOffsets();
   if (zootest::Failures() > 0)
   {
     std::cerr << zootest::Failures() << " check(s) failed\n";
