@@ -128,6 +128,13 @@ extern "C" void ZooOnCrash(int signal)
 // of std::terminate's abort. Written from fixed buffers: after bad_alloc nothing may allocate.
 void ZooOnTerminate()
 {
+  // Entered again (rethrow_exception can terminate when even its emergency memory is gone):
+  // nothing more is said.
+  static std::atomic_flag entered = ATOMIC_FLAG_INIT;
+  if (entered.test_and_set())
+  {
+    _exit(1);
+  }
   char message[768];
   const char* what = "std::terminate was called without an exception";
   try

@@ -206,12 +206,12 @@ if (NOT ZOO_ENABLE_SANITIZERS)
     ARGS --input "${_zoo_bad}/fuzz/legacy_cells_overrun.vtk"
     CHECKS "-DEXPECT_STDERR=${_e}.*legacy_cells_overrun.vtk.* (is empty|cannot read)")
   add_test(NAME ZooVolume::Programs-zoo-render-FuzzOutOfMemory
-    COMMAND bash -c "ulimit -v 4000000 && exec \"$0\" \"$@\"" $<TARGET_FILE:zoo-render>
+    COMMAND bash -c "ulimit -v 4000000 && \"$0\" \"$@\"; echo \"exit status $?\"" $<TARGET_FILE:zoo-render>
       --input "${_zoo_bad}/fuzz/xml_compression_header_huge.vtu" --size 32x32 --output ""
       --exr "" --stats "")
   set_tests_properties(ZooVolume::Programs-zoo-render-FuzzOutOfMemory PROPERTIES
     ENVIRONMENT "DISPLAY="
-    PASS_REGULAR_EXPRESSION "zoo-render: error: out of memory while reading the input"
+    PASS_REGULAR_EXPRESSION "zoo-render: error: out of memory while reading the input.*exit status 1"
     FAIL_REGULAR_EXPRESSION "terminate called|crashed")
 endif ()
 zoo_render_test(UnsupportedExtension EXPECT failure ARGS --input "${_zoo_bad}/tf_bad_syntax.json"
