@@ -9,4 +9,8 @@ zoo_sanitizers_dir=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 export ASAN_OPTIONS=detect_leaks=1:verify_asan_link_order=0:abort_on_error=1
 export LSAN_OPTIONS=suppressions=$zoo_sanitizers_dir/lsan.supp:print_suppressions=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+# Debian's llvm-14 names its symbolizer with the version (setup-sanitizers.sh installs it).
+if [ -x /usr/bin/llvm-symbolizer-14 ]; then
+  export ASAN_SYMBOLIZER_PATH=/usr/bin/llvm-symbolizer-14
+fi
 unset zoo_sanitizers_dir
