@@ -29,6 +29,9 @@
 #include <cstdlib>
 #include <string>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #if defined(__has_feature)
 #if __has_feature(address_sanitizer)
 #include <sanitizer/lsan_interface.h>
@@ -73,10 +76,48 @@ vtkSmartPointer<vtkUnstructuredGrid> Read(const std::uint8_t* data, std::size_t 
   reader->Update();
   return reader->GetOutput();
 }
+
+// With ZOO_FUZZ_STAGE_DIR set (run.sh), the process keeps the stage it is in -- "VTK reader",
+// "ZooVolume" or "done" -- in a file of its own there, and removes the file when it exits
+// normally. A file left behind is a process that died on an input (a crash, a sanitizer report,
+// an out-of-memory or a timeout, all of which end with _exit), and says where: inside VTK's
+// reader or in ZooVolume. Some of VTK's reader faults depend on what earlier inputs left on the
+// heap and do not happen again when the input is replayed alone, so the stage is kept as it runs.
+int StageFile = -1;
+std::string StagePath;
+
+void SetStage(const char* stage)
+{
+  if (StageFile >= 0)
+  {
+    char text[16] = {};
+    std::snprintf(text, sizeof(text), "%-15s", stage);
+    if (pwrite(StageFile, text, 15, 0) != 15)
+    {
+      std::perror("FuzzMesh: cannot write the stage file");
+    }
+  }
+}
+
+void RemoveStageFile()
+{
+  if (StageFile >= 0)
+  {
+    close(StageFile);
+    unlink(StagePath.c_str());
+  }
+}
 }
 
 extern "C" int LLVMFuzzerInitialize(int*, char***)
 {
+  if (const char* dir = std::getenv("ZOO_FUZZ_STAGE_DIR"))
+  {
+    StagePath = std::string(dir) + "/stage-" + std::to_string(static_cast<long>(getpid()));
+    StageFile = open(StagePath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    SetStage("done");
+    std::atexit(RemoveStageFile);
+  }
   vtkObject::GlobalWarningDisplayOff();
   TheScene = new Scene; // kept for the whole run
   TheScene->Window->SetSize(32, 32);
@@ -89,28 +130,19 @@ extern "C" int LLVMFuzzerInitialize(int*, char***)
   return 0;
 }
 
-// With ZOO_FUZZ_REPORT_STAGE set (run.sh, replaying a finding), each input says on stderr which
-// part it is in, so that a fault can be laid at VTK's readers' door or at ZooVolume's.
-const bool ReportStage = std::getenv("ZOO_FUZZ_REPORT_STAGE") != nullptr;
-
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
   if (size > (1u << 20))
   {
     return 0;
   }
-  if (ReportStage)
-  {
-    std::fputs("FuzzMesh stage: VTK reader\n", stderr);
-  }
+  SetStage("VTK reader");
   vtkSmartPointer<vtkUnstructuredGrid> grid = Read(data, size);
-  if (ReportStage)
-  {
-    std::fputs("FuzzMesh stage: ZooVolume\n", stderr);
-  }
+  SetStage("ZooVolume");
   if (!grid || grid->GetNumberOfCells() == 0 || grid->GetNumberOfPoints() == 0 ||
     grid->GetNumberOfCells() > 20000 || grid->GetNumberOfPoints() > 20000)
   {
+    SetStage("done");
     return 0;
   }
   // A grid without scalars gets its x coordinate, so that the rest of the path runs on it.
@@ -143,5 +175,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   scene.Renderer->ResetCameraClippingRange(bounds);
   scene.Window->Render();
   scene.Mapper->SetInputData(static_cast<vtkUnstructuredGrid*>(nullptr));
+  SetStage("done");
   return 0;
 }

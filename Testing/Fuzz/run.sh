@@ -37,9 +37,10 @@ seed() { # seed HARNESS CORPUS
         { echo "$1: FAILED to render the seed images"; return 1; } ;;
     FuzzMesh)
       for f in "$data"/*.vtk "$data"/*.vtu "$data"/BadInput/*.vtk "$data"/BadInput/*.vtu; do
-        [ "$(stat -c %s "$f")" -le 200000 ] && cp "$f" "$2"/
+        if [ "$(stat -c %s "$f")" -le 200000 ]; then cp "$f" "$2"/ || return 1; fi
       done ;;
   esac
+  return 0
 }
 
 status=0
@@ -48,10 +49,15 @@ for h in "${harnesses[@]}"; do
   [ -x "$bin" ] || { echo "$h: FAILED: $bin not built (configure with -DZOO_ENABLE_FUZZING=ON)"; status=1; continue; }
   corpus=$work/corpus/$h
   if [ ! -d "$corpus" ]; then
-    mkdir -p "$corpus"
-    seed "$h" "$corpus" || { status=1; continue; }
-    # What it found before, fixed since, seeds it too.
-    [ -d "$here/Regressions/$h" ] && cp "$here/Regressions/$h"/* "$corpus"/
+    # Seeded into a folder of its own, renamed only once complete: a seed that fails is tried
+    # again by the next run instead of leaving an empty corpus behind.
+    rm -rf "$corpus.seeding" && mkdir -p "$corpus.seeding"
+    seed "$h" "$corpus.seeding" || { echo "$h: FAILED to seed $corpus"; status=1; continue; }
+    mv "$corpus.seeding" "$corpus"
+  fi
+  # What it found before, dealt with since, seeds every run.
+  if [ -d "$here/Regressions/$h" ]; then
+    cp "$here/Regressions/$h"/* "$corpus"/
   fi
   log=$work/$h.log
   common=(-max_total_time="$seconds" -timeout=30 -rss_limit_mb=4096 -max_len=262144
@@ -70,34 +76,44 @@ for h in "${harnesses[@]}"; do
     continue
   fi
   # The mesh harness goes through VTK's readers first, and they crash, leak or run out of memory
-  # on some malformed files (RELIABILITY.md). So it runs in fork mode, going on past every finding,
-  # and each finding is replayed afterwards, the harness saying which stage it was in: one inside
-  # VTK's reader is counted as VTK's, one anywhere after it fails the run.
-  before=$(mktemp)
-  ls "$work/findings" >"$before"
-  "$bin" "${common[@]}" -fork=1 -ignore_crashes=1 -ignore_ooms=1 -ignore_timeouts=1 \
-    "$corpus" >"$log" 2>&1
-  rc=$?
+  # on some malformed files (RELIABILITY.md), some only after what earlier inputs left on the heap.
+  # So it runs in fork mode, going on past every fault, each process keeping the stage it is in
+  # (FuzzMesh.cxx: ZOO_FUZZ_STAGE_DIR): a process that died inside VTK's reader is VTK's fault, one
+  # that died anywhere after it fails the run, and so does any finding of an earlier run that was
+  # not laid at VTK's door (until it is dealt with and moved to Regressions/).
+  stale=$(ls "$work/findings" | grep "^$h-")
+  stages=$(mktemp -d)
+  ZOO_FUZZ_STAGE_DIR=$stages "$bin" "${common[@]}" -fork=1 -ignore_crashes=1 -ignore_ooms=1 \
+    -ignore_timeouts=1 "$corpus" >"$log" 2>&1
+  # In fork mode libFuzzer exits with its last job's status, which may be a fault it was told to
+  # go on past: what decides is that it ran to its end and where the processes died.
+  finished=0
+  grep -q "^INFO: exiting:" "$log" && finished=1
   runs=$(grep -oE '^#[0-9]+: cov:' "$log" | grep -oE '[0-9]+' | tail -1)
-  ours=0 vtk=0
-  for f in $(ls "$work/findings" | grep "^$h-" | grep -vxFf "$before"); do
-    stage=$(ZOO_FUZZ_REPORT_STAGE=1 timeout 300 "$bin" -rss_limit_mb=4096 -timeout=30 \
-      "$work/findings/$f" 2>&1 | grep -o 'FuzzMesh stage: .*' | tail -1)
-    if [ "$stage" = "FuzzMesh stage: VTK reader" ]; then
+  vtk=0 ours=0
+  for f in "$stages"/stage-*; do
+    [ -e "$f" ] || continue
+    if [ "$(tr -d ' ' <"$f")" = "VTKreader" ]; then
       vtk=$((vtk + 1))
-      mv "$work/findings/$f" "$work/findings/vtk-reader-$f"
     else
       ours=$((ours + 1))
-      echo "$h: finding $f after the reader (${stage:-no stage reached})"
+      echo "$h: a process died in stage '$(tr -s ' ' <"$f")'"
     fi
   done
-  rm -f "$before"
-  if [ $rc -eq 0 ] && [ $ours -eq 0 ]; then
+  rm -rf "$stages"
+  for f in $(ls "$work/findings" | grep "^$h-"); do
+    if [ $ours -eq 0 ] && ! grep -qxF "$f" <<<"$stale"; then
+      mv "$work/findings/$f" "$work/findings/vtk-reader-$f"
+    fi
+  done
+  stale_count=$(grep -c . <<<"$stale")
+  if [ $finished -eq 1 ] && [ $ours -eq 0 ] && [ "$stale_count" -eq 0 ]; then
     echo "$h: ${runs:-0} runs, no crash in ZooVolume ($seconds s, corpus $(ls "$corpus" | wc -l)" \
-      "inputs; $vtk faults inside VTK's readers, kept in $work/findings/vtk-reader-*)"
+      "inputs; $vtk processes died inside VTK's readers, their inputs in" \
+      "$work/findings/vtk-reader-*)"
   else
-    echo "$h: FAILED (exit $rc after ${runs:-?} runs, $ours findings after the reader):" \
-      "see $log and $work/findings"
+    echo "$h: FAILED (ran to its end: $finished; ${runs:-?} runs; $ours processes died after" \
+      "the reader; $stale_count findings of earlier runs): see $log and $work/findings"
     status=1
   fi
 done
