@@ -305,6 +305,11 @@ void ScanGrid(vtkUnstructuredGrid* grid, const Id* offsets, vtkIdType offsetsSiz
   // first); until they are known not to decrease, sizes are taken in unsigned arithmetic (no
   // overflow whatever the offsets hold) and only ids inside the connectivity array are read.
   using Unsigned = typename std::make_unsigned<Id>::type;
+  // The bound on an id as the storage's unsigned type: numPoints, or 2^31 for 32-bit ids beyond
+  // that many points (every non-negative 32-bit id is then in range, every negative one is not).
+  const Unsigned idLimit = static_cast<Unsigned>(sizeof(Id) < sizeof(vtkIdType)
+      ? std::min<vtkIdType>(numPoints, vtkIdType(1) << (8 * sizeof(Id) - 1))
+      : numPoints);
   vtkSMPTools::For(0, numCells, [&](vtkIdType begin, vtkIdType end) {
     bool bad = false;
     for (vtkIdType c = begin; c < end; ++c)
@@ -318,17 +323,24 @@ void ScanGrid(vtkUnstructuredGrid* grid, const Id* offsets, vtkIdType offsetsSiz
       bad |= fixed >= 0 ? n != fixed : (fixed == -2 || n < table.Minimum[types[c]]);
       bad |= types[c] == VTK_POLYHEDRON;
     }
+    // Every id in [0, numPoints): one unsigned comparison each (a negative id is a large
+    // unsigned one), in four independent chains so that none waits on the one before.
     const vtkIdType first = std::max<vtkIdType>(0, offsets[begin]);
     const vtkIdType last = std::min<vtkIdType>(connectivitySize, offsets[end]);
-    Id low = first < last ? connectivity[first] : 0;
-    Id high = low;
-    for (vtkIdType k = first; k < last; ++k)
+    Unsigned out0 = 0, out1 = 0, out2 = 0, out3 = 0;
+    vtkIdType k = first;
+    for (; k + 4 <= last; k += 4)
     {
-      low = std::min(low, connectivity[k]);
-      high = std::max(high, connectivity[k]);
+      out0 |= static_cast<Unsigned>(connectivity[k]) >= idLimit;
+      out1 |= static_cast<Unsigned>(connectivity[k + 1]) >= idLimit;
+      out2 |= static_cast<Unsigned>(connectivity[k + 2]) >= idLimit;
+      out3 |= static_cast<Unsigned>(connectivity[k + 3]) >= idLimit;
     }
-    bad |= first < last &&
-      (static_cast<vtkIdType>(low) < 0 || static_cast<vtkIdType>(high) >= numPoints);
+    for (; k < last; ++k)
+    {
+      out0 |= static_cast<Unsigned>(connectivity[k]) >= idLimit;
+    }
+    bad |= (out0 | out1 | out2 | out3) != 0;
     anyBad.Local() |= bad;
   });
   bool suspect = false;
