@@ -325,11 +325,15 @@ void ScanGrid(vtkUnstructuredGrid* grid, const Id* offsets, vtkIdType offsetsSiz
     }
     // Every id in [0, numPoints): one unsigned comparison each (a negative id is a large
     // unsigned one), in four independent chains so that none waits on the one before.
-    const vtkIdType first = std::max<vtkIdType>(0, offsets[begin]);
-    const vtkIdType last = std::min<vtkIdType>(connectivitySize, offsets[end]);
+    // Both ends inside [0, connectivitySize] and in order, so that no index arithmetic below can
+    // overflow whatever the offsets hold.
+    const vtkIdType first =
+      std::max<vtkIdType>(0, std::min<vtkIdType>(connectivitySize, offsets[begin]));
+    const vtkIdType last =
+      std::max<vtkIdType>(first, std::min<vtkIdType>(connectivitySize, offsets[end]));
     Unsigned out0 = 0, out1 = 0, out2 = 0, out3 = 0;
     vtkIdType k = first;
-    for (; k + 4 <= last; k += 4)
+    for (; last - k >= 4; k += 4)
     {
       out0 |= static_cast<Unsigned>(connectivity[k]) >= idLimit;
       out1 |= static_cast<Unsigned>(connectivity[k + 1]) >= idLimit;

@@ -83,8 +83,12 @@ for h in "${harnesses[@]}"; do
   # not laid at VTK's door (until it is dealt with and moved to Regressions/).
   stale=$(ls "$work/findings" | grep "^$h-")
   stages=$(mktemp -d)
-  ZOO_FUZZ_STAGE_DIR=$stages "$bin" "${common[@]}" -fork=1 -ignore_crashes=1 -ignore_ooms=1 \
-    -ignore_timeouts=1 "$corpus" >"$log" 2>&1
+  # Each process's sanitizer report goes to a file of its own too (asan.PID beside stage-PID):
+  # fork mode shows only the first line of each.
+  ZOO_FUZZ_STAGE_DIR=$stages ASAN_OPTIONS="$ASAN_OPTIONS:log_path=$stages/asan" \
+    UBSAN_OPTIONS="$UBSAN_OPTIONS:log_path=$stages/asan" \
+    "$bin" "${common[@]}" -fork=1 -ignore_crashes=1 -ignore_ooms=1 -ignore_timeouts=1 \
+    "$corpus" >"$log" 2>&1
   # In fork mode libFuzzer exits with its last job's status, which may be a fault it was told to
   # go on past: what decides is that it ran to its end and where the processes died.
   finished=0
@@ -97,7 +101,11 @@ for h in "${harnesses[@]}"; do
       vtk=$((vtk + 1))
     else
       ours=$((ours + 1))
-      echo "$h: a process died in stage '$(tr -s ' ' <"$f")'"
+      pid=${f##*stage-}
+      report=$work/findings/$h-died-in-zoovolume-$pid.txt
+      cat "$stages/asan.$pid" >"$report" 2>/dev/null
+      echo "$h: process $pid died in stage '$(tr -s ' ' <"$f")':" \
+        "$(grep -m1 -E 'ERROR|runtime error' "$report" || echo 'no sanitizer report (killed?)')"
     fi
   done
   rm -rf "$stages"
