@@ -8,19 +8,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 
-packages=(paraview paraview-dev openmpi-bin xvfb xauth)
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-sudo_cmd=()
-[ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
-if [ ${#missing[@]} -gt 0 ]; then
-  echo "zoovolume: installing ${missing[*]}"
-  "${sudo_cmd[@]}" apt-get update -q
-  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends \
-    "${missing[@]}"
-fi
+source Module/Scripts/install-missing.sh
+zoo_install_missing paraview paraview-dev openmpi-bin xvfb xauth
 
 root=build-paraview/python3-paraview
 if [ ! -f "$root/usr/lib/python3/dist-packages/paraview/simple.py" ]; then
