@@ -15,10 +15,11 @@ TEMP = os.environ.get("ZOO_TEST_TEMP", ".")
 COMPARE = os.environ.get("ZOO_COMPARE", "")
 
 
-def make_image(width, height, values):
-    """A float RGBA vtkImageData from a flat list of width * height * 4 values."""
-    scalars = vtk.vtkFloatArray()
-    scalars.SetNumberOfComponents(4)
+def make_image(width, height, values, scalars=None, components=4):
+    """A vtkImageData from a flat list of width * height * components values, held in `scalars`
+    (a float array unless another is given)."""
+    scalars = scalars if scalars is not None else vtk.vtkFloatArray()
+    scalars.SetNumberOfComponents(components)
     scalars.SetNumberOfTuples(width * height)
     for i, value in enumerate(values):
         scalars.SetValue(i, value)
@@ -196,13 +197,7 @@ class CompareProgramTest(unittest.TestCase):
         self.assertEqual(metrics["pixels_off"], 0)
 
     def write_png(self, name, array, values, components=4, width=2, height=3):
-        array.SetNumberOfComponents(components)
-        array.SetNumberOfTuples(width * height)
-        for i, value in enumerate(values):
-            array.SetValue(i, value)
-        image = vtk.vtkImageData()
-        image.SetDimensions(width, height, 1)
-        image.GetPointData().SetScalars(array)
+        image = make_image(width, height, values, array, components)
         path = os.path.join(TEMP, name)
         writer = vtk.vtkPNGWriter()
         writer.SetInputData(image)
