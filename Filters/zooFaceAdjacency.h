@@ -19,11 +19,18 @@
 
 #include "vtkCellArray.h"        // For vtkCellArray
 #include "vtkDataSet.h"          // For vtkDataSet
+#include "vtkDoubleArray.h"      // For points read in place
+#include "vtkFloatArray.h"       // For points read in place
+#include "vtkPointSet.h"         // For points read in place
+#include "vtkPoints.h"           // For points read in place
 #include "vtkIdList.h"           // For vtkIdList
 #include "vtkNew.h"              // For vtkNew
 #include "vtkSMPThreadLocal.h"   // For the parallel pass
 #include "vtkSMPTools.h"         // For the parallel pass
+#include "vtkUnsignedCharArray.h" // For the cell types
 #include "vtkUnstructuredGrid.h" // For vtkUnstructuredGrid
+#include "vtkTypeInt32Array.h"   // For 32-bit cell arrays
+#include "vtkTypeInt64Array.h"   // For 64-bit cell arrays
 #include "zooCellTopology.h"     // For the face tables
 
 #include <algorithm>
@@ -61,10 +68,11 @@ inline FaceKey MakeKey(const vtkIdType* ids, int n)
   return k;
 }
 
-/// The point ids of a 3D linear zoo cell (`type`, `npts` ids `pts`) in the order its face table
-/// uses, into `local`; returns that table (FaceTableOf's, built once per type): a voxel is taken
-/// as the hexahedron with the same points; other types are copied as they are. nullptr (and
-/// nothing usable) when the cell is not a 3D linear zoo cell.
+/// The corners of a 3D linear zoo cell (`type`, `npts` ids `pts`) in the order its face table
+/// uses, into `local` (the table's NumberOfPoints of them); returns that table (FaceTableOf's,
+/// built once per type): a voxel is taken as the hexahedron with the same points; other types
+/// keep their order (a quadratic tetrahedron its four corners). nullptr (and nothing usable)
+/// when the cell is not a 3D linear zoo cell.
 inline const CellFaceTable* GetCellCorners(
   int type, vtkIdType npts, const vtkIdType* pts, std::array<vtkIdType, 12>& local)
 {
@@ -78,12 +86,31 @@ inline const CellFaceTable* GetCellCorners(
     return FaceTableOf(VTK_HEXAHEDRON);
   }
   const CellFaceTable* table = FaceTableOf(type);
-  if (table && npts >= table->NumberOfPoints && npts <= 12)
+  if (!table || npts < table->NumberOfPoints || npts > 12)
   {
-    std::copy(pts, pts + npts, local.begin());
-    return table;
+    return nullptr;
   }
-  return nullptr;
+  // Copies of a constant size, inlined: a copy of a run-time size is a library call, and this
+  // runs several times per cell in the adjacency's passes.
+  switch (table->NumberOfPoints)
+  {
+    case 4:
+      std::copy_n(pts, 4, local.begin());
+      break;
+    case 5:
+      std::copy_n(pts, 5, local.begin());
+      break;
+    case 6:
+      std::copy_n(pts, 6, local.begin());
+      break;
+    case 8:
+      std::copy_n(pts, 8, local.begin());
+      break;
+    default:
+      std::copy_n(pts, table->NumberOfPoints, local.begin());
+      break;
+  }
+  return table;
 }
 
 /// Reads the faces of the cells of a dataset one cell at a time: Read(c) takes cell c's corners
@@ -99,34 +126,52 @@ public:
     : Data(data)
   {
     auto* grid = vtkUnstructuredGrid::SafeDownCast(data);
-    this->Cells = grid ? grid->GetCells() : nullptr;
-    this->Shared = this->Cells && this->Cells->IsStorageShareable();
+    vtkCellArray* cells = grid ? grid->GetCells() : nullptr;
+    vtkUnsignedCharArray* types = grid ? grid->GetCellTypesArray() : nullptr;
+    if (!cells || !types || types->GetNumberOfTuples() < grid->GetNumberOfCells())
+    {
+      return; // through GetCellPoints
+    }
+    // The arrays read in place: no virtual call and no copy per cell.
+    this->Types = types->GetPointer(0);
+    if (cells->IsStorage64Bit())
+    {
+      this->Offsets64 = cells->GetOffsetsArray64()->GetPointer(0);
+      this->Connectivity64 = cells->GetConnectivityArray64()->GetPointer(0);
+    }
+    else
+    {
+      this->Offsets32 = cells->GetOffsetsArray32()->GetPointer(0);
+      this->Connectivity32 = cells->GetConnectivityArray32()->GetPointer(0);
+    }
   }
 
   const CellFaceTable* Read(vtkIdType c)
   {
-    vtkIdType npts;
-    const vtkIdType* pts;
-    if (this->Cells && this->Shared)
+    if (this->Offsets64 && sizeof(vtkIdType) == sizeof(vtkTypeInt64))
     {
-      this->Cells->GetCellAtId(c, npts, pts);
+      const vtkTypeInt64 at = this->Offsets64[c];
+      return this->Table = GetCellCorners(this->Types[c], this->Offsets64[c + 1] - at,
+               reinterpret_cast<const vtkIdType*>(this->Connectivity64 + at), this->Local);
     }
-    else if (this->Cells)
+    if (this->Offsets32)
     {
-      // A copy (32-bit storage): the in-place call would go through the array's one scratch
-      // list, which readers on several threads would share.
-      this->Cells->GetCellAtId(c, this->List);
-      npts = this->List->GetNumberOfIds();
-      pts = this->List->GetPointer(0);
+      const vtkTypeInt32 at = this->Offsets32[c];
+      const vtkIdType npts = this->Offsets32[c + 1] - at;
+      if (npts > 12)
+      {
+        return this->Table = nullptr; // no 3D linear zoo cell has more corners
+      }
+      vtkIdType pts[12];
+      for (vtkIdType i = 0; i < npts; ++i)
+      {
+        pts[i] = this->Connectivity32[at + i];
+      }
+      return this->Table = GetCellCorners(this->Types[c], npts, pts, this->Local);
     }
-    else
-    {
-      this->Data->GetCellPoints(c, this->List);
-      npts = this->List->GetNumberOfIds();
-      pts = this->List->GetPointer(0);
-    }
-    this->Table = GetCellCorners(this->Data->GetCellType(c), npts, pts, this->Local);
-    return this->Table;
+    this->Data->GetCellPoints(c, this->List);
+    return this->Table = GetCellCorners(this->Data->GetCellType(c), this->List->GetNumberOfIds(),
+             this->List->GetPointer(0), this->Local);
   }
 
   // Whether every corner of the cell last read is a point id in [0, numPoints).
@@ -154,8 +199,11 @@ public:
 
 private:
   vtkDataSet* Data;
-  vtkCellArray* Cells = nullptr;
-  bool Shared = false; // the cell array's ids can be read in place (64-bit storage)
+  const unsigned char* Types = nullptr; // an unstructured grid's arrays, read in place
+  const vtkTypeInt64* Offsets64 = nullptr;
+  const vtkTypeInt64* Connectivity64 = nullptr;
+  const vtkTypeInt32* Offsets32 = nullptr;
+  const vtkTypeInt32* Connectivity32 = nullptr;
   vtkNew<vtkIdList> List;
   std::array<vtkIdType, 12> Local;
   const CellFaceTable* Table = nullptr;
@@ -252,6 +300,53 @@ constexpr int kTriples[20][3] = { { 0, 1, 2 }, { 0, 1, 3 }, { 0, 1, 4 }, { 0, 1,
   { 1, 2, 5 }, { 1, 3, 4 }, { 1, 3, 5 }, { 1, 4, 5 }, { 2, 3, 4 }, { 2, 3, 5 }, { 2, 4, 5 },
   { 3, 4, 5 } };
 
+// A dataset's points, read in place where they are a float or double array.
+class PointReader
+{
+public:
+  explicit PointReader(vtkDataSet* data)
+    : Data(data)
+  {
+    vtkPoints* points = vtkPointSet::SafeDownCast(data) ? vtkPointSet::SafeDownCast(data)->GetPoints() : nullptr;
+    vtkDataArray* array = points ? points->GetData() : nullptr;
+    if (auto* floats = vtkFloatArray::FastDownCast(array))
+    {
+      this->Floats = floats->GetNumberOfComponents() == 3 ? floats->GetPointer(0) : nullptr;
+    }
+    else if (auto* doubles = vtkDoubleArray::FastDownCast(array))
+    {
+      this->Doubles = doubles->GetNumberOfComponents() == 3 ? doubles->GetPointer(0) : nullptr;
+    }
+  }
+
+  void Get(vtkIdType id, double x[3]) const
+  {
+    if (this->Floats)
+    {
+      const float* p = this->Floats + 3 * id;
+      x[0] = p[0];
+      x[1] = p[1];
+      x[2] = p[2];
+    }
+    else if (this->Doubles)
+    {
+      const double* p = this->Doubles + 3 * id;
+      x[0] = p[0];
+      x[1] = p[1];
+      x[2] = p[2];
+    }
+    else
+    {
+      this->Data->GetPoint(id, x);
+    }
+  }
+
+private:
+  vtkDataSet* Data;
+  const float* Floats = nullptr;
+  const double* Doubles = nullptr;
+};
+
 // +1 or -1: the direction in which the cycle leaves its lowest id.
 inline int CycleOrientation(const vtkIdType* ids, int n)
 {
@@ -270,11 +365,12 @@ inline int CycleOrientation(const vtkIdType* ids, int n)
 /// Builds the adjacency of `data` (points are read for the plane corners of interior faces).
 ///
 /// Without a hash table of face keys: every face use (numbered in cell order) is filed under its
-/// smallest corner id (a counting sort), the few uses under one point are sorted by their keys,
-/// and the uses of one face are chained (an interior face's two both ways, the uses of any other
-/// from the latest back). A use is its cell and local face
-/// (5 bytes; its corners are read again from the cell when needed), so the build holds about 14
-/// bytes per face use besides its output, where a table of keys held over 80.
+/// smallest corner id (a counting sort) with the first word of its key (all of a triangle's), the
+/// few uses under one point are sorted by their keys (the corners of faces of more than three
+/// read again from their cells), and the uses of one face are chained (an interior face's two
+/// both ways, the uses of any other from the latest back); the faces are then written out in
+/// parallel over ranges of uses. A use is its cell and local face (5 bytes), so the build holds
+/// about 22 bytes per face use besides its output, where a table of keys held over 80.
 inline void BuildFaceAdjacency(vtkDataSet* data, FaceAdjacency& adj)
 {
   using Index = FaceAdjacency::Index;
@@ -309,6 +405,28 @@ inline void BuildFaceAdjacency(vtkDataSet* data, FaceAdjacency& adj)
     return table && reader.CornersWithin(numPoints) ? table : nullptr;
   };
 
+  // A face's corners sorted, and the key that orders the faces of one bucket (smallest corner):
+  // the size and the next two corners packed in a word (31 bits each, the point ids were checked
+  // below 2^31; 2 bits for sizes 3 to 6).
+  auto sortCorners = [](const vtkIdType* ids, int n, std::uint64_t sorted[6]) {
+    for (int k = 0; k < 6; ++k)
+    {
+      sorted[k] = 0;
+    }
+    for (int k = 0; k < n; ++k)
+    {
+      // Insertion into the sorted prefix (at most six corners).
+      const std::uint64_t v = static_cast<std::uint64_t>(ids[k]);
+      int at = k;
+      for (; at > 0 && sorted[at - 1] > v; --at)
+      {
+        sorted[at] = sorted[at - 1];
+      }
+      sorted[at] = v;
+    }
+    return (static_cast<std::uint64_t>(n - 3) << 62) | (sorted[1] << 31) | sorted[2];
+  };
+
   // Pass 1: the number of uses and, per point, of the uses whose smallest corner it is.
   std::vector<Index> bucketOffsets(static_cast<std::size_t>(numPoints) + 1, 0);
   std::int64_t numUses = 0;
@@ -339,10 +457,13 @@ inline void BuildFaceAdjacency(vtkDataSet* data, FaceAdjacency& adj)
     bucketOffsets[p + 1] += bucketOffsets[p];
   }
 
-  // Pass 2: the uses (cell, local face) and their buckets.
+  // Pass 2: the uses (cell, local face), and their buckets with each use's first key word: all
+  // of a triangle's key, so that a bucket's triangles are ordered without reading their cells
+  // again (which, the cells of a bucket being scattered, would miss the caches).
   std::vector<Index> useCell(static_cast<std::size_t>(numUses));
   std::vector<std::uint8_t> useFace(static_cast<std::size_t>(numUses));
   std::vector<Index> bucket(static_cast<std::size_t>(numUses));
+  std::vector<std::uint64_t> bucketKey(static_cast<std::size_t>(numUses));
   {
     std::vector<Index> fill(bucketOffsets.begin(), bucketOffsets.end() - 1);
     Index u = 0;
@@ -353,16 +474,16 @@ inline void BuildFaceAdjacency(vtkDataSet* data, FaceAdjacency& adj)
       {
         vtkIdType ids[6];
         const int n = reader.Face(k, ids);
+        std::uint64_t sorted[6];
+        const std::uint64_t key = sortCorners(ids, n, sorted);
         useCell[u] = static_cast<Index>(c);
         useFace[u] = static_cast<std::uint8_t>(k);
-        bucket[fill[smallest(ids, n)]++] = u;
+        const Index at = fill[sorted[0]]++;
+        bucket[at] = u;
+        bucketKey[at] = key;
       }
     }
   }
-  auto readUse = [&](Index u, vtkIdType ids[6]) {
-    reader.Read(useCell[u]);
-    return reader.Face(useFace[u], ids);
-  };
 
   // Pass 3: the uses of one face are those of one bucket with the same key; chained from the
   // latest (the head, isHead 1) back, in increasing use order, as a table keyed by face would
@@ -372,21 +493,27 @@ inline void BuildFaceAdjacency(vtkDataSet* data, FaceAdjacency& adj)
   vtkIdType numInterior = 0;
   vtkIdType numExteriorPoints = 0;
   {
-    // A use's key within its bucket: the size and the sorted corners (32-bit: the point ids
-    // were checked below 2^31), then the use, so that equal faces sort together in use order.
+    // A use's key within its bucket, packed into three words compared in order: the size and
+    // the sorted corners after the first (which is the bucket's point: the same for all;
+    // 31 bits each, the point ids were checked below 2^31), then the use, so that equal faces
+    // sort together in use order.
     struct LocalKey
     {
-      std::int32_t N;
-      std::array<std::int32_t, 6> Ids;
-      Index Use;
-      bool SameFace(const LocalKey& o) const { return this->N == o.N && this->Ids == o.Ids; }
+      std::uint64_t High; // size - 3 (2 bits), corners 1 and 2
+      std::uint64_t Middle; // corners 3 and 4 (0 where the face has fewer)
+      std::uint64_t Low;  // corner 5 (0 where absent), then the use
+      Index Use() const { return static_cast<Index>(this->Low & 0xffffffffu); }
+      bool SameFace(const LocalKey& o) const
+      {
+        return this->High == o.High && this->Middle == o.Middle && (this->Low >> 32) == (o.Low >> 32);
+      }
       bool operator<(const LocalKey& o) const
       {
-        if (this->N != o.N)
+        if (this->High != o.High)
         {
-          return this->N < o.N;
+          return this->High < o.High;
         }
-        return this->Ids != o.Ids ? this->Ids < o.Ids : this->Use < o.Use;
+        return this->Middle != o.Middle ? this->Middle < o.Middle : this->Low < o.Low;
       }
     };
     // The buckets are independent (each touches only its own uses' links): in parallel, each
@@ -411,23 +538,20 @@ inline void BuildFaceAdjacency(vtkDataSet* data, FaceAdjacency& adj)
         local.clear();
         for (Index i = bucketOffsets[p]; i < bucketOffsets[p + 1]; ++i)
         {
-          vtkIdType ids[6];
-          mine.Reader->Read(useCell[bucket[i]]);
-          const int n = mine.Reader->Face(useFace[bucket[i]], ids);
-          LocalKey key{ n, {}, bucket[i] };
-          key.Ids.fill(-1);
-          for (int k = 0; k < n; ++k)
+          const std::uint64_t high = bucketKey[i];
+          const Index use = bucket[i];
+          if ((high >> 62) == 0)
           {
-            // Insertion into the sorted prefix (at most six corners).
-            std::int32_t v = static_cast<std::int32_t>(ids[k]);
-            int at = k;
-            for (; at > 0 && key.Ids[at - 1] > v; --at)
-            {
-              key.Ids[at] = key.Ids[at - 1];
-            }
-            key.Ids[at] = v;
+            local.push_back({ high, 0, static_cast<std::uint32_t>(use) }); // a triangle
+            continue;
           }
-          local.push_back(key);
+          vtkIdType ids[6];
+          mine.Reader->Read(useCell[use]);
+          const int n = mine.Reader->Face(useFace[use], ids);
+          std::uint64_t sorted[6];
+          sortCorners(ids, n, sorted);
+          local.push_back({ high, (sorted[3] << 31) | sorted[4],
+            (sorted[5] << 32) | static_cast<std::uint32_t>(use) });
         }
         std::sort(local.begin(), local.end());
         for (std::size_t first = 0; first < local.size();)
@@ -435,17 +559,17 @@ inline void BuildFaceAdjacency(vtkDataSet* data, FaceAdjacency& adj)
           std::size_t last = first + 1;
           while (last < local.size() && local[last].SameFace(local[first]))
           {
-            next[local[last].Use] = local[last - 1].Use;
+            next[local[last].Use()] = local[last - 1].Use();
             ++last;
           }
-          isHead[local[last - 1].Use] = 1;
+          isHead[local[last - 1].Use()] = 1;
           const vtkIdType count = static_cast<vtkIdType>(last - first);
-          const int n = local[first].N;
+          const int n = static_cast<int>(local[first].High >> 62) + 3;
           if (count == 2)
           {
             // The first use of an interior face: marked 2, linked forward to the second.
-            isHead[local[first].Use] = 2;
-            next[local[first].Use] = local[first + 1].Use;
+            isHead[local[first].Use()] = 2;
+            next[local[first].Use()] = local[first + 1].Use();
             ++mine.Interior;
           }
           else
@@ -463,94 +587,177 @@ inline void BuildFaceAdjacency(vtkDataSet* data, FaceAdjacency& adj)
     }
   }
   bucket = std::vector<Index>();
+  bucketKey = std::vector<std::uint64_t>();
   bucketOffsets = std::vector<Index>();
 
   // Pass 4: classify the faces in use order, an interior face at its first use (so interior
   // faces come in the order of their cell A, which the sort's per-view pass reads in that order),
-  // an exterior one at its last (its head).
-  adj.InteriorCells.reserve(2 * static_cast<std::size_t>(numInterior));
-  adj.InteriorFace.reserve(static_cast<std::size_t>(numInterior));
-  adj.ExteriorCell.reserve(static_cast<std::size_t>(numUses - 2 * numInterior));
-  adj.ExteriorOffsets.reserve(static_cast<std::size_t>(numUses - 2 * numInterior) + 1);
-  adj.ExteriorOffsets.push_back(0);
-  adj.ExteriorPoints.reserve(static_cast<std::size_t>(numExteriorPoints));
-  std::vector<Index> degree(static_cast<std::size_t>(numCells) + 1, 0);
-  double x[6][3];
-  for (Index h = 0; h < numUses; ++h)
+  // an exterior one at its last (its head). In parallel over ranges of uses: each range counts
+  // what it will write, then writes it where the counts of the ranges before it end, so that
+  // the output is the serial order's.
+  // Whether use h stands for its face: the first use of an interior face, the last of others.
+  auto isFaceHead = [&](Index h) {
+    return isHead[h] != 0 && !(isHead[h] == 1 && next[h] >= 0 && isHead[next[h]] == 2);
+  };
+  struct Range
   {
-    if (isHead[h] == 0 || (isHead[h] == 1 && next[h] >= 0 && isHead[next[h]] == 2))
+    Index Begin = 0, End = 0;
+    std::int64_t Interior = 0, Exterior = 0, ExteriorPoints = 0; // counts, then where they start
+    vtkIdType NonManifold = 0, Degenerate = 0, SameOrientation = 0;
+  };
+  const Index rangeSize = 1 << 16;
+  std::vector<Range> ranges(static_cast<std::size_t>((numUses + rangeSize - 1) / rangeSize));
+  for (std::size_t r = 0; r < ranges.size(); ++r)
+  {
+    ranges[r].Begin = static_cast<Index>(r) * rangeSize;
+    ranges[r].End = static_cast<Index>(std::min<std::int64_t>(numUses, (r + 1) * std::int64_t(rangeSize)));
+  }
+  vtkSMPTools::For(0, static_cast<vtkIdType>(ranges.size()), [&](vtkIdType r0, vtkIdType r1) {
+    CellFaceReader local(data);
+    for (vtkIdType r = r0; r < r1; ++r)
     {
-      continue; // not a head, or the second use of an interior face (taken at its first)
-    }
-    if (isHead[h] == 1)
-    {
-      // One use, or three or more (non-manifold): exterior faces of each of their cells.
-      adj.NonManifoldFaces += next[h] >= 0 ? 1 : 0;
-      for (Index u = h; u >= 0; u = next[u])
+      Range& range = ranges[r];
+      for (Index h = range.Begin; h < range.End; ++h)
       {
-        vtkIdType ids[6];
-        const int n = readUse(u, ids);
-        adj.ExteriorCell.push_back(useCell[u]);
+        if (!isFaceHead(h))
+        {
+          continue;
+        }
+        if (isHead[h] == 2)
+        {
+          ++range.Interior;
+          continue;
+        }
+        for (Index u = h; u >= 0; u = next[u])
+        {
+          local.Read(useCell[u]);
+          vtkIdType ids[6];
+          ++range.Exterior;
+          range.ExteriorPoints += local.Face(useFace[u], ids);
+        }
+      }
+    }
+  });
+  std::int64_t numExterior = 0;
+  {
+    std::int64_t interior = 0, exterior = 0, exteriorPoints = 0;
+    for (Range& range : ranges)
+    {
+      std::swap(interior, range.Interior);
+      std::swap(exterior, range.Exterior);
+      std::swap(exteriorPoints, range.ExteriorPoints);
+      interior += range.Interior;
+      exterior += range.Exterior;
+      exteriorPoints += range.ExteriorPoints;
+    }
+    numExterior = exterior;
+  }
+  adj.InteriorCells.resize(2 * static_cast<std::size_t>(numInterior));
+  adj.InteriorFace.resize(static_cast<std::size_t>(numInterior));
+  adj.ExteriorCell.resize(static_cast<std::size_t>(numExterior));
+  adj.ExteriorOffsets.resize(static_cast<std::size_t>(numExterior) + 1);
+  adj.ExteriorOffsets[0] = 0;
+  adj.ExteriorPoints.resize(static_cast<std::size_t>(numExteriorPoints));
+  const detail::PointReader points(data);
+  vtkSMPTools::For(0, static_cast<vtkIdType>(ranges.size()), [&](vtkIdType r0, vtkIdType r1) {
+    CellFaceReader local(data);
+    auto readUse = [&](Index u, vtkIdType ids[6]) {
+      local.Read(useCell[u]);
+      return local.Face(useFace[u], ids);
+    };
+    double x[6][3];
+    for (vtkIdType r = r0; r < r1; ++r)
+    {
+      Range& range = ranges[r];
+      std::int64_t interior = range.Interior, exterior = range.Exterior;
+      std::int64_t exteriorPoints = range.ExteriorPoints;
+      for (Index h = range.Begin; h < range.End; ++h)
+      {
+        if (!isFaceHead(h))
+        {
+          continue; // not a head, or the second use of an interior face (taken at its first)
+        }
+        if (isHead[h] == 1)
+        {
+          // One use, or three or more (non-manifold): exterior faces of each of their cells.
+          range.NonManifold += next[h] >= 0 ? 1 : 0;
+          for (Index u = h; u >= 0; u = next[u])
+          {
+            vtkIdType ids[6];
+            const int n = readUse(u, ids);
+            adj.ExteriorCell[exterior] = useCell[u];
+            for (int i = 0; i < n; ++i)
+            {
+              adj.ExteriorPoints[exteriorPoints++] = static_cast<Index>(ids[i]);
+            }
+            adj.ExteriorOffsets[++exterior] = static_cast<Index>(exteriorPoints);
+          }
+          continue;
+        }
+        const Index a = h; // the first use
+        const Index b = next[h];
+        vtkIdType ids[6], other[6];
+        const int n = readUse(a, ids);
+        readUse(b, other);
+        if (detail::CycleOrientation(ids, n) == detail::CycleOrientation(other, n))
+        {
+          ++range.SameOrientation;
+        }
+        // The three corners spanning the largest triangle (a planar polygon: any three of them
+        // that are not collinear span its plane; the largest is the best conditioned).
         for (int i = 0; i < n; ++i)
         {
-          adj.ExteriorPoints.push_back(static_cast<Index>(ids[i]));
+          points.Get(ids[i], x[i]);
         }
-        adj.ExteriorOffsets.push_back(static_cast<Index>(adj.ExteriorPoints.size()));
-      }
-      continue;
-    }
-    const Index a = h; // the first use
-    const Index b = next[h];
-    vtkIdType ids[6], other[6];
-    const int n = readUse(a, ids);
-    readUse(b, other);
-    if (detail::CycleOrientation(ids, n) == detail::CycleOrientation(other, n))
-    {
-      ++adj.SameOrientationPairs;
-    }
-    // The three corners spanning the largest triangle (a planar polygon: any three of them that
-    // are not collinear span its plane; the largest is the best conditioned).
-    for (int i = 0; i < n; ++i)
-    {
-      data->GetPoint(ids[i], x[i]);
-    }
-    int best = 0; // the triple, as numbered in detail::kTriples
-    double bestArea = -1.0;
-    for (int t = 0; t < 20; ++t)
-    {
-      const int* q = detail::kTriples[t];
-      if (q[2] >= n)
-      {
-        continue;
-      }
-      double u[3], v[3], w[3];
-      Sub(x[q[1]], x[q[0]], u);
-      Sub(x[q[2]], x[q[0]], v);
-      Cross(u, v, w);
-      const double area = Dot(w, w);
-      if (area > bestArea)
-      {
-        bestArea = area;
-        best = t;
+        int best = 0; // the triple, as numbered in detail::kTriples
+        double bestArea = -1.0;
+        for (int t = 0; t < 20; ++t)
+        {
+          const int* q = detail::kTriples[t];
+          if (q[2] >= n)
+          {
+            continue;
+          }
+          double u[3], v[3], w[3];
+          Sub(x[q[1]], x[q[0]], u);
+          Sub(x[q[2]], x[q[0]], v);
+          Cross(u, v, w);
+          const double area = Dot(w, w);
+          if (area > bestArea)
+          {
+            bestArea = area;
+            best = t;
+          }
+        }
+        double e[3];
+        Sub(x[1], x[0], e);
+        const double scale2 = Dot(e, e);
+        if (!(bestArea > 1e-24 * scale2 * scale2) || !(scale2 > 0.0))
+        {
+          ++range.Degenerate;
+        }
+        adj.InteriorCells[2 * interior] = useCell[a];
+        adj.InteriorCells[2 * interior + 1] = useCell[b];
+        adj.InteriorFace[interior++] =
+          static_cast<std::uint8_t>(useFace[a] + 8 * (n > 4 ? best : 0));
       }
     }
-    double e[3];
-    Sub(x[1], x[0], e);
-    const double scale2 = Dot(e, e);
-    if (!(bestArea > 1e-24 * scale2 * scale2) || !(scale2 > 0.0))
-    {
-      ++adj.DegenerateFaces;
-    }
-    adj.InteriorCells.push_back(useCell[a]);
-    adj.InteriorCells.push_back(useCell[b]);
-    adj.InteriorFace.push_back(static_cast<std::uint8_t>(useFace[a] + 8 * (n > 4 ? best : 0)));
-    ++degree[useCell[a]];
-    ++degree[useCell[b]];
+  });
+  for (const Range& range : ranges)
+  {
+    adj.NonManifoldFaces += range.NonManifold;
+    adj.DegenerateFaces += range.Degenerate;
+    adj.SameOrientationPairs += range.SameOrientation;
   }
   useCell = std::vector<Index>();
   useFace = std::vector<std::uint8_t>();
   next = std::vector<Index>();
   isHead = std::vector<std::uint8_t>();
+  std::vector<Index> degree(static_cast<std::size_t>(numCells) + 1, 0);
+  for (std::size_t i = 0; i < adj.InteriorCells.size(); ++i)
+  {
+    ++degree[adj.InteriorCells[i]];
+  }
 
   // Per-cell lists of interior faces (CSR).
   adj.CellOffsets.assign(static_cast<std::size_t>(numCells) + 1, 0);

@@ -12,6 +12,7 @@ vtk_add_test_cxx(ZooVolumeFiltersCxxTests filters_tests
   TestZooCellDecomposition.cxx
   TestZooCellDecompositionMeshes.cxx
   TestZooCellDecompositionPolyhedra.cxx
+  TestZooFaceAdjacency.cxx
   TestZooMeshCheck.cxx
   TestZooVisibilitySort.cxx)
 vtk_test_cxx_executable(ZooVolumeFiltersCxxTests filters_tests)
