@@ -39,51 +39,7 @@ using Index = zoo::FaceAdjacency::Index;
 
 namespace
 {
-// Coordinates of the input's points, read through raw float or double pointers when possible.
-class PointReader
-{
-public:
-  explicit PointReader(vtkDataSet* data)
-    : Data(data)
-  {
-    auto* ps = vtkPointSet::SafeDownCast(data);
-    vtkDataArray* a = ps && ps->GetPoints() ? ps->GetPoints()->GetData() : nullptr;
-    if (auto* f = vtkFloatArray::FastDownCast(a))
-    {
-      this->Float = f->GetPointer(0);
-    }
-    else if (auto* d = vtkDoubleArray::FastDownCast(a))
-    {
-      this->Double = d->GetPointer(0);
-    }
-  }
-  void Get(vtkIdType id, double x[3]) const
-  {
-    if (this->Float)
-    {
-      const float* p = this->Float + 3 * id;
-      x[0] = p[0];
-      x[1] = p[1];
-      x[2] = p[2];
-    }
-    else if (this->Double)
-    {
-      const double* p = this->Double + 3 * id;
-      x[0] = p[0];
-      x[1] = p[1];
-      x[2] = p[2];
-    }
-    else
-    {
-      this->Data->GetPoint(id, x);
-    }
-  }
-
-private:
-  vtkDataSet* Data;
-  const float* Float = nullptr;
-  const double* Double = nullptr;
-};
+using zoo::PointReader;
 
 double Seconds(std::chrono::steady_clock::time_point start)
 {

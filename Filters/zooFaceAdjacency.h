@@ -14,6 +14,7 @@
 //   and all their corners; faces of more than two cells (non-manifold) become exterior faces of
 //   each of their cells and are counted. 32-bit indices: BuildFaceAdjacency refuses meshes of
 //   2^31 cells, points or face uses or more.
+// - PointReader: a dataset's coordinates, read in place where it can.
 #ifndef zooFaceAdjacency_h
 #define zooFaceAdjacency_h
 
@@ -35,6 +36,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -240,6 +242,54 @@ vtkIdType ForEachCellFace(vtkDataSet* data, F&& f)
   return unsupported;
 }
 
+/// A dataset's coordinates, read in place where they are a float or double array of three
+/// components, else through GetPoint.
+class PointReader
+{
+public:
+  explicit PointReader(vtkDataSet* data)
+    : Data(data)
+  {
+    vtkPoints* points = vtkPointSet::SafeDownCast(data) ? vtkPointSet::SafeDownCast(data)->GetPoints() : nullptr;
+    vtkDataArray* array = points ? points->GetData() : nullptr;
+    if (auto* floats = vtkFloatArray::FastDownCast(array))
+    {
+      this->Floats = floats->GetNumberOfComponents() == 3 ? floats->GetPointer(0) : nullptr;
+    }
+    else if (auto* doubles = vtkDoubleArray::FastDownCast(array))
+    {
+      this->Doubles = doubles->GetNumberOfComponents() == 3 ? doubles->GetPointer(0) : nullptr;
+    }
+  }
+
+  void Get(vtkIdType id, double x[3]) const
+  {
+    if (this->Floats)
+    {
+      const float* p = this->Floats + 3 * id;
+      x[0] = p[0];
+      x[1] = p[1];
+      x[2] = p[2];
+    }
+    else if (this->Doubles)
+    {
+      const double* p = this->Doubles + 3 * id;
+      x[0] = p[0];
+      x[1] = p[1];
+      x[2] = p[2];
+    }
+    else
+    {
+      this->Data->GetPoint(id, x);
+    }
+  }
+
+private:
+  vtkDataSet* Data;
+  const float* Floats = nullptr;
+  const double* Doubles = nullptr;
+};
+
 struct FaceAdjacency
 {
   using Index = std::int32_t;
@@ -300,53 +350,6 @@ constexpr int kTriples[20][3] = { { 0, 1, 2 }, { 0, 1, 3 }, { 0, 1, 4 }, { 0, 1,
   { 1, 2, 5 }, { 1, 3, 4 }, { 1, 3, 5 }, { 1, 4, 5 }, { 2, 3, 4 }, { 2, 3, 5 }, { 2, 4, 5 },
   { 3, 4, 5 } };
 
-// A dataset's points, read in place where they are a float or double array.
-class PointReader
-{
-public:
-  explicit PointReader(vtkDataSet* data)
-    : Data(data)
-  {
-    vtkPoints* points = vtkPointSet::SafeDownCast(data) ? vtkPointSet::SafeDownCast(data)->GetPoints() : nullptr;
-    vtkDataArray* array = points ? points->GetData() : nullptr;
-    if (auto* floats = vtkFloatArray::FastDownCast(array))
-    {
-      this->Floats = floats->GetNumberOfComponents() == 3 ? floats->GetPointer(0) : nullptr;
-    }
-    else if (auto* doubles = vtkDoubleArray::FastDownCast(array))
-    {
-      this->Doubles = doubles->GetNumberOfComponents() == 3 ? doubles->GetPointer(0) : nullptr;
-    }
-  }
-
-  void Get(vtkIdType id, double x[3]) const
-  {
-    if (this->Floats)
-    {
-      const float* p = this->Floats + 3 * id;
-      x[0] = p[0];
-      x[1] = p[1];
-      x[2] = p[2];
-    }
-    else if (this->Doubles)
-    {
-      const double* p = this->Doubles + 3 * id;
-      x[0] = p[0];
-      x[1] = p[1];
-      x[2] = p[2];
-    }
-    else
-    {
-      this->Data->GetPoint(id, x);
-    }
-  }
-
-private:
-  vtkDataSet* Data;
-  const float* Floats = nullptr;
-  const double* Doubles = nullptr;
-};
-
 // +1 or -1: the direction in which the cycle leaves its lowest id.
 inline int CycleOrientation(const vtkIdType* ids, int n)
 {
@@ -368,9 +371,10 @@ inline int CycleOrientation(const vtkIdType* ids, int n)
 /// smallest corner id (a counting sort) with the first word of its key (all of a triangle's), the
 /// few uses under one point are sorted by their keys (the corners of faces of more than three
 /// read again from their cells), and the uses of one face are chained (an interior face's two
-/// both ways, the uses of any other from the latest back); the faces are then written out in
-/// parallel over ranges of uses. A use is its cell and local face (5 bytes), so the build holds
-/// about 22 bytes per face use besides its output, where a table of keys held over 80.
+/// both ways, the uses of any other from the latest back); the faces are then written out in use
+/// order. Every pass runs in parallel (over cells, points or uses) and the output does not depend
+/// on the threads. A use is its cell and local face (5 bytes), so the build holds about 22 bytes
+/// per face use besides its output, where a table of keys held over 80.
 inline void BuildFaceAdjacency(vtkDataSet* data, FaceAdjacency& adj)
 {
   using Index = FaceAdjacency::Index;
@@ -388,7 +392,6 @@ inline void BuildFaceAdjacency(vtkDataSet* data, FaceAdjacency& adj)
     return;
   }
   adj.NumberOfCells = numCells;
-  CellFaceReader reader(data);
   auto smallest = [](const vtkIdType* ids, int n) {
     vtkIdType m = std::numeric_limits<vtkIdType>::max();
     for (int i = 0; i < n; ++i)
@@ -400,9 +403,9 @@ inline void BuildFaceAdjacency(vtkDataSet* data, FaceAdjacency& adj)
 
   // A cell takes part when it is a 3D linear zoo cell whose corners are points of the mesh (a
   // cell with an id out of range is counted with the unsupported ones).
-  auto readCell = [&](vtkIdType c) -> const CellFaceTable* {
-    const CellFaceTable* table = reader.Read(c);
-    return table && reader.CornersWithin(numPoints) ? table : nullptr;
+  auto readCell = [numPoints](CellFaceReader& from, vtkIdType c) -> const CellFaceTable* {
+    const CellFaceTable* table = from.Read(c);
+    return table && from.CornersWithin(numPoints) ? table : nullptr;
   };
 
   // A face's corners sorted, and the key that orders the faces of one bucket (smallest corner):
@@ -427,24 +430,58 @@ inline void BuildFaceAdjacency(vtkDataSet* data, FaceAdjacency& adj)
     return (static_cast<std::uint64_t>(n - 3) << 62) | (sorted[1] << 31) | sorted[2];
   };
 
-  // Pass 1: the number of uses and, per point, of the uses whose smallest corner it is.
-  std::vector<Index> bucketOffsets(static_cast<std::size_t>(numPoints) + 1, 0);
-  std::int64_t numUses = 0;
-  for (vtkIdType c = 0; c < numCells; ++c)
+  // Passes 1 and 2 run in parallel over ranges of cells; a use's number is its range's first use
+  // plus its place there, as in one pass over the cells in order. Within a bucket the uses land
+  // in any order: pass 3 orders them by key and use.
+  struct CellRange
   {
-    const CellFaceTable* table = readCell(c);
-    if (!table)
+    std::int64_t FirstUse = 0; // the range's number of uses, then its first use
+    vtkIdType Unsupported = 0;
+  };
+  const vtkIdType rangeCells = 1 << 14;
+  std::vector<CellRange> cellRanges(static_cast<std::size_t>((numCells + rangeCells - 1) / rangeCells));
+  auto forEachCellRange = [&](auto&& body) {
+    vtkSMPTools::For(0, static_cast<vtkIdType>(cellRanges.size()), [&](vtkIdType r0, vtkIdType r1) {
+      CellFaceReader local(data);
+      for (vtkIdType r = r0; r < r1; ++r)
+      {
+        body(local, cellRanges[r], r * rangeCells, std::min(numCells, (r + 1) * rangeCells));
+      }
+    });
+  };
+
+  // Pass 1: the number of uses of each range and, per point, of the uses whose smallest corner
+  // it is.
+  std::unique_ptr<std::atomic<Index>[]> counts(new std::atomic<Index>[numPoints + 1]);
+  for (vtkIdType p = 0; p <= numPoints; ++p)
+  {
+    counts[p].store(0, std::memory_order_relaxed);
+  }
+  forEachCellRange([&](CellFaceReader& local, CellRange& range, vtkIdType c0, vtkIdType c1) {
+    for (vtkIdType c = c0; c < c1; ++c)
     {
-      ++adj.UnsupportedCells;
-      continue;
+      const CellFaceTable* table = readCell(local, c);
+      if (!table)
+      {
+        ++range.Unsupported;
+        continue;
+      }
+      for (int k = 0; k < table->NumberOfFaces; ++k)
+      {
+        vtkIdType ids[6];
+        const int n = local.Face(k, ids);
+        counts[smallest(ids, n) + 1].fetch_add(1, std::memory_order_relaxed);
+      }
+      range.FirstUse += table->NumberOfFaces;
     }
-    for (int k = 0; k < table->NumberOfFaces; ++k)
-    {
-      vtkIdType ids[6];
-      const int n = reader.Face(k, ids);
-      ++bucketOffsets[smallest(ids, n) + 1];
-    }
-    numUses += table->NumberOfFaces;
+  });
+  std::int64_t numUses = 0;
+  for (CellRange& range : cellRanges)
+  {
+    adj.UnsupportedCells += range.Unsupported;
+    const std::int64_t uses = range.FirstUse;
+    range.FirstUse = numUses;
+    numUses += uses;
   }
   if (numUses >= kIndexLimit)
   {
@@ -452,9 +489,12 @@ inline void BuildFaceAdjacency(vtkDataSet* data, FaceAdjacency& adj)
     adj.TooLarge = true;
     return;
   }
+  // From here on the counts are where each bucket is filled next.
+  std::vector<Index> bucketOffsets(static_cast<std::size_t>(numPoints) + 1, 0);
   for (vtkIdType p = 0; p < numPoints; ++p)
   {
-    bucketOffsets[p + 1] += bucketOffsets[p];
+    bucketOffsets[p + 1] = bucketOffsets[p] + counts[p + 1].load(std::memory_order_relaxed);
+    counts[p].store(bucketOffsets[p], std::memory_order_relaxed);
   }
 
   // Pass 2: the uses (cell, local face), and their buckets with each use's first key word: all
@@ -464,26 +504,28 @@ inline void BuildFaceAdjacency(vtkDataSet* data, FaceAdjacency& adj)
   std::vector<std::uint8_t> useFace(static_cast<std::size_t>(numUses));
   std::vector<Index> bucket(static_cast<std::size_t>(numUses));
   std::vector<std::uint64_t> bucketKey(static_cast<std::size_t>(numUses));
-  {
-    std::vector<Index> fill(bucketOffsets.begin(), bucketOffsets.end() - 1);
-    Index u = 0;
-    for (vtkIdType c = 0; c < numCells; ++c)
+  forEachCellRange([&](CellFaceReader& local, CellRange& range, vtkIdType c0, vtkIdType c1) {
+    Index u = static_cast<Index>(range.FirstUse);
+    for (vtkIdType c = c0; c < c1; ++c)
     {
-      const CellFaceTable* table = readCell(c);
+      const CellFaceTable* table = readCell(local, c);
       for (int k = 0; table && k < table->NumberOfFaces; ++k, ++u)
       {
         vtkIdType ids[6];
-        const int n = reader.Face(k, ids);
+        const int n = local.Face(k, ids);
         std::uint64_t sorted[6];
         const std::uint64_t key = sortCorners(ids, n, sorted);
         useCell[u] = static_cast<Index>(c);
-        useFace[u] = static_cast<std::uint8_t>(k);
-        const Index at = fill[sorted[0]]++;
+        // The local face, and in the top bit which way its corners turn (so that the two uses
+        // of an interior face are compared without reading the second's cell again).
+        useFace[u] = static_cast<std::uint8_t>(k | (detail::CycleOrientation(ids, n) > 0 ? 0x80 : 0));
+        const Index at = counts[sorted[0]].fetch_add(1, std::memory_order_relaxed);
         bucket[at] = u;
         bucketKey[at] = key;
       }
     }
-  }
+  });
+  counts.reset();
 
   // Pass 3: the uses of one face are those of one bucket with the same key; chained from the
   // latest (the head, isHead 1) back, in increasing use order, as a table keyed by face would
@@ -547,7 +589,7 @@ inline void BuildFaceAdjacency(vtkDataSet* data, FaceAdjacency& adj)
           }
           vtkIdType ids[6];
           mine.Reader->Read(useCell[use]);
-          const int n = mine.Reader->Face(useFace[use], ids);
+          const int n = mine.Reader->Face(useFace[use] & 0x7f, ids);
           std::uint64_t sorted[6];
           sortCorners(ids, n, sorted);
           local.push_back({ high, (sorted[3] << 31) | sorted[4],
@@ -633,7 +675,7 @@ inline void BuildFaceAdjacency(vtkDataSet* data, FaceAdjacency& adj)
           local.Read(useCell[u]);
           vtkIdType ids[6];
           ++range.Exterior;
-          range.ExteriorPoints += local.Face(useFace[u], ids);
+          range.ExteriorPoints += local.Face(useFace[u] & 0x7f, ids);
         }
       }
     }
@@ -658,12 +700,12 @@ inline void BuildFaceAdjacency(vtkDataSet* data, FaceAdjacency& adj)
   adj.ExteriorOffsets.resize(static_cast<std::size_t>(numExterior) + 1);
   adj.ExteriorOffsets[0] = 0;
   adj.ExteriorPoints.resize(static_cast<std::size_t>(numExteriorPoints));
-  const detail::PointReader points(data);
+  const PointReader points(data);
   vtkSMPTools::For(0, static_cast<vtkIdType>(ranges.size()), [&](vtkIdType r0, vtkIdType r1) {
     CellFaceReader local(data);
     auto readUse = [&](Index u, vtkIdType ids[6]) {
       local.Read(useCell[u]);
-      return local.Face(useFace[u], ids);
+      return local.Face(useFace[u] & 0x7f, ids);
     };
     double x[6][3];
     for (vtkIdType r = r0; r < r1; ++r)
@@ -696,10 +738,9 @@ inline void BuildFaceAdjacency(vtkDataSet* data, FaceAdjacency& adj)
         }
         const Index a = h; // the first use
         const Index b = next[h];
-        vtkIdType ids[6], other[6];
+        vtkIdType ids[6];
         const int n = readUse(a, ids);
-        readUse(b, other);
-        if (detail::CycleOrientation(ids, n) == detail::CycleOrientation(other, n))
+        if ((useFace[a] & 0x80) == (useFace[b] & 0x80))
         {
           ++range.SameOrientation;
         }
@@ -739,7 +780,7 @@ inline void BuildFaceAdjacency(vtkDataSet* data, FaceAdjacency& adj)
         adj.InteriorCells[2 * interior] = useCell[a];
         adj.InteriorCells[2 * interior + 1] = useCell[b];
         adj.InteriorFace[interior++] =
-          static_cast<std::uint8_t>(useFace[a] + 8 * (n > 4 ? best : 0));
+          static_cast<std::uint8_t>((useFace[a] & 0x7f) + 8 * (n > 4 ? best : 0));
       }
     }
   });

@@ -228,8 +228,10 @@ void TestRandomMeshes()
   for (int round = 0; round < 6; ++round)
   {
     // Small pools share faces often, among two cells and among more.
-    const int pool = round < 3 ? 13 : 40;
-    const int cells = round < 3 ? 300 : 3000;
+    // The last is large enough for several ranges of the build's parallel passes (2^14 cells,
+    // 2^16 uses).
+    const int pool = round < 3 ? 13 : (round < 5 ? 40 : 400);
+    const int cells = round < 3 ? 300 : (round < 5 ? 3000 : 40000);
     auto grid = RandomMesh(random, pool, cells);
     const std::string what = "random mesh " + std::to_string(round);
     const zoo::FaceAdjacency want = Reference(grid);
