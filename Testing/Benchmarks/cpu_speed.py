@@ -12,8 +12,10 @@ three mappers one after the other, each in its own zoo-render process: the camer
 a frame, the median frame time of frames 2..N. The ratios are taken within each round (the machine
 drifts between rounds) and their median is reported, with zoo's own figures of its median frame:
 the sort's and the projection's seconds, ns of projection core time per ray segment, the share of
-segments integrated by the thin series, and what rendering added to the resident set (its peak less
-the resident set before the first frame) against vtk-pt's. Prints Markdown tables and writes
+segments integrated by the thin series, the first frame against a later one (wall time, and the
+mapper's own work: decomposition, sort and projection, without the window's one-off set-up of its
+first draw), and what rendering added to the resident set (its peak less the resident set before
+the first frame) against vtk-pt's. Prints Markdown tables and writes
 cpu_speed.json. A benchmark, not a test.
 """
 import argparse
@@ -110,6 +112,12 @@ def render(bindir, mesh, array, mapper, args, stem):
                                         "segments_per_second", "median_segments", "projection",
                                         "threads", "sort_used", "decomposed_cells")})
         row["thin_fraction"] = zoo["thin_segments"] / max(1, zoo["segments"])
+        # The mapper's own work per frame (its sort, waits included, and its projection; the
+        # first frame's decomposition too), without what the window does once for its first
+        # draw (the image's shader compiled by llvmpipe): the first frame as the issue counts it.
+        work = [s + p for s, p in zip(zoo["frame_sort_s"], zoo["frame_projection_s"])]
+        if len(work) > 1:
+            row["first_work_ratio"] = (zoo["decomposition_s"] + work[0]) / statistics.median(work[1:])
     return row
 
 
@@ -129,7 +137,7 @@ def summarize(rounds):
         out["zoo/" + peer] = statistics.median(ratios) if ratios else None
     zoo = [r["zoo"] for r in rounds if "error" not in r["zoo"]]
     for key in ("median_sort_s", "median_projection_s", "ns_per_segment", "thin_fraction",
-                "median_segments", "first_frame_s"):
+                "median_segments", "first_frame_s", "first_work_ratio"):
         if zoo and key in zoo[0]:
             out["zoo"][key] = statistics.median([z[key] for z in zoo])
     if zoo:
@@ -158,17 +166,18 @@ def print_tables(report):
             ratio("zoo/vtk-pt"), ratio("zoo/vtk-bunyk")))
     print("\nzoo's median frame, taken apart (medians over the rounds):\n")
     print("| dataset | sort | sort s | projection s | segments | ns/segment | thin | first frame "
-          "/ frame | added MB (vtk-pt) |")
-    print("|---|---|---|---|---|---|---|---|---|")
+          "/ frame | (mapper's work) | added MB (vtk-pt) |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     for d in report["datasets"]:
         z = d["summary"]["zoo"]
         pt = d["summary"]["vtk-pt"]
         if not z.get("median_frame_s"):
             continue
-        print("| %s | %s | %.3f | %.3f | %.2fM | %.0f | %.0f%% | %.2f | %.0f (%s) |" % (
+        print("| %s | %s | %.3f | %.3f | %.2fM | %.0f | %.0f%% | %.2f | %s | %.0f (%s) |" % (
             d["name"], z.get("sort_used"), z["median_sort_s"], z["median_projection_s"],
             z["median_segments"] / 1e6, z["ns_per_segment"], 100 * z["thin_fraction"],
-            z["first_frame_s"] / z["median_frame_s"], z["render_added_mb"],
+            z["first_frame_s"] / z["median_frame_s"],
+            "%.2f" % z["first_work_ratio"] if "first_work_ratio" in z else "-", z["render_added_mb"],
             "%.0f" % pt["render_added_mb"] if pt.get("render_added_mb") is not None else "-"))
 
 
