@@ -532,8 +532,6 @@ inline void BuildFaceAdjacency(vtkDataSet* data, FaceAdjacency& adj)
   // chain them; the first of an interior face's two is marked 2 and linked forward as well.
   std::vector<Index> next(static_cast<std::size_t>(numUses), -1);
   std::vector<std::uint8_t> isHead(static_cast<std::size_t>(numUses), 0);
-  vtkIdType numInterior = 0;
-  vtkIdType numExteriorPoints = 0;
   {
     // A use's key within its bucket, packed into three words compared in order: the size and
     // the sorted corners after the first (which is the bucket's point: the same for all;
@@ -559,12 +557,10 @@ inline void BuildFaceAdjacency(vtkDataSet* data, FaceAdjacency& adj)
       }
     };
     // The buckets are independent (each touches only its own uses' links): in parallel, each
-    // thread with its own reader and key list, the counts summed after.
+    // thread with its own reader and key list.
     struct Pass3
     {
       std::vector<LocalKey> Local;
-      vtkIdType Interior = 0;
-      vtkIdType ExteriorPoints = 0;
       std::shared_ptr<CellFaceReader> Reader; // copyable, as vtkSMPThreadLocal wants
     };
     vtkSMPThreadLocal<Pass3> perThread;
@@ -605,28 +601,16 @@ inline void BuildFaceAdjacency(vtkDataSet* data, FaceAdjacency& adj)
             ++last;
           }
           isHead[local[last - 1].Use()] = 1;
-          const vtkIdType count = static_cast<vtkIdType>(last - first);
-          const int n = static_cast<int>(local[first].High >> 62) + 3;
-          if (count == 2)
+          if (last - first == 2)
           {
             // The first use of an interior face: marked 2, linked forward to the second.
             isHead[local[first].Use()] = 2;
             next[local[first].Use()] = local[first + 1].Use();
-            ++mine.Interior;
-          }
-          else
-          {
-            mine.ExteriorPoints += count * n;
           }
           first = last;
         }
       }
     });
-    for (const Pass3& done : perThread)
-    {
-      numInterior += done.Interior;
-      numExteriorPoints += done.ExteriorPoints;
-    }
   }
   bucket = std::vector<Index>();
   bucketKey = std::vector<std::uint64_t>();
@@ -672,27 +656,22 @@ inline void BuildFaceAdjacency(vtkDataSet* data, FaceAdjacency& adj)
         }
         for (Index u = h; u >= 0; u = next[u])
         {
-          local.Read(useCell[u]);
-          vtkIdType ids[6];
           ++range.Exterior;
-          range.ExteriorPoints += local.Face(useFace[u] & 0x7f, ids);
+          range.ExteriorPoints += local.Read(useCell[u])->FaceSize[useFace[u] & 0x7f];
         }
       }
     }
   });
-  std::int64_t numExterior = 0;
+  // The counts become where each range starts writing; their sums, the output's sizes.
+  std::int64_t numInterior = 0, numExterior = 0, numExteriorPoints = 0;
+  for (Range& range : ranges)
   {
-    std::int64_t interior = 0, exterior = 0, exteriorPoints = 0;
-    for (Range& range : ranges)
-    {
-      std::swap(interior, range.Interior);
-      std::swap(exterior, range.Exterior);
-      std::swap(exteriorPoints, range.ExteriorPoints);
-      interior += range.Interior;
-      exterior += range.Exterior;
-      exteriorPoints += range.ExteriorPoints;
-    }
-    numExterior = exterior;
+    std::swap(numInterior, range.Interior);
+    std::swap(numExterior, range.Exterior);
+    std::swap(numExteriorPoints, range.ExteriorPoints);
+    numInterior += range.Interior;
+    numExterior += range.Exterior;
+    numExteriorPoints += range.ExteriorPoints;
   }
   adj.InteriorCells.resize(2 * static_cast<std::size_t>(numInterior));
   adj.InteriorFace.resize(static_cast<std::size_t>(numInterior));

@@ -323,14 +323,14 @@ void ScanGrid(vtkUnstructuredGrid* grid, const Id* offsets, vtkIdType offsetsSiz
       bad |= fixed >= 0 ? n != fixed : (fixed == -2 || n < table.Minimum[types[c]]);
       bad |= types[c] == VTK_POLYHEDRON;
     }
-    // Every id in [0, numPoints): one unsigned comparison each (a negative id is a large
-    // unsigned one), in four independent chains so that none waits on the one before.
     // Both ends inside [0, connectivitySize] and in order, so that no index arithmetic below can
     // overflow whatever the offsets hold.
     const vtkIdType first =
       std::max<vtkIdType>(0, std::min<vtkIdType>(connectivitySize, offsets[begin]));
     const vtkIdType last =
       std::max<vtkIdType>(first, std::min<vtkIdType>(connectivitySize, offsets[end]));
+    // Every id in [0, numPoints): one unsigned comparison each (a negative id is a large
+    // unsigned one), in four independent chains so that none waits on the one before.
     Unsigned out0 = 0, out1 = 0, out2 = 0, out3 = 0;
     vtkIdType k = first;
     for (; last - k >= 4; k += 4)

@@ -4,8 +4,9 @@
 #   bash Testing/Benchmarks/prompt_exit.sh [RUNS] [BUILD]      (250, build)
 # Each run renders vtk_post_tet with a transfer function transparent everywhere, so that it fails
 # after the frame ("the rendered image is blank") with its OSMesa window and llvmpipe's threads
-# alive, by zoo, vtk-pt and vtk-bunyk in turn; a run still there after 30 s counts as a hang. Prints the counts of each outcome and the slowest run. A benchmark,
-# not a test (it takes minutes).
+# alive, by zoo, vtk-pt and vtk-bunyk in turn; a run still there after 30 s counts as a hang.
+# Prints the counts of each outcome and the slowest run. A benchmark, not a test (it takes
+# minutes).
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)

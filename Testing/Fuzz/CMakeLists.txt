@@ -25,13 +25,14 @@ foreach (_fuzzer IN LISTS _zoo_fuzzers)
 endforeach ()
 
 # Every finding, once fixed, is kept in Regressions/<harness>/ and replayed here through its
-# harness (libFuzzer runs each file given to it once): the sanitizers must stay silent on it.
+# harness (libFuzzer runs each file given to it once): the sanitizers, set as for every test of
+# this build (Testing/Sanitizers/environment.sh), must stay silent on it.
 foreach (_fuzzer IN LISTS _zoo_fuzzers)
   file(GLOB _findings "${CMAKE_CURRENT_SOURCE_DIR}/Regressions/${_fuzzer}/*")
   if (_findings)
     add_test(NAME ZooVolume::Fuzz-${_fuzzer}-Regressions COMMAND ${_fuzzer} ${_findings})
     set_tests_properties(ZooVolume::Fuzz-${_fuzzer}-Regressions PROPERTIES
-      ENVIRONMENT "DISPLAY=;ASAN_OPTIONS=detect_leaks=1:verify_asan_link_order=0;LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/Testing/Sanitizers/lsan.supp;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1"
+      ENVIRONMENT "DISPLAY="
       FAIL_REGULAR_EXPRESSION "ERROR: AddressSanitizer|ERROR: LeakSanitizer|ERROR: libFuzzer|runtime error")
   endif ()
 endforeach ()
