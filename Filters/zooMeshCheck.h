@@ -6,8 +6,8 @@
 // cell writes or reads out of bounds.
 //
 // - CheckMesh: counts the malformed cells and the points with a non-finite coordinate, and
-//   describes the first of each (the lowest id); in parallel over cells and points (one linear
-//   pass over the connectivity: a few percent of a decomposition).
+//   describes the first of each (the lowest id); one linear pass over the connectivity and one
+//   over the points, in parallel on large meshes (at most 5% of a decomposition).
 // - MeshCheck::Describe: one line naming the first bad cell or point and how many there are.
 #ifndef zooMeshCheck_h
 #define zooMeshCheck_h
@@ -28,7 +28,9 @@
 #include "vtkUnstructuredGrid.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <mutex>
 #include <sstream>
 #include <string>
 #include <type_traits>
@@ -81,6 +83,55 @@ struct MeshCheck
 
 namespace mesh_check_detail
 {
+// Below this many values to read, a pass runs on the calling thread: a serial pass reads about
+// two values a nanosecond (ids, offsets or coordinates), and handing the ranges to the SMP
+// backend and waiting for them costs about 8 microseconds (TBB on 2 cores), which halving the
+// pass repays only from some 35,000 values up.
+constexpr vtkIdType SerialBelow = 1 << 15;
+
+// Whether every one of n values is finite: v * 0 is 0 for a finite v and NaN for NaN or an
+// infinity, and a sum of such stays 0 only if all are 0. Eight independent sums, so that the
+// loop vectorizes without reassociating anything.
+template <typename T>
+bool AllFinite(const T* values, vtkIdType n)
+{
+  constexpr int Lanes = 8;
+  T sum[Lanes] = {};
+  vtkIdType i = 0;
+  for (; n - i >= Lanes; i += Lanes)
+  {
+    for (int k = 0; k < Lanes; ++k)
+    {
+      sum[k] += values[i + k] * T(0);
+    }
+  }
+  for (; i < n; ++i)
+  {
+    sum[0] += values[i] * T(0);
+  }
+  bool finite = true;
+  for (int k = 0; k < Lanes; ++k)
+  {
+    finite = finite && sum[k] == T(0);
+  }
+  return finite;
+}
+
+// f(begin, end) over [0, n): in parallel when at least `serialBelow` values are to be read, else
+// in one call.
+template <typename F>
+void ForRanges(vtkIdType n, vtkIdType work, vtkIdType serialBelow, F&& f)
+{
+  if (work < serialBelow)
+  {
+    f(vtkIdType(0), n);
+  }
+  else
+  {
+    vtkSMPTools::For(0, n, f);
+  }
+}
+
 // The number of points a cell of a fixed-size type has; -1: variable (at least MinimumSize),
 // -2: not a VTK cell type.
 inline int FixedSize(int type)
@@ -252,7 +303,7 @@ void ScanCells(vtkIdType begin, vtkIdType end, const Id* offsets, const Id* conn
 
 template <typename Id>
 void ScanGrid(vtkUnstructuredGrid* grid, const Id* offsets, vtkIdType offsetsSize,
-  const Id* connectivity, vtkIdType connectivitySize, MeshCheck& check)
+  const Id* connectivity, vtkIdType connectivitySize, vtkIdType serialBelow, MeshCheck& check)
 {
   const vtkIdType numCells = grid->GetNumberOfCells();
   const vtkIdType numPoints = grid->GetNumberOfPoints();
@@ -300,7 +351,7 @@ void ScanGrid(vtkUnstructuredGrid* grid, const Id* offsets, vtkIdType offsetsSiz
     }
   };
   static const Table table;
-  vtkSMPThreadLocal<char> anyBad;
+  std::atomic<bool> anyBad(false);
   // Decreasing offsets are flagged here, in the same parallel pass (the slow pass then names the
   // first); until they are known not to decrease, sizes are taken in unsigned arithmetic (no
   // overflow whatever the offsets hold) and only ids inside the connectivity array are read.
@@ -310,7 +361,8 @@ void ScanGrid(vtkUnstructuredGrid* grid, const Id* offsets, vtkIdType offsetsSiz
   const Unsigned idLimit = static_cast<Unsigned>(sizeof(Id) < sizeof(vtkIdType)
       ? std::min<vtkIdType>(numPoints, vtkIdType(1) << (8 * sizeof(Id) - 1))
       : numPoints);
-  vtkSMPTools::For(0, numCells, [&](vtkIdType begin, vtkIdType end) {
+  const vtkIdType work = numCells + static_cast<vtkIdType>(offsets[numCells]);
+  ForRanges(numCells, work, serialBelow, [&](vtkIdType begin, vtkIdType end) {
     bool bad = false;
     for (vtkIdType c = begin; c < end; ++c)
     {
@@ -329,30 +381,23 @@ void ScanGrid(vtkUnstructuredGrid* grid, const Id* offsets, vtkIdType offsetsSiz
       std::max<vtkIdType>(0, std::min<vtkIdType>(connectivitySize, offsets[begin]));
     const vtkIdType last =
       std::max<vtkIdType>(first, std::min<vtkIdType>(connectivitySize, offsets[end]));
-    // Every id in [0, numPoints): one unsigned comparison each (a negative id is a large
-    // unsigned one), in four independent chains so that none waits on the one before.
-    Unsigned out0 = 0, out1 = 0, out2 = 0, out3 = 0;
-    vtkIdType k = first;
-    for (; last - k >= 4; k += 4)
+    // Every id in [0, idLimit): id and idLimit - 1 - id both non-negative, so their bitwise or
+    // has no sign bit; taken in unsigned arithmetic (no overflow, a wrap still leaves the sign bit
+    // set for every id outside) and or-ed over the range, a loop without a branch that vectorizes.
+    const Unsigned top = idLimit - 1;
+    Unsigned signs = 0;
+    for (vtkIdType k = first; k < last; ++k)
     {
-      out0 |= static_cast<Unsigned>(connectivity[k]) >= idLimit;
-      out1 |= static_cast<Unsigned>(connectivity[k + 1]) >= idLimit;
-      out2 |= static_cast<Unsigned>(connectivity[k + 2]) >= idLimit;
-      out3 |= static_cast<Unsigned>(connectivity[k + 3]) >= idLimit;
+      const Unsigned id = static_cast<Unsigned>(connectivity[k]);
+      signs |= id | (top - id);
     }
-    for (; k < last; ++k)
+    bad |= (signs >> (8 * sizeof(Unsigned) - 1)) != 0;
+    if (bad)
     {
-      out0 |= static_cast<Unsigned>(connectivity[k]) >= idLimit;
+      anyBad.store(true, std::memory_order_relaxed);
     }
-    bad |= (out0 | out1 | out2 | out3) != 0;
-    anyBad.Local() |= bad;
   });
-  bool suspect = false;
-  for (char bad : anyBad)
-  {
-    suspect = suspect || bad;
-  }
-  if (!suspect)
+  if (!anyBad.load())
   {
     return; // polyhedra are always looked at below: their streams need the full pass
   }
@@ -381,7 +426,10 @@ void ScanGrid(vtkUnstructuredGrid* grid, const Id* offsets, vtkIdType offsetsSiz
 }
 }
 
-inline MeshCheck CheckMesh(vtkDataSet* data)
+// `serialBelow`: passes over fewer values than this run on the calling thread (a parameter only
+// for the benchmark that compares the two ways).
+inline MeshCheck CheckMesh(
+  vtkDataSet* data, vtkIdType serialBelow = mesh_check_detail::SerialBelow)
 {
   MeshCheck check;
   if (!data)
@@ -398,14 +446,14 @@ inline MeshCheck CheckMesh(vtkDataSet* data)
         mesh_check_detail::ScanGrid(grid, cells->GetOffsetsArray64()->GetPointer(0),
           cells->GetOffsetsArray64()->GetNumberOfValues(),
           cells->GetConnectivityArray64()->GetPointer(0),
-          cells->GetConnectivityArray64()->GetNumberOfValues(), check);
+          cells->GetConnectivityArray64()->GetNumberOfValues(), serialBelow, check);
       }
       else
       {
         mesh_check_detail::ScanGrid(grid, cells->GetOffsetsArray32()->GetPointer(0),
           cells->GetOffsetsArray32()->GetNumberOfValues(),
           cells->GetConnectivityArray32()->GetPointer(0),
-          cells->GetConnectivityArray32()->GetNumberOfValues(), check);
+          cells->GetConnectivityArray32()->GetNumberOfValues(), serialBelow, check);
       }
     }
   }
@@ -421,15 +469,22 @@ inline MeshCheck CheckMesh(vtkDataSet* data)
       vtkIdType Bad = 0;
       vtkIdType First = -1;
     };
-    vtkSMPThreadLocal<PointScan> scans;
+    PointScan total;
+    std::mutex merge;
     // Float and double coordinates read in place (the common case), others through GetTuple.
     auto* floats = vtkFloatArray::FastDownCast(coordinates);
     auto* doubles = vtkDoubleArray::FastDownCast(coordinates);
     const float* f = floats && floats->GetNumberOfComponents() == 3 ? floats->GetPointer(0) : nullptr;
     const double* d =
       doubles && doubles->GetNumberOfComponents() == 3 ? doubles->GetPointer(0) : nullptr;
-    vtkSMPTools::For(0, numPoints, [&](vtkIdType begin, vtkIdType end) {
-      PointScan& scan = scans.Local();
+    mesh_check_detail::ForRanges(numPoints, 3 * numPoints, serialBelow, [&](vtkIdType begin,
+                                                                      vtkIdType end) {
+      if ((f && mesh_check_detail::AllFinite(f + 3 * begin, 3 * (end - begin))) ||
+        (d && mesh_check_detail::AllFinite(d + 3 * begin, 3 * (end - begin))))
+      {
+        return; // the common case, in a loop that vectorizes; the loop below counts
+      }
+      PointScan scan;
       double x[3];
       for (vtkIdType i = begin; i < end; ++i)
       {
@@ -448,18 +503,18 @@ inline MeshCheck CheckMesh(vtkDataSet* data)
         if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
         {
           ++scan.Bad;
-          scan.First = scan.First < 0 ? i : std::min(scan.First, i);
+          scan.First = scan.First < 0 ? i : scan.First; // the range runs upwards
         }
       }
-    });
-    for (const PointScan& scan : scans)
-    {
-      check.BadPoints += scan.Bad;
-      if (scan.Bad > 0 && (check.FirstBadPoint < 0 || scan.First < check.FirstBadPoint))
+      if (scan.Bad > 0)
       {
-        check.FirstBadPoint = scan.First;
+        std::lock_guard<std::mutex> lock(merge);
+        total.Bad += scan.Bad;
+        total.First = total.First < 0 ? scan.First : std::min(total.First, scan.First);
       }
-    }
+    });
+    check.BadPoints = total.Bad;
+    check.FirstBadPoint = total.First;
     if (check.BadPoints > 0)
     {
       double x[3];

@@ -58,8 +58,8 @@ def main():
             decomposition.SetInputData(grid)
             decomposition.Update()
         whole = best(max(1, args.repeats // 2), decompose)
-        print("| %s | %d | %.2f ms | %.2f ms | %.1f%% |" % (
-            name, grid.GetNumberOfCells(), 1e3 * check, 1e3 * whole, 100.0 * check / whole))
+        print("| %s | %d | %.1f us | %.2f ms | %.1f%% |" % (
+            name, grid.GetNumberOfCells(), 1e6 * check, 1e3 * whole, 100.0 * check / whole))
 
 
 if __name__ == "__main__":

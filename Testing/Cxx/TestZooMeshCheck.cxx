@@ -2,7 +2,7 @@
 // malformed meshes: point ids beyond the points, negative and near 2^31; a cell whose size
 // disagrees with its type; a type that is not a VTK cell type; polyhedra without, or with a
 // broken, face stream; non-finite coordinates; 32-bit cell storage; several bad cells counted;
-// wild offsets in many chunks of the parallel pass.
+// wild offsets in many chunks of the parallel pass; the serial and the parallel passes agree.
 // Each is refused by the decomposition (one error naming the first bad cell, no output) and by
 // the sort (no order) without reading out of bounds, and a well-formed mesh passes.
 
@@ -57,12 +57,22 @@ void Append(vtkUnstructuredGrid* g, int type, std::vector<vtkIdType> ids)
   g->InsertNextCell(type, static_cast<vtkIdType>(ids.size()), ids.data());
 }
 
+// The passes run serially on small meshes and in parallel on large ones: both ways say the same.
+void ExpectBothWays(vtkUnstructuredGrid* g, const std::string& what)
+{
+  const std::string serial = zoo::CheckMesh(g, VTK_ID_MAX).Describe();
+  const std::string parallel = zoo::CheckMesh(g, 0).Describe();
+  ZOO_CHECK(serial == parallel && serial == zoo::CheckMesh(g).Describe(),
+    what + ": serial and parallel passes agree ('" + serial + "', '" + parallel + "')");
+}
+
 // What the check says, what the decomposition and the sort do with it.
 void ExpectRefused(vtkUnstructuredGrid* g, const std::string& what, const std::string& expected)
 {
   const std::string said = vtkZooCellDecomposition::CheckMesh(g);
   ZOO_CHECK(said.find(expected) != std::string::npos,
     what + ": the check says '" + expected + "' (it said '" + said + "')");
+  ExpectBothWays(g, what);
 
   vtkNew<vtkZooCellDecomposition> decomposition;
   vtkNew<MessageCounter> messages;
@@ -279,6 +289,54 @@ void TestStorage32()
   g->SetCells(types, cells);
   ZOO_CHECK(!g->GetCells()->IsStorage64Bit(), "32-bit storage in use");
   ExpectRefused(g, "32-bit storage", "cell 2 (vtkTetra) has point id 7, outside [0, 5)");
+  // The ends of the 32-bit range, and the last point (in range) beside them.
+  for (vtkTypeInt32 bad : { vtkTypeInt32(-1), VTK_TYPE_INT32_MAX, VTK_TYPE_INT32_MIN,
+         vtkTypeInt32(5) })
+  {
+    vtkSmartPointer<vtkUnstructuredGrid> h = Mesh();
+    Append(h, VTK_TETRA, { 4, 1, 2, 3 });
+    h->GetCells()->ConvertTo32BitStorage();
+    ZOO_CHECK(!h->GetCells()->IsStorage64Bit() && zoo::CheckMesh(h).Valid(),
+      "32-bit storage: the last point is in range");
+    h->GetCells()->GetConnectivityArray32()->SetValue(9, bad);
+    ExpectRefused(h, "32-bit point id " + std::to_string(bad),
+      "cell 2 (vtkTetra) has point id " + std::to_string(bad) + ", outside [0, 5)");
+  }
+}
+
+// A mesh large enough for the parallel passes: a bad id near the end, non-finite coordinates far
+// apart, each found the same way serially and in parallel.
+void TestLargeMesh()
+{
+  const vtkIdType numPoints = 40000, numCells = 30000;
+  vtkNew<vtkUnstructuredGrid> g;
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToFloat();
+  points->SetNumberOfPoints(numPoints);
+  for (vtkIdType i = 0; i < numPoints; ++i)
+  {
+    points->SetPoint(i, i % 7, (i / 7) % 11, i / 77);
+  }
+  g->SetPoints(points);
+  g->AllocateExact(numCells, 4 * numCells);
+  for (vtkIdType c = 0; c < numCells; ++c)
+  {
+    const vtkIdType ids[4] = { c, c + 1, c + 2, numPoints - 1 };
+    g->InsertNextCell(VTK_TETRA, 4, ids);
+  }
+  ZOO_CHECK(zoo::CheckMesh(g, 0).Valid() && zoo::CheckMesh(g, VTK_ID_MAX).Valid(),
+    "a large well-formed mesh passes both ways");
+  g->GetCells()->GetConnectivityArray64()->SetValue(4 * (numCells - 3) + 3, numPoints);
+  ExpectBothWays(g, "a large mesh, an id one past the points");
+  ZOO_CHECK(zoo::CheckMesh(g, 0).Describe().find("cell 29997 (vtkTetra) has point id 40000") == 0,
+    "a large mesh: the id named (" + zoo::CheckMesh(g, 0).Describe() + ")");
+  g->GetCells()->GetConnectivityArray64()->SetValue(4 * (numCells - 3) + 3, numPoints - 1);
+  points->SetPoint(23456, 0, 0, std::nan(""));
+  points->SetPoint(numPoints - 1, -HUGE_VAL, 0, 0);
+  ExpectBothWays(g, "a large mesh, two non-finite points");
+  ZOO_CHECK(zoo::CheckMesh(g, 0).Describe().find("point 23456 has a non-finite coordinate") == 0 &&
+      zoo::CheckMesh(g, 0).BadPoints == 2,
+    "a large mesh: the first point named, both counted (" + zoo::CheckMesh(g, 0).Describe() + ")");
 }
 }
 
@@ -309,6 +367,7 @@ void ExpectWildOffsetsRefused(const char* storage, Value wild)
   types->FillValue(VTK_TETRA);
   g->SetCells(types, cells);
   ZOO_CHECK(zoo::CheckMesh(g).Valid(), std::string(storage) + ": the untouched grid is well formed");
+  ExpectBothWays(g, std::string(storage) + " untouched");
   for (vtkIdType c = 997; c < n; c += 997)
   {
     offsets->SetValue(c, wild);
@@ -317,6 +376,7 @@ void ExpectWildOffsetsRefused(const char* storage, Value wild)
   ZOO_CHECK(said.find("the offsets decrease at cell 99") != std::string::npos,
     std::string(storage) + " offsets set to " + std::to_string(static_cast<long long>(wild)) +
       ": refused at the first (" + said + ")");
+  ExpectBothWays(g, std::string(storage) + " wild offsets");
 }
 
 void TestWildOffsets()
@@ -366,6 +426,7 @@ int TestZooMeshCheck(int, char*[])
   TestLongerConnectivity();
   TestNoPointsAndNull();
   TestStorage32();
+  TestLargeMesh();
   TestWildOffsets();
   if (zootest::Failures() > 0)
   {
