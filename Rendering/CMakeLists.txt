@@ -16,6 +16,7 @@ set(private_headers
   zooCellProjection.h
   zooCellRasterizer.h
   zooFanCompositor.h
+  zooImageBuffer.h
   zooPsiTable.h
   zooRowKernels.h
   zooScreenEdges.h

@@ -189,9 +189,9 @@ struct vtkZooProjectedCellMapper::vtkInternals
     }
   };
   OrderKey LastOrderKey;
-  std::vector<double> Image;
-  std::vector<unsigned short> DisplayImage;
-  std::vector<float> Depth; // the window's depth over the viewport, when read
+  zoo::ImageBuffer<double> Image;
+  zoo::ImageBuffer<unsigned short> DisplayImage;
+  zoo::ImageBuffer<float> Depth; // the window's depth over the viewport, when read
   // The pixels the last render wrote into FloatImage and DisplayImage (x0, x1, y0, y1, inclusive;
   // empty when x1 < x0): zero elsewhere, so only they are cleared for the next render.
   int WrittenRegion[4] = { 0, -1, 0, -1 };

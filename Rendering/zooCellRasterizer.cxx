@@ -82,7 +82,7 @@ class Projector
 {
 public:
   Projector(const RasterMesh& mesh, const LinearTransferFunction& tf, const RasterView& view,
-    const RasterSettings& settings, std::vector<double>& rgba, RasterWorkspace& workspace)
+    const RasterSettings& settings, double* rgba, RasterWorkspace& workspace)
     : Mesh(mesh)
     , TF(tf)
     , View(view)
@@ -556,7 +556,7 @@ private:
   {
     for (int j = this->Region[2] + index; j <= this->Region[3]; j += count)
     {
-      double* out = this->Image.data() + 4 * this->Local(this->Region[0], j);
+      double* out = this->Image + 4 * this->Local(this->Region[0], j);
       const std::size_t at = this->Local(0, j);
       const bool black = this->Settings.OverBlack;
       for (int i = this->Region[0]; i <= this->Region[1]; ++i, out += 4)
@@ -1406,7 +1406,7 @@ private:
   const LinearTransferFunction& TF;
   const RasterView& View;
   const RasterSettings& Settings;
-  std::vector<double>& Image;
+  double* Image; // Width x Height x 4
   RayMeasure Measure;
   double Inverse[16];
   double Guard;
@@ -1421,7 +1421,7 @@ private:
   // The composite so far, front to back, per pixel (row-major): premultiplied colour and opacity
   // and the transmittance left; the ray scale (perspective) and the distance to opaque geometry
   // (empty when the window holds none).
-  std::vector<double>&Red, &Green, &Blue, &Alpha, &Transmittance, &RayScale, &OpaqueT;
+  ImageBuffer<double>&Red, &Green, &Blue, &Alpha, &Transmittance, &RayScale, &OpaqueT;
   std::vector<Binning> Bins; // per thread, of the current chunk
   int Region[4] = { 0, -1, 0, -1 }; // the pixels the cells can reach (FindRegion)
   std::atomic<int> NextTile{ 0 };
@@ -1456,11 +1456,13 @@ ImageErrorBudget BudgetOf(const LinearTransferFunction& tf, double tolerance)
   return budget;
 }
 
-RasterStatistics RasterizeCells(const RasterMesh& mesh, const vtkIdType* order, vtkIdType n,
-  const LinearTransferFunction& tf, const RasterView& view, const RasterSettings& settings,
-  std::vector<double>& rgba, RasterWorkspace& workspace)
+namespace
 {
-  rgba.resize(static_cast<std::size_t>(view.Width) * view.Height * 4, 0.0);
+// The image (Width x Height x 4) is sized by the caller and holds what lies behind the cells.
+RasterStatistics Rasterize(const RasterMesh& mesh, const vtkIdType* order, vtkIdType n,
+  const LinearTransferFunction& tf, const RasterView& view, const RasterSettings& settings,
+  double* rgba, RasterWorkspace& workspace)
+{
   if (view.Width <= 0 || view.Height <= 0 || n <= 0)
   {
     return RasterStatistics();
@@ -1469,11 +1471,28 @@ RasterStatistics RasterizeCells(const RasterMesh& mesh, const vtkIdType* order, 
   return projector.Run(order, n);
 }
 
+std::size_t ImageValues(const RasterView& view)
+{
+  return view.Width > 0 && view.Height > 0
+    ? static_cast<std::size_t>(view.Width) * view.Height * 4
+    : 0;
+}
+}
+
+RasterStatistics RasterizeCells(const RasterMesh& mesh, const vtkIdType* order, vtkIdType n,
+  const LinearTransferFunction& tf, const RasterView& view, const RasterSettings& settings,
+  ImageBuffer<double>& rgba, RasterWorkspace& workspace)
+{
+  rgba.resize(ImageValues(view), 0.0);
+  return Rasterize(mesh, order, n, tf, view, settings, rgba.data(), workspace);
+}
+
 RasterStatistics RasterizeCells(const RasterMesh& mesh, const vtkIdType* order, vtkIdType n,
   const LinearTransferFunction& tf, const RasterView& view, const RasterSettings& settings,
   std::vector<double>& rgba)
 {
   RasterWorkspace workspace;
-  return RasterizeCells(mesh, order, n, tf, view, settings, rgba, workspace);
+  rgba.resize(ImageValues(view), 0.0);
+  return Rasterize(mesh, order, n, tf, view, settings, rgba.data(), workspace);
 }
 }

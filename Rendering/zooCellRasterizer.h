@@ -19,6 +19,7 @@
 #define zooCellRasterizer_h
 
 #include "zooCellProjection.h"
+#include "zooImageBuffer.h"
 
 #include <functional>
 #include <vector>
@@ -103,7 +104,7 @@ ImageErrorBudget BudgetOf(const LinearTransferFunction& tf, double tolerance);
 // caller that renders again and again (the mapper), so that later frames reuse it.
 struct RasterWorkspace
 {
-  std::vector<double> Red, Green, Blue, Alpha, Transmittance, RayScale, OpaqueT;
+  ImageBuffer<double> Red, Green, Blue, Alpha, Transmittance, RayScale, OpaqueT;
   std::vector<ProjectedPoint> Projected;
 };
 
@@ -116,7 +117,7 @@ RasterStatistics RasterizeCells(const RasterMesh& mesh, const vtkIdType* order, 
   std::vector<double>& rgba);
 RasterStatistics RasterizeCells(const RasterMesh& mesh, const vtkIdType* order, vtkIdType n,
   const LinearTransferFunction& tf, const RasterView& view, const RasterSettings& settings,
-  std::vector<double>& rgba, RasterWorkspace& workspace);
+  ImageBuffer<double>& rgba, RasterWorkspace& workspace);
 }
 
 #endif

@@ -584,7 +584,7 @@ void FanCompositor::Draw(const std::vector<FanVertex>& vertices)
   }
 }
 
-void FanCompositor::End(std::vector<double>& rgba)
+void FanCompositor::End(ImageBuffer<double>& rgba)
 {
   if (!this->Window)
   {

@@ -17,6 +17,7 @@
 #define zooFanCompositor_h
 
 #include "zooCellFans.h"
+#include "zooImageBuffer.h"
 
 #include "vtkNew.h" // For vtkNew
 
@@ -68,7 +69,7 @@ public:
   void Draw(const std::vector<FanVertex>& vertices);
   // Reads the framebuffer back (premultiplied RGBA, row 0 at the bottom) and restores the
   // window's bindings and state.
-  void End(std::vector<double>& rgba);
+  void End(ImageBuffer<double>& rgba);
 
   void ReleaseGraphicsResources(vtkWindow* window);
 

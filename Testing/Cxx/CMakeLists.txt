@@ -43,6 +43,7 @@ vtk_add_test_cxx(ZooVolumeRenderingCxxTests rendering_tests
   TestZooCellFans.cxx,NO_VALID
   TestZooCellRasterizer.cxx,NO_VALID
   TestZooHardwareProjection.cxx,NO_VALID
+  TestZooImageBuffer.cxx,NO_VALID
   TestZooOSMesaRenderWindow.cxx
   TestZooProjectedCellMapper.cxx
   TestZooSegmentIntegral.cxx,NO_VALID
