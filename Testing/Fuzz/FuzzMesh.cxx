@@ -3,9 +3,14 @@
 // check, vtkZooCellDecomposition, the exact sort (auto: MPVO or SXMPVO) and the software
 // projection, by vtkZooProjectedCellMapper in a 32x32 OSMesa window made once. Errors are expected
 // and silenced; a crash, a sanitizer report or a hang is a finding. Grids beyond 20,000 points
-// or cells are skipped (a fuzzer wants many small inputs a second, not one large one).
+// or cells are skipped (a fuzzer wants many small inputs a second, not one large one). VTK's
+// readers run in a child process (Read, below): their faults are VTK's and stay out of this heap.
 // Testing/Fuzz/Regressions/FuzzMesh holds what it found; RELIABILITY.md says what each was.
 #include "vtkCamera.h"
+#include "vtkCellArray.h"
+#include "vtkIdTypeArray.h"
+#include "vtkSMPTools.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkNew.h"
 #include "vtkObject.h"
@@ -23,13 +28,17 @@
 #include "vtkZooProjectedCellMapper.h"
 #include "vtkZooTransferFunction.h"
 
+#include <cerrno>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <string>
+#include <vector>
 
 #include <fcntl.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #if defined(__has_feature)
@@ -52,7 +61,7 @@ struct Scene
 };
 Scene* TheScene = nullptr;
 
-vtkSmartPointer<vtkUnstructuredGrid> Read(const std::uint8_t* data, std::size_t size)
+vtkSmartPointer<vtkUnstructuredGrid> ReadWithVTK(const std::uint8_t* data, std::size_t size)
 {
 #ifdef ZOO_FUZZ_LSAN
   // VTK 9.1's readers leak what they allocated for a file they give up on (the legacy reader in
@@ -75,6 +84,209 @@ vtkSmartPointer<vtkUnstructuredGrid> Read(const std::uint8_t* data, std::size_t 
   reader->ReadAllScalarsOn();
   reader->Update();
   return reader->GetOutput();
+}
+
+// The grid travels from the reading process to this one as a byte stream: each array as its count
+// then its values, in the order Write puts them and Take takes them.
+struct Stream
+{
+  std::vector<char> Bytes;
+  std::size_t At = 0;
+  bool Broken = false;
+
+  template <typename T>
+  void Put(const T* values, vtkIdType count)
+  {
+    const std::int64_t n = count;
+    const char* c = reinterpret_cast<const char*>(&n);
+    this->Bytes.insert(this->Bytes.end(), c, c + sizeof(n));
+    const char* v = reinterpret_cast<const char*>(values);
+    this->Bytes.insert(this->Bytes.end(), v, v + sizeof(T) * static_cast<std::size_t>(count));
+  }
+  // The next array into `array` (resized to its count); false once the stream is short.
+  template <typename Array, typename T>
+  bool Take(Array* array)
+  {
+    std::int64_t n = 0;
+    if (this->Broken || this->Bytes.size() - this->At < sizeof(n))
+    {
+      return !(this->Broken = true);
+    }
+    std::memcpy(&n, this->Bytes.data() + this->At, sizeof(n));
+    this->At += sizeof(n);
+    if (n < 0 || static_cast<std::uint64_t>(n) > (this->Bytes.size() - this->At) / sizeof(T))
+    {
+      return !(this->Broken = true);
+    }
+    array->SetNumberOfValues(static_cast<vtkIdType>(n));
+    if (n > 0) // an empty array has no storage to copy to
+    {
+      std::memcpy(array->GetPointer(0), this->Bytes.data() + this->At, sizeof(T) * n);
+    }
+    this->At += sizeof(T) * n;
+    return true;
+  }
+};
+
+// What ZooVolume reads of a grid, as it is (nothing checked: that is the mesh check's work).
+void Write(vtkUnstructuredGrid* grid, Stream& out)
+{
+  std::vector<double> x(3 * static_cast<std::size_t>(grid->GetNumberOfPoints()));
+  for (vtkIdType p = 0; p < grid->GetNumberOfPoints(); ++p)
+  {
+    grid->GetPoint(p, x.data() + 3 * p);
+  }
+  out.Put(x.data(), static_cast<vtkIdType>(x.size()));
+  vtkCellArray* cells = grid->GetCells();
+  vtkNew<vtkIdTypeArray> offsets, connectivity;
+  if (cells)
+  {
+    offsets->DeepCopy(cells->GetOffsetsArray());
+    connectivity->DeepCopy(cells->GetConnectivityArray());
+  }
+  out.Put(offsets->GetPointer(0), offsets->GetNumberOfValues());
+  out.Put(connectivity->GetPointer(0), connectivity->GetNumberOfValues());
+  vtkUnsignedCharArray* types = grid->GetCellTypesArray();
+  out.Put(types ? types->GetPointer(0) : nullptr, types ? types->GetNumberOfValues() : 0);
+  vtkIdTypeArray* locations = grid->GetFaceLocations();
+  vtkIdTypeArray* faces = grid->GetFaces();
+  out.Put(locations ? locations->GetPointer(0) : nullptr,
+    locations ? locations->GetNumberOfValues() : 0);
+  out.Put(faces ? faces->GetPointer(0) : nullptr, faces ? faces->GetNumberOfValues() : 0);
+  // The active scalars, point then cell, as doubles (a count of -1 components: none).
+  for (vtkDataArray* scalars :
+    { grid->GetPointData()->GetScalars(), grid->GetCellData()->GetScalars() })
+  {
+    const double components = scalars ? scalars->GetNumberOfComponents() : -1.0;
+    out.Put(&components, 1);
+    std::vector<double> values;
+    if (scalars)
+    {
+      values.resize(static_cast<std::size_t>(scalars->GetNumberOfTuples()) *
+        scalars->GetNumberOfComponents());
+      for (vtkIdType t = 0; t < scalars->GetNumberOfTuples(); ++t)
+      {
+        scalars->GetTuple(t, values.data() + t * scalars->GetNumberOfComponents());
+      }
+    }
+    out.Put(values.data(), static_cast<vtkIdType>(values.size()));
+  }
+}
+
+vtkSmartPointer<vtkUnstructuredGrid> Take(Stream& in)
+{
+  vtkNew<vtkDoubleArray> x;
+  vtkNew<vtkIdTypeArray> offsets, connectivity, locations, faces;
+  vtkNew<vtkUnsignedCharArray> types;
+  if (!(in.Take<vtkDoubleArray, double>(x.Get()) && in.Take<vtkIdTypeArray, vtkIdType>(offsets.Get()) &&
+        in.Take<vtkIdTypeArray, vtkIdType>(connectivity.Get()) &&
+        in.Take<vtkUnsignedCharArray, unsigned char>(types.Get()) &&
+        in.Take<vtkIdTypeArray, vtkIdType>(locations.Get()) &&
+        in.Take<vtkIdTypeArray, vtkIdType>(faces.Get())) ||
+    x->GetNumberOfValues() % 3 != 0 || offsets->GetNumberOfValues() == 0)
+  {
+    return nullptr; // nothing read, or no cell array at all
+  }
+  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  x->SetNumberOfComponents(3);
+  vtkNew<vtkPoints> points;
+  points->SetData(x);
+  grid->SetPoints(points);
+  vtkNew<vtkCellArray> cells;
+  cells->SetData(offsets, connectivity);
+  // The four-array form: the two-array one would rebuild polyhedra (VTK code that faults on
+  // broken face streams); the mesh check is what must look at them.
+  grid->SetCells(types, cells, locations->GetNumberOfValues() > 0 ? locations.Get() : nullptr,
+    faces->GetNumberOfValues() > 0 ? faces.Get() : nullptr);
+  for (vtkDataSetAttributes* data :
+    { static_cast<vtkDataSetAttributes*>(grid->GetPointData()),
+      static_cast<vtkDataSetAttributes*>(grid->GetCellData()) })
+  {
+    vtkNew<vtkDoubleArray> components, values;
+    if (!in.Take<vtkDoubleArray, double>(components.Get()) || components->GetNumberOfValues() != 1 ||
+      !in.Take<vtkDoubleArray, double>(values.Get()))
+    {
+      return nullptr;
+    }
+    const int n = static_cast<int>(components->GetValue(0));
+    if (n > 0 && values->GetNumberOfValues() % n == 0)
+    {
+      values->SetNumberOfComponents(n);
+      values->SetName("scalars");
+      data->SetScalars(values);
+    }
+  }
+  return grid;
+}
+
+// VTK's readers run in a child process of their own. The legacy reader writes past a block of
+// its own on some malformed files (every "free on an address not malloc()-ed" this harness met
+// lay 1,848 bytes beyond a 10,440-byte block of vtkUnstructuredGridReader::ReadMeshSimple, in the
+// header of the block after it), and no sanitizer sees that in Debian's uninstrumented VTK:
+// in this process the write would corrupt whatever ZooVolume had on the heap beside it, to fault
+// inputs later. In a child, what the reader breaks dies with the child, whose grid comes back as
+// plain arrays; a child that dies, or leaves a stream that does not parse, read nothing.
+vtkSmartPointer<vtkUnstructuredGrid> Read(const std::uint8_t* data, std::size_t size)
+{
+  int channel[2];
+  if (pipe(channel) != 0)
+  {
+    std::perror("FuzzMesh: pipe");
+    std::abort();
+  }
+  const pid_t child = fork();
+  if (child < 0)
+  {
+    std::perror("FuzzMesh: fork");
+    std::abort();
+  }
+  if (child == 0)
+  {
+    close(channel[0]);
+    alarm(20);                            // a reader that spins ends here
+    vtkSMPTools::SetBackend("Sequential"); // the parent's worker threads are not in the child
+    Stream out;
+    if (vtkSmartPointer<vtkUnstructuredGrid> grid = ReadWithVTK(data, size))
+    {
+      Write(grid, out);
+    }
+    std::size_t written = 0;
+    while (written < out.Bytes.size())
+    {
+      const ssize_t n = write(channel[1], out.Bytes.data() + written, out.Bytes.size() - written);
+      if (n <= 0)
+      {
+        _exit(1);
+      }
+      written += static_cast<std::size_t>(n);
+    }
+    _exit(0); // no exit handlers: the parent's (libFuzzer's, the leak check) are not the child's
+  }
+  close(channel[1]);
+  Stream in;
+  char buffer[65536];
+  for (ssize_t n; (n = read(channel[0], buffer, sizeof(buffer))) != 0;)
+  {
+    if (n < 0 && errno == EINTR)
+    {
+      continue;
+    }
+    if (n < 0)
+    {
+      break;
+    }
+    in.Bytes.insert(in.Bytes.end(), buffer, buffer + n);
+  }
+  close(channel[0]);
+  int status = 0;
+  while (waitpid(child, &status, 0) < 0 && errno == EINTR)
+  {
+  }
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+  {
+    return nullptr; // the reader died: VTK's fault, not an input for ZooVolume
+  }
+  return Take(in);
 }
 
 // With ZOO_FUZZ_STAGE_DIR set (run.sh), the process keeps the stage it is in -- "VTK reader",
