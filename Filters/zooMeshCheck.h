@@ -1,7 +1,8 @@
 // The one validation of a mesh's topology and geometry, run at every entry point (the
 // decomposition, the sort, the mapper, the programs) before anything reads a cell: every point id
 // in range, every cell's size consistent with its type, every polyhedron's face stream inside its
-// array and in range, every coordinate finite. Malformed input read by VTK's own readers gets
+// array and in range, every coordinate finite, every point and cell data array as long as the
+// points and cells. Malformed input read by VTK's own readers gets
 // this far (a legacy file can name point 2^31 - 1 of five), and the first careless read of such a
 // cell writes or reads out of bounds.
 //
@@ -13,6 +14,7 @@
 #define zooMeshCheck_h
 
 #include "vtkCellArray.h"
+#include "vtkCellData.h"
 #include "vtkCellType.h"
 #include "vtkCellTypes.h"
 #include "vtkDataArray.h"
@@ -20,6 +22,7 @@
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
 #include "vtkIdTypeArray.h"
+#include "vtkPointData.h"
 #include "vtkPointSet.h"
 #include "vtkPoints.h"
 #include "vtkSMPThreadLocal.h"
@@ -46,8 +49,12 @@ struct MeshCheck
   vtkIdType FirstBadPoint = -1;
   std::string PointProblem;
   std::string ArrayProblem;    // the cell arrays themselves disagree (sizes, offsets)
+  std::string AttributeProblem; // a point or cell data array shorter than the points or cells
 
-  bool Valid() const { return BadCells == 0 && BadPoints == 0 && ArrayProblem.empty(); }
+  bool Valid() const
+  {
+    return BadCells == 0 && BadPoints == 0 && ArrayProblem.empty() && AttributeProblem.empty();
+  }
 
   // One line for an error message: the first problem and how many there are; "" when valid.
   std::string Describe() const
@@ -56,6 +63,10 @@ struct MeshCheck
     if (!this->ArrayProblem.empty())
     {
       out << "the cell arrays are inconsistent: " << this->ArrayProblem;
+    }
+    else if (!this->AttributeProblem.empty())
+    {
+      out << this->AttributeProblem;
     }
     else if (this->BadCells > 0)
     {
@@ -454,6 +465,25 @@ inline MeshCheck CheckMesh(
           cells->GetOffsetsArray32()->GetNumberOfValues(),
           cells->GetConnectivityArray32()->GetPointer(0),
           cells->GetConnectivityArray32()->GetNumberOfValues(), serialBelow, check);
+      }
+    }
+  }
+  // Point and cell data: an array shorter than the points (cells) is read past its end by
+  // whatever interpolates or copies it (the decomposition's added points, the mapper's scalars).
+  const vtkIdType counts[2] = { data->GetNumberOfPoints(), data->GetNumberOfCells() };
+  vtkDataSetAttributes* attributes[2] = { data->GetPointData(), data->GetCellData() };
+  for (int k = 0; k < 2 && check.AttributeProblem.empty(); ++k)
+  {
+    for (int i = 0; attributes[k] && i < attributes[k]->GetNumberOfArrays(); ++i)
+    {
+      vtkAbstractArray* array = attributes[k]->GetAbstractArray(i);
+      if (array && array->GetNumberOfTuples() < counts[k])
+      {
+        check.AttributeProblem = std::string(k == 0 ? "point" : "cell") + " data array '" +
+          (array->GetName() ? array->GetName() : "") + "' has " +
+          std::to_string(array->GetNumberOfTuples()) + " tuples for " +
+          std::to_string(counts[k]) + (k == 0 ? " points" : " cells");
+        break;
       }
     }
   }

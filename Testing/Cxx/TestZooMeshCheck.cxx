@@ -1,17 +1,20 @@
 // The one mesh validation (zooMeshCheck.h, vtkZooCellDecomposition::CheckMesh) on hand-made
 // malformed meshes: point ids beyond the points, negative and near 2^31; a cell whose size
 // disagrees with its type; a type that is not a VTK cell type; polyhedra without, or with a
-// broken, face stream; non-finite coordinates; 32-bit cell storage; several bad cells counted;
+// broken, face stream; non-finite coordinates; point and cell data shorter than the mesh; 32-bit cell storage; several bad cells counted;
 // wild offsets in many chunks of the parallel pass; the serial and the parallel passes agree.
 // Each is refused by the decomposition (one error naming the first bad cell, no output) and by
 // the sort (no order) without reading out of bounds, and a well-formed mesh passes.
 
 #include "vtkCellArray.h"
+#include "vtkCellData.h"
 #include "vtkCommand.h"
+#include "vtkDoubleArray.h"
 #include "vtkIdTypeArray.h"
 #include "vtkTypeInt32Array.h"
 #include "vtkTypeInt64Array.h"
 #include "vtkNew.h"
+#include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
@@ -304,6 +307,31 @@ void TestStorage32()
   }
 }
 
+// Point and cell data arrays shorter than the points or cells (a legacy file's POINT_DATA count
+// below its points; found by FuzzMesh: the decomposition interpolated such an array for the
+// centre of a split cell's face and read past its end).
+void TestShortAttributes()
+{
+  vtkSmartPointer<vtkUnstructuredGrid> g = Mesh();
+  vtkNew<vtkDoubleArray> shortPoints;
+  shortPoints->SetName("temperature");
+  shortPoints->SetNumberOfValues(3);
+  shortPoints->FillValue(1.0);
+  g->GetPointData()->SetScalars(shortPoints);
+  ExpectRefused(g, "short point data", "point data array 'temperature' has 3 tuples for 5 points");
+  vtkSmartPointer<vtkUnstructuredGrid> c = Mesh();
+  vtkNew<vtkDoubleArray> shortCells, longer;
+  shortCells->SetName("pressure");
+  shortCells->SetNumberOfValues(1);
+  c->GetCellData()->AddArray(shortCells);
+  longer->SetName("extra");
+  longer->SetNumberOfValues(9); // longer than the points: read only as far as they go
+  c->GetPointData()->AddArray(longer);
+  ExpectRefused(c, "short cell data", "cell data array 'pressure' has 1 tuples for 2 cells");
+  c->GetCellData()->RemoveArray("pressure");
+  ZOO_CHECK(zoo::CheckMesh(c).Valid(), "a point data array longer than the points passes");
+}
+
 // A mesh large enough for the parallel passes: a bad id near the end, non-finite coordinates far
 // apart, each found the same way serially and in parallel.
 void TestLargeMesh()
@@ -426,6 +454,7 @@ int TestZooMeshCheck(int, char*[])
   TestLongerConnectivity();
   TestNoPointsAndNull();
   TestStorage32();
+  TestShortAttributes();
   TestLargeMesh();
   TestWildOffsets();
   if (zootest::Failures() > 0)
