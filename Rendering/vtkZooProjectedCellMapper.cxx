@@ -113,6 +113,7 @@ struct vtkZooProjectedCellMapper::vtkInternals
   std::string TopologyProblem;                   // what is wrong with a presorted input's cells
   vtkMTimeType PointsTime = 0;
   std::vector<double> WorldPoints;
+  std::vector<unsigned char> Convex; // zoo::MarkConvexCells of the world points, with them
   vtkMTimeType ScalarsTime = 0;
   vtkDataArray* ScalarsOf = nullptr;
   std::vector<double> Scalars;
@@ -412,6 +413,7 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 {
   vtkInternals& in = *this->Internals;
   this->NumberOfCellsDrawn = this->NumberOfCellsTraced = this->NumberOfTransparentCells = 0;
+  this->NumberOfConvexCells = 0;
   this->NumberOfCulledCells = this->NumberOfSegments = this->NumberOfThinSegments = 0;
   this->DecompositionSeconds = this->SortSeconds = this->ProjectionSeconds = 0.0;
   this->TimeToDraw = 0.0;
@@ -513,6 +515,16 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
         in.WorldPoints[3 * i + k] = w[k] / w[3];
       }
     }
+    // The convex cells, drawn by their hulls in software (which of them are convex depends on
+    // the points only: done once per change of them, not per frame).
+    zoo::RasterMesh shape;
+    shape.Points = in.WorldPoints.data();
+    shape.NumberOfPoints = np;
+    shape.Offsets = in.OffsetsAt;
+    shape.Connectivity = in.ConnectivityAt;
+    shape.Types = cells->GetCellTypesArray()->GetPointer(0);
+    shape.NumberOfCells = cells->GetNumberOfCells();
+    zoo::MarkConvexCells(shape, in.Convex);
     in.PointsTime = pointsTime;
   }
   int cellFlag = 0;
@@ -738,6 +750,7 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   mesh.NumberOfCells = cells->GetNumberOfCells();
   mesh.Scalars = in.Scalars.data();
   mesh.CellScalars = in.CellScalars;
+  mesh.Convex = in.Convex.data();
   in.Image.resize(static_cast<std::size_t>(width) * height * 4);
   // The pixels the projection changed (the software projection reports its region; the hardware
   // one reads back the whole image).
@@ -837,6 +850,7 @@ void vtkZooProjectedCellMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       in.TransferFunction, view, settings, in.Image, in.Workspace);
     this->NumberOfCellsDrawn = stats.CellsDrawn;
     this->NumberOfCellsTraced = stats.CellsTraced;
+    this->NumberOfConvexCells = stats.CellsConvex;
     this->NumberOfTransparentCells = stats.CellsTransparent;
     this->NumberOfCulledCells = stats.CellsCulled;
     this->NumberOfSegments = stats.SegmentsIntegrated;
@@ -946,6 +960,7 @@ void vtkZooProjectedCellMapper::PrintSelf(ostream& os, vtkIndent indent)
      << "\n";
   os << indent << "NumberOfCellsDrawn: " << this->NumberOfCellsDrawn << "\n";
   os << indent << "NumberOfCellsTraced: " << this->NumberOfCellsTraced << "\n";
+  os << indent << "NumberOfConvexCells: " << this->NumberOfConvexCells << "\n";
   os << indent << "NumberOfTransparentCells: " << this->NumberOfTransparentCells << "\n";
   os << indent << "NumberOfCulledCells: " << this->NumberOfCulledCells << "\n";
   os << indent << "NumberOfSegments: " << this->NumberOfSegments << "\n";

@@ -230,6 +230,8 @@ public:
   /**
    * Facts of the last render: cells projected; of them those crossing the near plane (software:
    * traced per pixel, as are cells projecting far outside the image; hardware: cut by the plane);
+   * in software, of the cells scanned, the convex ones drawn by the hull of their corners and the
+   * planes of their faces (tetrahedra, and other cells whose split faces bound a convex solid);
    * cells made transparent by NaN or infinite scalars; cells outside the view (or covering no
    * pixel centre, in software); ray segments integrated (software: one per pixel and cell;
    * hardware: one per fan vertex inside a silhouette); and the seconds spent decomposing (0 when
@@ -240,6 +242,7 @@ public:
    */
   vtkGetMacro(NumberOfCellsDrawn, vtkIdType);
   vtkGetMacro(NumberOfCellsTraced, vtkIdType);
+  vtkGetMacro(NumberOfConvexCells, vtkIdType); // software: of the scanned, by their hulls
   vtkGetMacro(NumberOfTransparentCells, vtkIdType);
   vtkGetMacro(NumberOfCulledCells, vtkIdType);
   vtkGetMacro(NumberOfSegments, vtkIdType);
@@ -264,6 +267,7 @@ protected:
   double IntegrationTolerance = 1e-6;
   vtkIdType NumberOfCellsDrawn = 0;
   vtkIdType NumberOfCellsTraced = 0;
+  vtkIdType NumberOfConvexCells = 0;
   vtkIdType NumberOfTransparentCells = 0;
   vtkIdType NumberOfCulledCells = 0;
   vtkIdType NumberOfSegments = 0;

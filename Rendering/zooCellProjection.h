@@ -28,6 +28,10 @@ struct RasterMesh
   vtkIdType NumberOfCells = 0;
   const double* Scalars = nullptr;
   bool CellScalars = false;
+  // Per cell, 1 where its faces, split into triangles as the projections split them, bound a
+  // convex solid (MarkConvexCells in zooCellRasterizer.h), which the software projection then
+  // draws by its hull; nullptr: no cell but the tetrahedra is taken as convex.
+  const unsigned char* Convex = nullptr;
 };
 
 // The view: the world -> normalized device matrix (row-major, as vtkMatrix4x4 stores it), the image

@@ -7,6 +7,7 @@
 
 #include "vtkCellType.h"
 #include "vtkMatrix4x4.h"
+#include "vtkSMPTools.h"
 
 #include <algorithm>
 #include <atomic>
@@ -164,6 +165,7 @@ public:
     {
       total.CellsDrawn += s.CellsDrawn;
       total.CellsTraced += s.CellsTraced;
+      total.CellsConvex += s.CellsConvex;
       total.CellsTransparent += s.CellsTransparent;
       total.CellsCulled += s.CellsCulled;
       total.CellsUndrawable += s.CellsUndrawable;
@@ -239,6 +241,7 @@ private:
     int Box[4];
     unsigned char Type;
     bool Scan;
+    bool Convex; // a tetrahedron, or marked convex (RasterMesh::Convex)
   };
 
   // What one thread binned of the current chunk: its cells, and per tile the indices of those
@@ -448,6 +451,8 @@ private:
     job.Ids = ids;
     job.Type = this->Mesh.Types[cell];
     job.Scan = allBeyond && inGuard;
+    job.Convex = job.Type == VTK_TETRA || (this->Mesh.Convex && this->Mesh.Convex[cell]);
+    stats.CellsConvex += job.Scan && job.Convex && this->Settings.ConvexHulls ? 1 : 0;
     ++stats.CellsDrawn;
     stats.CellsTraced += job.Scan ? 0 : 1;
     const std::uint32_t at = static_cast<std::uint32_t>(bins.Jobs.size());
@@ -498,7 +503,7 @@ private:
     }
     if (job.Scan)
     {
-      this->DrawCell(ts, job.Type, ids, table, s, box, stats);
+      this->DrawCell(ts, job.Type, job.Convex, ids, table, s, box, stats);
     }
     else
     {
@@ -692,8 +697,8 @@ private:
   // Scan-converts a cell whose corners all project inside the guard band, row by row: its face
   // triangles fill the row's front and back buffers, then the row's segments are integrated and
   // composited.
-  void DrawCell(ThreadState& ts, int type, const vtkIdType* ids, const CellFaceTable& table,
-    const double* s, const int box[4], RasterStatistics& stats)
+  void DrawCell(ThreadState& ts, int type, bool convex, const vtkIdType* ids,
+    const CellFaceTable& table, const double* s, const int box[4], RasterStatistics& stats)
   {
     double sMin = s[0], sMax = s[0];
     for (int v = 1; v < table.NumberOfPoints; ++v)
@@ -729,8 +734,9 @@ private:
     {
       return; // no extinction anywhere in the cell: it adds nothing to any ray
     }
-    if (type == VTK_TETRA && this->Settings.TetrahedronHulls &&
-      this->DrawTetrahedron(ts, ids, table, s, box, integration, stats))
+    if (convex && this->Settings.ConvexHulls &&
+      (type == VTK_TETRA ? this->DrawTetrahedron(ts, ids, table, s, box, integration, stats)
+                         : this->DrawConvexCell(ts, ids, table, s, box, integration, stats)))
     {
       return;
     }
@@ -916,40 +922,8 @@ private:
     for (int j = box[2]; j <= box[3]; ++j)
     {
       const double y = j + 0.5;
-      int lo = x0, hi = x1;
-      if (byCrossings)
-      {
-        for (int e = 0; e < hullCount; ++e)
-        {
-          hull[e].AtRow(j, x0, x1);
-          if (hull[e].First == insideLeft[e])
-          {
-            hi = std::min(hi, hull[e].K);
-          }
-          else
-          {
-            lo = std::max(lo, hull[e].K + 1);
-          }
-        }
-      }
-      else
-      {
-        lo = x1 + 1;
-        hi = x0 - 1;
-        for (int i = x0; i <= x1; ++i)
-        {
-          bool inside = true;
-          for (int e = 0; e < hullCount; ++e)
-          {
-            inside = inside && hull[e].Left(i + 0.5, y) == insideLeft[e];
-          }
-          if (inside)
-          {
-            lo = std::min(lo, i);
-            hi = i;
-          }
-        }
-      }
+      int lo, hi;
+      ConvexRowSpan(hull, insideLeft, hullCount, j, x0, x1, byCrossings, lo, hi);
       if (lo > hi)
       {
         continue;
@@ -973,6 +947,265 @@ private:
       const std::size_t at = this->Local(x0, j);
       const double deepest = sample(&planes[0][0][0], &planes[1][0][0], x0 + 0.5,
         this->Sampling, at, sampling, ts.Segments, lo - x0, hi - x0);
+      this->CompositeRow(ts, at, lo - x0, hi - x0, deepest, integration, stats);
+    }
+    return true;
+  }
+
+  // A convex cell (MarkConvexCells) none of whose face triangles is seen edge-on, as a
+  // tetrahedron (DrawTetrahedron) with any number of faces: its silhouette is the hull of its
+  // projected corners, bounded by the edges between a triangle turned towards the eye and one
+  // turned away, each tested as ScreenEdge tests it in every cell; along each ray inside, it is
+  // entered through the farthest of its faces turned towards the eye and left through the
+  // nearest of those turned away. A quadrilateral's two triangles, planar or nearly so, would
+  // tie there, and their scalars differ: so the face is taken as one, each pixel given the
+  // triangle its diagonal's test puts it in, as the triangles' own tests do. Returns false, and
+  // draws nothing, when a triangle is edge-on, the eye sees no front or no back face, or the
+  // silhouette's edges do not close one loop (the triangles take the cell then).
+  bool DrawConvexCell(ThreadState& ts, const vtkIdType* ids, const CellFaceTable& table,
+    const double* s, const int box[4], const CellIntegration& integration,
+    RasterStatistics& stats)
+  {
+    // A face turned one way: its triangles' planes (1/w, scalar/w and, parallel, the distance),
+    // and, for a quadrilateral, its diagonal and whether the first triangle is left of it.
+    struct HullFace
+    {
+      Plane2 Planes[2][3];
+      bool Quad;
+      bool FirstLeft;
+      ScreenEdge Diagonal;
+    };
+    // Per edge of the triangles (by its corners, lower index first): how many front and back
+    // triangles it bounds, and the third corner of its front one.
+    struct EdgeUse
+    {
+      signed char Front, Back, Third;
+    };
+    EdgeUse uses[MaxCellPoints][MaxCellPoints];
+    std::memset(uses, 0, sizeof(uses));
+    HullFace faces[2][MaxCellTriangles];
+    int faceCount[2] = { 0, 0 };
+    const bool parallel = this->View.Parallel;
+    const double* x = this->Mesh.Points;
+    for (int f = 0; f < table.NumberOfFaces; ++f)
+    {
+      const int* face = table.Faces[f];
+      const int m = table.FaceSize[f];
+      if (m > 4)
+      {
+        return false; // MarkConvexCells marks none
+      }
+      const int first = LowestCorner(ids, face, m);
+      Plane2 planes[2][3];
+      bool towards[2];
+      for (int k = 0; k + 2 < m; ++k)
+      {
+        // The triangles as ForEachFaceTriangle visits them: a fan from the lowest corner.
+        const int a = face[first], b = face[(first + k + 1) % m], c = face[(first + k + 2) % m];
+        const ProjectedPoint& qa = this->Projected[ids[a]];
+        const ProjectedPoint& qb = this->Projected[ids[b]];
+        const ProjectedPoint& qc = this->Projected[ids[c]];
+        const ScreenTriangle screen(qa.X, qa.Y, qb.X, qb.Y, qc.X, qc.Y);
+        if (!screen.Valid())
+        {
+          return false;
+        }
+        towards[k] = screen.Det > 0.0;
+        planes[k][0] = screen.Through(qa.InvW, qb.InvW, qc.InvW);
+        planes[k][1] = screen.Through(s[a] * qa.InvW, s[b] * qb.InvW, s[c] * qc.InvW);
+        if (parallel)
+        {
+          planes[k][2] = screen.Through(this->Measure(x + 3 * ids[a]),
+            this->Measure(x + 3 * ids[b]), this->Measure(x + 3 * ids[c]));
+        }
+        const int corner[3] = { a, b, c };
+        for (int e = 0; e < 3; ++e)
+        {
+          const int u = corner[e], v = corner[(e + 1) % 3];
+          EdgeUse& use = uses[std::min(u, v)][std::max(u, v)];
+          if (towards[k])
+          {
+            ++use.Front;
+            use.Third = static_cast<signed char>(corner[(e + 2) % 3]);
+          }
+          else
+          {
+            ++use.Back;
+          }
+        }
+      }
+      const bool quad = m == 4 && towards[0] == towards[1];
+      for (int k = 0; k + 2 < m; ++k)
+      {
+        if (quad && k == 1)
+        {
+          break;
+        }
+        const int side = towards[k] ? 0 : 1;
+        HullFace& hf = faces[side][faceCount[side]++];
+        hf.Quad = quad;
+        for (int t = 0; t < 2; ++t)
+        {
+          for (int v = 0; v < 3; ++v)
+          {
+            hf.Planes[t][v] = planes[quad ? t : k][v];
+          }
+        }
+        if (quad)
+        {
+          // The diagonal both triangles share, from the face's lowest corner to its opposite.
+          int from = face[first], to = face[(first + 2) % 4];
+          const int third = face[(first + 1) % 4]; // the first triangle's other corner
+          const ProjectedPoint& qi = this->Projected[ids[from]];
+          const ProjectedPoint& qj = this->Projected[ids[to]];
+          const ProjectedPoint& qk = this->Projected[ids[third]];
+          const double left = (qj.X - qi.X) * (qk.Y - qi.Y) - (qj.Y - qi.Y) * (qk.X - qi.X);
+          if (left == 0.0 || !std::isfinite(left))
+          {
+            return false;
+          }
+          const bool flipped = ids[from] > ids[to];
+          if (flipped)
+          {
+            std::swap(from, to);
+          }
+          hf.Diagonal = ScreenEdge::Between(
+            from, to, this->Projected[ids[from]], this->Projected[ids[to]], box[2], box[3]);
+          hf.Diagonal.BoundRows(box[2], box[3]);
+          hf.FirstLeft = (left > 0.0) != flipped;
+        }
+      }
+    }
+    if (faceCount[0] == 0 || faceCount[1] == 0)
+    {
+      return false;
+    }
+    // The silhouette: the edges between a front and a back triangle, inside on the front one's
+    // side; every corner on it must have two of them, so that they close one loop.
+    ScreenEdge hull[MaxCellTriangles];
+    bool insideLeft[MaxCellTriangles];
+    int degree[MaxCellPoints] = {};
+    int hullCount = 0;
+    const int n = table.NumberOfPoints;
+    for (int u = 0; u < n; ++u)
+    {
+      for (int v = u + 1; v < n; ++v)
+      {
+        const EdgeUse& use = uses[u][v];
+        if (use.Front + use.Back == 0)
+        {
+          continue;
+        }
+        if (use.Front + use.Back != 2)
+        {
+          return false; // not a closed surface
+        }
+        if (use.Front != 1)
+        {
+          continue; // inside the silhouette
+        }
+        if (hullCount == MaxCellTriangles)
+        {
+          return false;
+        }
+        const ProjectedPoint& qi = this->Projected[ids[u]];
+        const ProjectedPoint& qj = this->Projected[ids[v]];
+        const ProjectedPoint& qk = this->Projected[ids[use.Third]];
+        const double side = (qj.X - qi.X) * (qk.Y - qi.Y) - (qj.Y - qi.Y) * (qk.X - qi.X);
+        if (side == 0.0 || !std::isfinite(side))
+        {
+          return false;
+        }
+        int from = u, to = v;
+        const bool flipped = ids[from] > ids[to]; // the fixed direction starts at the lower id
+        if (flipped)
+        {
+          std::swap(from, to);
+        }
+        hull[hullCount] = ScreenEdge::Between(
+          from, to, this->Projected[ids[from]], this->Projected[ids[to]], box[2], box[3]);
+        hull[hullCount].BoundRows(box[2], box[3]);
+        insideLeft[hullCount] = (side > 0.0) != flipped;
+        ++degree[u];
+        ++degree[v];
+        ++hullCount;
+      }
+    }
+    for (int v = 0; v < n; ++v)
+    {
+      if (degree[v] != 0 && degree[v] != 2)
+      {
+        return false;
+      }
+    }
+    if (hullCount < 3)
+    {
+      return false;
+    }
+    const int x0 = box[0], x1 = box[1];
+    const bool byCrossings = x1 - x0 + 1 >= this->Settings.MinimumSpanWidth;
+    const HullRowSampler sample = this->Kernels.Hull[this->Projection()];
+    const RowPlanes buffers{ ts.FrontInvW.data(), ts.FrontSW.data(), ts.FrontT.data(),
+      ts.BackInvW.data(), ts.BackSW.data(), ts.BackT.data() };
+    double rows[2][MaxCellTriangles][kHullFaceValues];
+    for (int j = box[2]; j <= box[3]; ++j)
+    {
+      const double y = j + 0.5;
+      int lo, hi;
+      ConvexRowSpan(hull, insideLeft, hullCount, j, x0, x1, byCrossings, lo, hi);
+      if (lo > hi)
+      {
+        continue;
+      }
+      // Each face at this row: its triangles' planes, value = (C + Y y) + X x as Fill evaluates
+      // it, and the last pixel centre of the first (the one on the first side of the diagonal
+      // along the row).
+      for (int side = 0; side < 2; ++side)
+      {
+        for (int f = 0; f < faceCount[side]; ++f)
+        {
+          HullFace& hf = faces[side][f];
+          double* p = rows[side][f];
+          int prefix = 0; // which triangle holds the row's pixels up to `split`
+          double split = VTK_DOUBLE_MAX;
+          if (hf.Quad)
+          {
+            ScreenEdge& d = hf.Diagonal;
+            if (byCrossings)
+            {
+              d.AtRow(j, x0, x1);
+            }
+            else
+            {
+              // As AtRow: the test's value before the crossing, up to the last pixel having it
+              // (the test is monotone along the row).
+              d.First = d.DY == 0.0 ? d.Left(x0 + 0.5, y) : d.DY > 0.0;
+              d.K = x0 - 1;
+              while (d.K < x1 && d.Left(d.K + 1.5, y) == d.First)
+              {
+                ++d.K;
+              }
+            }
+            prefix = d.First == hf.FirstLeft ? 0 : 1;
+            split = d.K + 0.5;
+          }
+          for (int t = 0; t < 2; ++t)
+          {
+            const Plane2* fp = hf.Planes[t == 0 ? prefix : 1 - prefix];
+            double* q = p + 6 * t;
+            q[0] = fp[0].C + fp[0].Y * y;
+            q[1] = fp[0].X;
+            q[2] = fp[1].C + fp[1].Y * y;
+            q[3] = fp[1].X;
+            q[4] = parallel ? fp[2].C + fp[2].Y * y : 0.0;
+            q[5] = parallel ? fp[2].X : 0.0;
+          }
+          p[12] = split;
+        }
+      }
+      const std::size_t at = this->Local(x0, j);
+      const double deepest = sample(&rows[0][0][0], faceCount[0], &rows[1][0][0], faceCount[1],
+        x0 + 0.5, buffers, this->Sampling, at, integration.Sampling, ts.Segments, lo - x0, hi - x0);
       this->CompositeRow(ts, at, lo - x0, hi - x0, deepest, integration, stats);
     }
     return true;
@@ -1434,6 +1667,95 @@ private:
   SamplingFrame Sampling{}; // the planes above as the samplers read them (PrepareRows)
   std::atomic<bool> Aborted{ false };
 };
+}
+
+namespace
+{
+// Whether the cell with corners `ids` is convex as MarkConvexCells decides it.
+bool IsConvexCell(const double* points, const vtkIdType* ids, const CellFaceTable& table)
+{
+  const int n = table.NumberOfPoints;
+  const double* x[MaxCellPoints];
+  double lo[3] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
+  double hi[3] = { -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+  for (int v = 0; v < n; ++v)
+  {
+    x[v] = points + 3 * ids[v];
+    for (int k = 0; k < 3; ++k)
+    {
+      lo[k] = std::min(lo[k], x[v][k]);
+      hi[k] = std::max(hi[k], x[v][k]);
+    }
+  }
+  const double size = std::max({ hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2] });
+  if (!(size > 0.0) || !std::isfinite(size))
+  {
+    return false;
+  }
+  bool convex = true;
+  for (int f = 0; f < table.NumberOfFaces && convex; ++f)
+  {
+    if (table.FaceSize[f] > 4)
+    {
+      return false; // DrawConvexCell takes faces of up to two triangles
+    }
+    ForEachFaceTriangle(ids, table, f, [&](int a, int b, int c) {
+      double ab[3], ac[3], normal[3];
+      Sub(x[b], x[a], ab);
+      Sub(x[c], x[a], ac);
+      Cross(ab, ac, normal);
+      // Heights against the tolerance squared: no square root per corner.
+      const double limit = ConvexityTolerance * size;
+      const double limit2 = limit * limit * Dot(normal, normal);
+      auto height = [&](int v) {
+        double d[3];
+        Sub(x[v], x[a], d);
+        return Dot(d, normal);
+      };
+      // The corners off the face, all strictly on one side (so that no other face lies in this
+      // plane, where the two would tie with different scalars) ...
+      bool above = false, below = false;
+      for (int i = 0; i < table.OffFaceSize[f]; ++i)
+      {
+        const double h = height(table.OffFace[f][i]);
+        const bool off = h * h > limit2;
+        above = above || !off || h > 0.0;
+        below = below || !off || h < 0.0;
+      }
+      // ... and the face's own other corner on that side, or within the tolerance.
+      for (int k = 0; k < table.FaceSize[f]; ++k)
+      {
+        const int v = table.Faces[f][k];
+        if (v == a || v == b || v == c)
+        {
+          continue;
+        }
+        const double h = height(v);
+        const bool off = h * h > limit2;
+        above = above || (off && h > 0.0);
+        below = below || (off && h < 0.0);
+      }
+      convex = convex && limit2 > 0.0 && above != below;
+    });
+  }
+  return convex;
+}
+}
+
+void MarkConvexCells(const RasterMesh& mesh, std::vector<unsigned char>& convex)
+{
+  convex.assign(static_cast<std::size_t>(mesh.NumberOfCells), 0);
+  vtkSMPTools::For(0, mesh.NumberOfCells, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType c = begin; c < end; ++c)
+    {
+      const int type = mesh.Types[c];
+      const CellFaceTable* table = type == VTK_TETRA ? nullptr : FaceTableOf(type);
+      if (table && mesh.Offsets[c + 1] - mesh.Offsets[c] == table->NumberOfPoints)
+      {
+        convex[c] = IsConvexCell(mesh.Points, mesh.Connectivity + mesh.Offsets[c], *table) ? 1 : 0;
+      }
+    }
+  });
 }
 
 ImageErrorBudget BudgetOf(const LinearTransferFunction& tf, double tolerance)

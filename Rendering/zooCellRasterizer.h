@@ -32,6 +32,9 @@ struct RasterStatistics
 {
   vtkIdType CellsDrawn = 0;        // scan-converted or traced
   vtkIdType CellsTraced = 0;       // of those, traced (near plane or far outside the image)
+  // Of those scanned, the convex ones (tetrahedra and those RasterMesh::Convex marks), drawn by
+  // their hulls (RasterSettings::ConvexHulls) unless a face is seen edge-on.
+  vtkIdType CellsConvex = 0;
   vtkIdType CellsTransparent = 0;  // a NaN or infinite scalar
   vtkIdType CellsCulled = 0;       // wholly before the near plane or outside the image
   vtkIdType CellsUndrawable = 0;   // a type without a face table (the mapper decomposes first)
@@ -55,10 +58,11 @@ struct RasterSettings
   // test); narrower ones test every pixel of every triangle. The tests set it beyond the image to
   // compare the two.
   int MinimumSpanWidth = 1;
-  // Tetrahedra by the hull of their projected corners and the planes of their faces (the
-  // pixels the triangles cover, the same segments up to rounding, without testing the edges
-  // inside the hull); off: by their triangles, as every other cell. The tests compare the two.
-  bool TetrahedronHulls = true;
+  // Convex cells (every tetrahedron, and the cells RasterMesh::Convex marks) by the hull of
+  // their projected corners and the planes of their faces' triangles (the pixels the triangles
+  // cover, the same segments up to rounding, without testing the edges inside the hull); off:
+  // by their triangles, as every other cell. The tests compare the two.
+  bool ConvexHulls = true;
   // The row loops (samples, integrals, compositing) in AVX2 with FMA where the processor has
   // them (x86 with GCC or Clang), four doubles a step; off: as the library was compiled. The same
   // images up to rounding; the coverage tests are the same code either way.
@@ -107,6 +111,17 @@ struct RasterWorkspace
   ImageBuffer<double> Red, Green, Blue, Alpha, Transmittance, RayScale, OpaqueT;
   std::vector<ProjectedPoint> Projected;
 };
+
+// Marks the cells whose faces, each split into triangles as ForEachFaceTriangle splits it, bound
+// a convex solid that the software projection can draw by its hull: faces of at most four
+// corners, and for every triangle the corners off its face strictly on one side of its plane,
+// farther than ConvexityTolerance of the cell's size (its box's longest side; so no two faces
+// lie in one plane), and the face's own fourth corner on that side too or within the tolerance
+// of the plane (a planar face split into two triangles still counts, whichever side rounding
+// puts it). Tetrahedra are not tested (they are convex), nor cells without a face table (0).
+// Into `convex`, one value per cell (RasterMesh::Convex); the mesh's own Convex is not read.
+constexpr double ConvexityTolerance = 1e-12;
+void MarkConvexCells(const RasterMesh& mesh, std::vector<unsigned char>& convex);
 
 // Projects the cells `order[0..n)` (back to front, or front to back with
 // RasterSettings::OrderFrontToBack) and composites them into `rgba` (Width x Height x 4,

@@ -152,6 +152,63 @@ ZOO_ALWAYS_INLINE double TetRowLoop(const double* __restrict frontPlanes,
   return DeepestSegment(depthFront, depthBack, lo, hi);
 }
 
+// Of `count` faces (kHullFaceValues each), face by face over pixels [lo, hi]: the farthest
+// (Farthest) or the nearest at each, its 1/w, scalar/w and (parallel) distance into the row
+// buffers, each face's value at a pixel that of its triangle there. The same choice as
+// PickPlane's (the first of equals), one face at a time, so that any number of faces takes one
+// loop each.
+template <bool Parallel, bool Farthest>
+ZOO_ALWAYS_INLINE void ExtremeFaceLoop(const double* __restrict faces, int count, double x0c,
+  double* __restrict invW, double* __restrict sw, double* __restrict t, int lo, int hi)
+{
+  for (int f = 0; f < count; ++f)
+  {
+    const double* p = faces + kHullFaceValues * f;
+    const double* q = p + 6;
+    const double split = p[12];
+    for (int i = lo; i <= hi; ++i)
+    {
+      const double x = x0c + i;
+      const bool first = x <= split;
+      const double iwf = first ? p[0] + p[1] * x : q[0] + q[1] * x;
+      const double swf = first ? p[2] + p[3] * x : q[2] + q[3] * x;
+      const double tf = Parallel ? (first ? p[4] + p[5] * x : q[4] + q[5] * x) : 0.0;
+      const double tOld = Parallel ? t[i] : 0.0;
+      const bool take = f == 0 ||
+        (Parallel ? (Farthest ? tf > tOld : tf < tOld) : (Farthest ? iwf < invW[i] : iwf > invW[i]));
+      invW[i] = take ? iwf : invW[i];
+      sw[i] = take ? swf : sw[i];
+      if (Parallel)
+      {
+        t[i] = take ? tf : tOld;
+      }
+    }
+  }
+}
+
+// A convex cell's row samples from any number of faces: the entry and the exit per pixel into
+// the plane buffers, then as CoverRowLoop with every pixel of [lo, hi] covered.
+template <bool Parallel, bool Opaque>
+ZOO_ALWAYS_INLINE double HullRowLoop(const double* __restrict frontPlanes, int F,
+  const double* __restrict backPlanes, int B, double x0c, double* __restrict fInvW,
+  double* __restrict fSW, double* __restrict fT, double* __restrict bInvW,
+  double* __restrict bSW, double* __restrict bT, const double* __restrict rayScale,
+  const double* __restrict opaque, const double* __restrict trans, double eyeW, double stop,
+  double base, double tau0, double tauSlope, double* __restrict sFront,
+  double* __restrict sBack, double* __restrict length, double* __restrict depthFront,
+  double* __restrict depthBack, int lo, int hi)
+{
+  ExtremeFaceLoop<Parallel, true>(frontPlanes, F, x0c, fInvW, fSW, fT, lo, hi);
+  ExtremeFaceLoop<Parallel, false>(backPlanes, B, x0c, bInvW, bSW, bT, lo, hi);
+  for (int i = lo; i <= hi; ++i)
+  {
+    StoreSegment<Parallel, Opaque>(i, true, fInvW[i], fSW[i], Parallel ? fT[i] : 0.0, bInvW[i],
+      bSW[i], Parallel ? bT[i] : 0.0, rayScale, opaque, trans, eyeW, stop, base, tau0, tauSlope,
+      sFront, sBack, length, depthFront, depthBack);
+  }
+  return DeepestSegment(depthFront, depthBack, lo, hi);
+}
+
 // --- The thin kernels: a row's segments integrated and composited.
 
 // One thin segment (or part of one) of pixel i, depths a and c, scalars at its near and far end
@@ -378,6 +435,21 @@ struct TetRowBody
   }
 };
 
+template <bool Parallel, bool Opaque>
+struct HullRowBody
+{
+  static ZOO_ALWAYS_INLINE double Run(const double* frontPlanes, int F, const double* backPlanes,
+    int B, double x0c, const RowPlanes& p, const SamplingFrame& f, std::size_t at,
+    const CellTransfer& t, const RowSegments& out, int lo, int hi)
+  {
+    return HullRowLoop<Parallel, Opaque>(frontPlanes, F, backPlanes, B, x0c, p.FrontInvW,
+      p.FrontSW, p.FrontT, p.BackInvW, p.BackSW, p.BackT, Parallel ? nullptr : f.RayScale + at,
+      Opaque ? f.Opaque + at : nullptr, f.Transmittance + at, f.EyeW, f.Stop, t.Base,
+      t.Extinction, t.ExtinctionSlope, out.SFront, out.SBack, out.Length, out.DepthFront,
+      out.DepthBack, lo, hi);
+  }
+};
+
 template <RowKind Kind, int N, int K>
 struct ThinRowBody
 {
@@ -445,6 +517,10 @@ constexpr RowKernels KernelsOf()
       CompiledFor<RowSampler, CoverRowBody<true, true>, Wide>() } },
     { { TetRowsOf<Wide, 1>(projections), TetRowsOf<Wide, 2>(projections),
       TetRowsOf<Wide, 3>(projections) } },
+    { { CompiledFor<HullRowSampler, HullRowBody<false, false>, Wide>(),
+      CompiledFor<HullRowSampler, HullRowBody<false, true>, Wide>(),
+      CompiledFor<HullRowSampler, HullRowBody<true, false>, Wide>(),
+      CompiledFor<HullRowSampler, HullRowBody<true, true>, Wide>() } },
     { { ThinRowsOf<Wide, RowKind::Linear>(orders), ThinRowsOf<Wide, RowKind::Split>(orders),
       ThinRowsOf<Wide, RowKind::Thick>(orders) } }
   };

@@ -82,6 +82,33 @@ using TetRowSampler = double (*)(const double* frontPlanes, const double* backPl
   const SamplingFrame& frame, std::size_t at, const CellTransfer& transfer,
   const RowSegments& out, int lo, int hi);
 
+// A thread's row buffers for HullRowSampler's planes, overwritten over [lo, hi]: per pixel the
+// farthest front plane's 1/w, scalar/w and (parallel) distance, and the nearest back plane's.
+struct RowPlanes
+{
+  double* FrontInvW;
+  double* FrontSW;
+  double* FrontT;
+  double* BackInvW;
+  double* BackSW;
+  double* BackT;
+};
+
+// A face of a convex cell at one row, as HullRowSampler takes it: the planes of its two
+// triangles (a triangular face: the same twice), six values each as for TetRowSampler, and the
+// pixel centre up to which the first holds (the rest of the row is the second's: a quad's
+// diagonal, crossed as the triangles' own edge test crosses it).
+constexpr int kHullFaceValues = 13;
+
+// Samples a convex cell's row from its faces, as TetRowSampler does a tetrahedron's, for any
+// number of them: F >= 1 turned towards the eye at `frontFaces`, B >= 1 turned away at
+// `backFaces`, kHullFaceValues each. The faces are taken one at a time over the row into
+// `planes` (each pixel keeps the farthest front face and the nearest back face, the first of
+// equals, as TetRowSampler picks them), then sampled. Returns the row's largest a + c.
+using HullRowSampler = double (*)(const double* frontFaces, int F, const double* backFaces,
+  int B, double x0c, const RowPlanes& planes, const SamplingFrame& frame, std::size_t at,
+  const CellTransfer& transfer, const RowSegments& out, int lo, int hi);
+
 // The inputs of one row of a cell's pixels, [lo, hi] of the row buffers, as a sampler left them;
 // the thread's image planes offset so that the row buffer's index is theirs too.
 struct RowJob
@@ -125,6 +152,8 @@ struct RowKernels
   std::array<RowSampler, 4> Cover;
   // [front faces - 1][parallel * 2 + opaque geometry]
   std::array<std::array<TetRowSampler, 4>, 3> Tetrahedron;
+  // [parallel * 2 + opaque geometry]
+  std::array<HullRowSampler, 4> Hull;
   // [kind][series order - 1][opacity degree index into kThinOpacityDegrees]
   std::array<std::array<std::array<RowKernel, kThinOpacityDegreeCount>, kThinMaxOrder>, 3> Thin;
 };

@@ -143,6 +143,49 @@ struct ScreenEdge
   }
 };
 
+// The pixels [lo, hi] of row j, within columns [x0, x1], inside a convex polygon bounded by
+// `count` edges, inside on the left of edge e where insideLeft[e] (a convex cell's silhouette):
+// from the edges' crossings (AtRow, byCrossings) or by testing every pixel, the same pixels
+// either way; lo > hi when none.
+inline void ConvexRowSpan(ScreenEdge* edges, const bool* insideLeft, int count, int j, int x0,
+  int x1, bool byCrossings, int& lo, int& hi)
+{
+  lo = x0;
+  hi = x1;
+  if (byCrossings)
+  {
+    for (int e = 0; e < count; ++e)
+    {
+      edges[e].AtRow(j, x0, x1);
+      if (edges[e].First == insideLeft[e])
+      {
+        hi = std::min(hi, edges[e].K);
+      }
+      else
+      {
+        lo = std::max(lo, edges[e].K + 1);
+      }
+    }
+    return;
+  }
+  const double y = j + 0.5;
+  lo = x1 + 1;
+  hi = x0 - 1;
+  for (int i = x0; i <= x1; ++i)
+  {
+    bool inside = true;
+    for (int e = 0; e < count; ++e)
+    {
+      inside = inside && edges[e].Left(i + 0.5, y) == insideLeft[e];
+    }
+    if (inside)
+    {
+      lo = std::min(lo, i);
+      hi = i;
+    }
+  }
+}
+
 // One triangle of a cell's faces, set up for scan conversion: its edges (into the cell's edge
 // list) and whether it runs each against the edge's fixed direction. A pixel is covered turned
 // towards the eye (front) when it is on the triangle's side of all three edges, turned away

@@ -285,6 +285,7 @@ void RecordZooFrame(const ZooRenderView& view, ZooRenderFrames& frames)
   m["tolerance"] = zoo->GetIntegrationTolerance();
   m["cells_drawn"] = static_cast<Json::Int64>(zoo->GetNumberOfCellsDrawn());
   m["cells_traced"] = static_cast<Json::Int64>(zoo->GetNumberOfCellsTraced());
+  m["cells_convex"] = static_cast<Json::Int64>(zoo->GetNumberOfConvexCells());
   m["cells_transparent"] = static_cast<Json::Int64>(zoo->GetNumberOfTransparentCells());
   m["cells_culled"] = static_cast<Json::Int64>(zoo->GetNumberOfCulledCells());
   m["segments"] = static_cast<Json::Int64>(zoo->GetNumberOfSegments());
