@@ -253,6 +253,18 @@ private:
     std::vector<int> Touched;
   };
 
+  // How a cell's segments are integrated: its piece of the transfer function when affine over
+  // its whole range, else its pieces between the nodes inside (Split) or, where there are more
+  // than CellPieces holds, exactly; and what the samples' depths are computed with (the cell's
+  // own affine piece, or its largest extinction as a bound for every piece).
+  struct CellIntegration
+  {
+    CellTransfer Transfer;
+    CellTransfer Sampling;
+    CellPieces Pieces;
+    bool Split = false;
+  };
+
   // One thread's scratch: a row of the current cell within its tile, indexed from the first
   // column of the cell's box there: what its front and back faces give (1/w, scalar/w and,
   // parallel, the distance), whether they cover the pixel, and the segment's samples.
@@ -264,18 +276,7 @@ private:
     std::vector<double> Scratch; // 7 rows: a split row's sums
     RowCover Cover;               // the buffers above, as the samplers take them
     RowSegments Segments;
-  };
-
-  // How a cell's segments are integrated: its piece of the transfer function when affine over
-  // its whole range, else its pieces between the nodes inside (Split) or, where there are more
-  // than CellPieces holds, exactly; and what the samples' depths are computed with (the cell's
-  // own affine piece, or its largest extinction as a bound for every piece).
-  struct CellIntegration
-  {
-    CellTransfer Transfer;
-    CellTransfer Sampling;
-    CellPieces Pieces;
-    bool Split = false;
+    CellIntegration Integration;  // the current cell's (kept here: its pieces are 0.7 kB)
   };
 
   std::size_t Local(int i, int j) const
@@ -706,7 +707,11 @@ private:
       sMin = std::min(sMin, s[v]);
       sMax = std::max(sMax, s[v]);
     }
-    CellIntegration integration;
+    // Reset field by field: a fresh CellIntegration would zero all its pieces (0.7 kB) for
+    // every cell and tile, most of which never use them.
+    CellIntegration& integration = ts.Integration;
+    integration.Split = false;
+    integration.Sampling = CellTransfer();
     CellTransfer& transfer = integration.Transfer;
     transfer = TransferOver(this->TF, sMin, sMax);
     if (transfer.Linear)
