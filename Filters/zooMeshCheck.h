@@ -96,8 +96,8 @@ namespace mesh_check_detail
 {
 // Below this many values to read, a pass runs on the calling thread: a serial pass reads about
 // two values a nanosecond (ids, offsets or coordinates), and handing the ranges to the SMP
-// backend and waiting for them costs about 8 microseconds (TBB on 2 cores), which halving the
-// pass repays only from some 35,000 values up.
+// backend and waiting for them costs 4 to 6 microseconds (TBB on 2 cores), which halving the
+// pass repays only from some 35,000 values up (Testing/Benchmarks/ZooMeshCheckBench).
 constexpr vtkIdType SerialBelow = 1 << 15;
 
 // Whether every one of n values is finite: v * 0 is 0 for a finite v and NaN for NaN or an

@@ -17,3 +17,8 @@ target_link_libraries(ZooSegmentIntegralBench PRIVATE ZooVolume::Rendering)
 # peak memory, and a digest of its arrays (Documents/visibility-sort.md, "The adjacency").
 add_executable(ZooAdjacencyBench ZooAdjacencyBench.cxx)
 target_link_libraries(ZooAdjacencyBench PRIVATE ZooVolume::Filters zooPrograms)
+
+# ZooMeshCheckBench: the mesh validation (Filters/zooMeshCheck.h) with every pass serial, every
+# pass parallel, and as the library chooses. Driven by mesh_check.py (issue #20).
+add_executable(ZooMeshCheckBench ZooMeshCheckBench.cxx)
+target_link_libraries(ZooMeshCheckBench PRIVATE ZooVolume::Filters zooPrograms)
