@@ -6,6 +6,8 @@
 // small mesh spends projecting. Blocks of at least 2 MB are therefore aligned to 2 MB and marked
 // MADV_HUGEPAGE, so that where the system allows it (transparent_hugepage "madvise" or "always")
 // each 2 MB is one fault. Elsewhere the advice is ignored and the buffers behave as any vector's.
+// ZOO_HUGE_PAGES=0 in the environment leaves the advice out (the blocks stay aligned), so that
+// Testing/Benchmarks/huge_pages.py can compare the two in one build.
 #ifndef zooImageBuffer_h
 #define zooImageBuffer_h
 
@@ -20,6 +22,16 @@
 
 namespace zoo
 {
+// Whether image buffers get MADV_HUGEPAGE: unless ZOO_HUGE_PAGES is "0" (read once).
+inline bool AdviseHugePages()
+{
+  static const bool advise = [] {
+    const char* value = std::getenv("ZOO_HUGE_PAGES");
+    return !(value && value[0] == '0' && value[1] == '\0');
+  }();
+  return advise;
+}
+
 template <typename T>
 struct HugePageAllocator
 {
@@ -50,7 +62,10 @@ struct HugePageAllocator
       throw std::bad_alloc();
     }
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
-    madvise(p, rounded, MADV_HUGEPAGE); // advice only: a refusal changes nothing but speed
+    if (AdviseHugePages())
+    {
+      madvise(p, rounded, MADV_HUGEPAGE); // advice only: a refusal changes nothing but speed
+    }
 #endif
     return static_cast<T*>(p);
   }
