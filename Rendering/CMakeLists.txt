@@ -14,6 +14,7 @@ set(sources
 set(private_headers
   zooCellFans.h
   zooCellProjection.h
+  zooCompilerHints.h
   zooCellRasterizer.h
   zooFanCompositor.h
   zooImageBuffer.h

@@ -12,6 +12,7 @@
 #define zooScreenEdges_h
 
 #include "zooCellProjection.h" // For ProjectedPoint, Plane2
+#include "zooCompilerHints.h"
 
 #include <algorithm>
 #include <cmath>
@@ -60,7 +61,7 @@ struct ScreenEdge
       std::numeric_limits<double>::infinity(), j0, j1 };
   }
 
-  bool Left(double x, double y) const
+  ZOO_ALWAYS_INLINE bool Left(double x, double y) const
   {
     const double value = this->DX * (y - this->Y0) - this->DY * (x - this->X0);
     return value > 0.0 || (value == 0.0 && this->Inclusive);
@@ -88,7 +89,7 @@ struct ScreenEdge
   // decides every pixel centre farther from it than the margin (the usual case), and the test
   // itself settles the rest (a step or two); either way the columns are exactly those the test
   // gives one by one. A horizontal edge has one value all along the row.
-  void AtRow(int j, int i0, int i1)
+  ZOO_ALWAYS_INLINE void AtRow(int j, int i0, int i1)
   {
     const double y = j + 0.5;
     if (this->DY == 0.0)
@@ -147,7 +148,7 @@ struct ScreenEdge
 // `count` edges, inside on the left of edge e where insideLeft[e] (a convex cell's silhouette):
 // from the edges' crossings (AtRow, byCrossings) or by testing every pixel, the same pixels
 // either way; lo > hi when none.
-inline void ConvexRowSpan(ScreenEdge* edges, const bool* insideLeft, int count, int j, int x0,
+ZOO_ALWAYS_INLINE void ConvexRowSpan(ScreenEdge* edges, const bool* insideLeft, int count, int j, int x0,
   int x1, bool byCrossings, int& lo, int& hi)
 {
   lo = x0;
