@@ -1150,6 +1150,10 @@ private:
     const int x0 = box[0], x1 = box[1];
     const bool byCrossings = x1 - x0 + 1 >= this->Settings.MinimumSpanWidth;
     const HullRowSampler sample = this->Kernels.Hull[this->Projection()];
+    const int total = faceCount[0] + faceCount[1];
+    const TetRowSampler unrolled = total == 5 || total == 6
+      ? this->Kernels.HullOfFaces[total - 5][faceCount[0] - 1][this->Projection()]
+      : nullptr;
     const RowPlanes buffers{ ts.FrontInvW.data(), ts.FrontSW.data(), ts.FrontT.data(),
       ts.BackInvW.data(), ts.BackSW.data(), ts.BackT.data() };
     double rows[2][MaxCellTriangles][kHullFaceValues];
@@ -1209,8 +1213,11 @@ private:
         }
       }
       const std::size_t at = this->Local(x0, j);
-      const double deepest = sample(&rows[0][0][0], faceCount[0], &rows[1][0][0], faceCount[1],
-        x0 + 0.5, buffers, this->Sampling, at, integration.Sampling, ts.Segments, lo - x0, hi - x0);
+      const double deepest = unrolled
+        ? unrolled(&rows[0][0][0], &rows[1][0][0], x0 + 0.5, this->Sampling, at,
+            integration.Sampling, ts.Segments, lo - x0, hi - x0)
+        : sample(&rows[0][0][0], faceCount[0], &rows[1][0][0], faceCount[1], x0 + 0.5, buffers,
+            this->Sampling, at, integration.Sampling, ts.Segments, lo - x0, hi - x0);
       this->CompositeRow(ts, at, lo - x0, hi - x0, deepest, integration, stats);
     }
     return true;

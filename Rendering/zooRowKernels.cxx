@@ -186,6 +186,52 @@ ZOO_ALWAYS_INLINE void ExtremeFaceLoop(const double* __restrict faces, int count
   }
 }
 
+// Of `Count` faces (kHullFaceValues each) at pixel x: the farthest (Farthest) or the nearest,
+// each face's value that of its triangle at x; as ExtremeFaceLoop chooses, in registers.
+template <int Count, bool Parallel, bool Farthest>
+ZOO_ALWAYS_INLINE void PickFace(
+  const double* faces, double x, double& invW, double& sw, double& t)
+{
+  ZOO_UNROLL
+  for (int f = 0; f < Count; ++f)
+  {
+    const double* p = faces + kHullFaceValues * f;
+    const double* q = p + 6;
+    const bool first = x <= p[12];
+    const double iwf = first ? p[0] + p[1] * x : q[0] + q[1] * x;
+    const double swf = first ? p[2] + p[3] * x : q[2] + q[3] * x;
+    const double tf = Parallel ? (first ? p[4] + p[5] * x : q[4] + q[5] * x) : 0.0;
+    const bool take = f == 0 ||
+      (Parallel ? (Farthest ? tf > t : tf < t) : (Farthest ? iwf < invW : iwf > invW));
+    invW = take ? iwf : invW;
+    sw = take ? swf : sw;
+    t = take ? tf : t;
+  }
+}
+
+// A convex cell's row samples from N faces, F of them turned towards the eye: PickFace on each
+// side, then as CoverRowLoop.
+template <int N, int F, bool Parallel, bool Opaque>
+ZOO_ALWAYS_INLINE double HullOfFacesRowLoop(const double* __restrict frontFaces,
+  const double* __restrict backFaces, double x0c, const double* __restrict rayScale,
+  const double* __restrict opaque, const double* __restrict trans, double eyeW, double stop,
+  double base, double tau0, double tauSlope, double* __restrict sFront,
+  double* __restrict sBack, double* __restrict length, double* __restrict depthFront,
+  double* __restrict depthBack, int lo, int hi)
+{
+  constexpr int B = N - F;
+  for (int i = lo; i <= hi; ++i)
+  {
+    const double x = x0c + i;
+    double iwF = 0.0, swF = 0.0, tF = 0.0, iwB = 0.0, swB = 0.0, tB = 0.0;
+    PickFace<F, Parallel, true>(frontFaces, x, iwF, swF, tF);
+    PickFace<B, Parallel, false>(backFaces, x, iwB, swB, tB);
+    StoreSegment<Parallel, Opaque>(i, true, iwF, swF, tF, iwB, swB, tB, rayScale, opaque, trans,
+      eyeW, stop, base, tau0, tauSlope, sFront, sBack, length, depthFront, depthBack);
+  }
+  return DeepestSegment(depthFront, depthBack, lo, hi);
+}
+
 // A convex cell's row samples from any number of faces: the entry and the exit per pixel into
 // the plane buffers, then as CoverRowLoop with every pixel of [lo, hi] covered.
 template <bool Parallel, bool Opaque>
@@ -450,6 +496,20 @@ struct HullRowBody
   }
 };
 
+template <int N, int F, bool Parallel, bool Opaque>
+struct HullOfFacesRowBody
+{
+  static ZOO_ALWAYS_INLINE double Run(const double* frontFaces, const double* backFaces,
+    double x0c, const SamplingFrame& f, std::size_t at, const CellTransfer& t,
+    const RowSegments& out, int lo, int hi)
+  {
+    return HullOfFacesRowLoop<N, F, Parallel, Opaque>(frontFaces, backFaces, x0c,
+      Parallel ? nullptr : f.RayScale + at, Opaque ? f.Opaque + at : nullptr,
+      f.Transmittance + at, f.EyeW, f.Stop, t.Base, t.Extinction, t.ExtinctionSlope, out.SFront,
+      out.SBack, out.Length, out.DepthFront, out.DepthBack, lo, hi);
+  }
+};
+
 template <RowKind Kind, int N, int K>
 struct ThinRowBody
 {
@@ -487,6 +547,26 @@ constexpr std::array<TetRowSampler, 4> TetRowsOf(std::index_sequence<I...>)
   return { { CompiledFor<TetRowSampler, TetRowBody<F, (I & 2) != 0, (I & 1) != 0>, Wide>()... } };
 }
 
+template <bool Wide, int N, int F, std::size_t... I> // N faces, F front; I as above
+constexpr std::array<TetRowSampler, 4> HullRowsOf(std::index_sequence<I...>)
+{
+  if constexpr (F >= N)
+  {
+    return { { nullptr, nullptr, nullptr, nullptr } }; // no back face: never drawn by hull
+  }
+  else
+  {
+    return { { CompiledFor<TetRowSampler, HullOfFacesRowBody<N, F, (I & 2) != 0, (I & 1) != 0>,
+      Wide>()... } };
+  }
+}
+
+template <bool Wide, int N, std::size_t... F>
+constexpr std::array<std::array<TetRowSampler, 4>, 5> HullRowsOfFaces(std::index_sequence<F...>)
+{
+  return { { HullRowsOf<Wide, N, static_cast<int>(F) + 1>(std::make_index_sequence<4>())... } };
+}
+
 template <bool Wide, RowKind Kind, int N, std::size_t... D>
 constexpr std::array<RowKernel, kThinOpacityDegreeCount> ThinRowsOfOrder(
   std::index_sequence<D...>)
@@ -521,6 +601,8 @@ constexpr RowKernels KernelsOf()
       CompiledFor<HullRowSampler, HullRowBody<false, true>, Wide>(),
       CompiledFor<HullRowSampler, HullRowBody<true, false>, Wide>(),
       CompiledFor<HullRowSampler, HullRowBody<true, true>, Wide>() } },
+    { { HullRowsOfFaces<Wide, 5>(std::make_index_sequence<5>()),
+      HullRowsOfFaces<Wide, 6>(std::make_index_sequence<5>()) } },
     { { ThinRowsOf<Wide, RowKind::Linear>(orders), ThinRowsOf<Wide, RowKind::Split>(orders),
       ThinRowsOf<Wide, RowKind::Thick>(orders) } }
   };

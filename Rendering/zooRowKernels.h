@@ -154,6 +154,11 @@ struct RowKernels
   std::array<std::array<TetRowSampler, 4>, 3> Tetrahedron;
   // [parallel * 2 + opaque geometry]
   std::array<HullRowSampler, 4> Hull;
+  // The same for cells of 5 or 6 faces (wedges, pyramids, hexahedra whose quadrilaterals each
+  // face one way), the faces' loop unrolled and every pixel's choice kept in registers, as
+  // TetRowSampler's (its arguments, kHullFaceValues per face):
+  // [faces - 5][front faces - 1][parallel * 2 + opaque geometry] (nullptr: no back face)
+  std::array<std::array<std::array<TetRowSampler, 4>, 5>, 2> HullOfFaces;
   // [kind][series order - 1][opacity degree index into kThinOpacityDegrees]
   std::array<std::array<std::array<RowKernel, kThinOpacityDegreeCount>, kThinMaxOrder>, 3> Thin;
 };

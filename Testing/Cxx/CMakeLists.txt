@@ -46,6 +46,7 @@ vtk_add_test_cxx(ZooVolumeRenderingCxxTests rendering_tests
   TestZooImageBuffer.cxx,NO_VALID
   TestZooOSMesaRenderWindow.cxx
   TestZooProjectedCellMapper.cxx
+  TestZooRowKernels.cxx,NO_VALID
   TestZooSegmentIntegral.cxx,NO_VALID
   TestZooTransferFunction.cxx,NO_VALID)
 vtk_test_cxx_executable(ZooVolumeRenderingCxxTests rendering_tests
