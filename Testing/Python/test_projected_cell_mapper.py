@@ -147,6 +147,10 @@ class ProjectedCellMapperTest(unittest.TestCase):
         self.assertEqual(mapper.GetNumberOfCellsDrawn() + mapper.GetNumberOfCulledCells(),
                          decomposition.GetNumberOfOutputCells())
         self.assertEqual(mapper.GetNumberOfTransparentCells(), 0)
+        # Most of disk_out_ref's hexahedra are convex and drawn by their hulls; the baseline
+        # below holds either way.
+        self.assertGreater(mapper.GetNumberOfConvexCells(), mapper.GetNumberOfCellsDrawn() // 2)
+        self.assertLessEqual(mapper.GetNumberOfConvexCells(), mapper.GetNumberOfCellsDrawn())
         image = mapper.GetFloatImage()
         self.assertIsNotNone(image)
         self.assertEqual(image.GetDimensions()[:2], (160, 160))
