@@ -152,11 +152,28 @@ ZOO_ALWAYS_INLINE double TetRowLoop(const double* __restrict frontPlanes,
   return DeepestSegment(depthFront, depthBack, lo, hi);
 }
 
-// Of `count` faces (kHullFaceValues each), face by face over pixels [lo, hi]: the farthest
-// (Farthest) or the nearest at each, its 1/w, scalar/w and (parallel) distance into the row
-// buffers, each face's value at a pixel that of its triangle there. The same choice as
-// PickPlane's (the first of equals), one face at a time, so that any number of faces takes one
-// loop each.
+// One face (kHullFaceValues) at pixel x, its triangle's there: taken into invW, sw and t where
+// it is farther (Farthest; parallel: by the distance, else by 1/w) or nearer than they are, or
+// `always`. The step both hull samplers make per face and pixel.
+template <bool Parallel, bool Farthest>
+ZOO_ALWAYS_INLINE void TakeFace(
+  const double* p, double x, bool always, double& invW, double& sw, double& t)
+{
+  const double* q = p + 6;
+  const bool first = x <= p[12];
+  const double iwf = first ? p[0] + p[1] * x : q[0] + q[1] * x;
+  const double swf = first ? p[2] + p[3] * x : q[2] + q[3] * x;
+  const double tf = Parallel ? (first ? p[4] + p[5] * x : q[4] + q[5] * x) : 0.0;
+  const bool take = always ||
+    (Parallel ? (Farthest ? tf > t : tf < t) : (Farthest ? iwf < invW : iwf > invW));
+  invW = take ? iwf : invW;
+  sw = take ? swf : sw;
+  t = take ? tf : t;
+}
+
+// Of `count` faces, face by face over pixels [lo, hi]: the farthest (Farthest) or the nearest
+// at each (TakeFace, the first of equals), its 1/w, scalar/w and (parallel) distance into the
+// row buffers; one loop per face, so that any number of faces takes the same code.
 template <bool Parallel, bool Farthest>
 ZOO_ALWAYS_INLINE void ExtremeFaceLoop(const double* __restrict faces, int count, double x0c,
   double* __restrict invW, double* __restrict sw, double* __restrict t, int lo, int hi)
@@ -164,30 +181,22 @@ ZOO_ALWAYS_INLINE void ExtremeFaceLoop(const double* __restrict faces, int count
   for (int f = 0; f < count; ++f)
   {
     const double* p = faces + kHullFaceValues * f;
-    const double* q = p + 6;
-    const double split = p[12];
     for (int i = lo; i <= hi; ++i)
     {
-      const double x = x0c + i;
-      const bool first = x <= split;
-      const double iwf = first ? p[0] + p[1] * x : q[0] + q[1] * x;
-      const double swf = first ? p[2] + p[3] * x : q[2] + q[3] * x;
-      const double tf = Parallel ? (first ? p[4] + p[5] * x : q[4] + q[5] * x) : 0.0;
-      const double tOld = Parallel ? t[i] : 0.0;
-      const bool take = f == 0 ||
-        (Parallel ? (Farthest ? tf > tOld : tf < tOld) : (Farthest ? iwf < invW[i] : iwf > invW[i]));
-      invW[i] = take ? iwf : invW[i];
-      sw[i] = take ? swf : sw[i];
+      double iw = invW[i], s = sw[i], d = Parallel ? t[i] : 0.0;
+      TakeFace<Parallel, Farthest>(p, x0c + i, f == 0, iw, s, d);
+      invW[i] = iw;
+      sw[i] = s;
       if (Parallel)
       {
-        t[i] = take ? tf : tOld;
+        t[i] = d;
       }
     }
   }
 }
 
-// Of `Count` faces (kHullFaceValues each) at pixel x: the farthest (Farthest) or the nearest,
-// each face's value that of its triangle at x; as ExtremeFaceLoop chooses, in registers.
+// Of `Count` faces at pixel x: the farthest (Farthest) or the nearest, as ExtremeFaceLoop
+// chooses, in registers.
 template <int Count, bool Parallel, bool Farthest>
 ZOO_ALWAYS_INLINE void PickFace(
   const double* faces, double x, double& invW, double& sw, double& t)
@@ -195,17 +204,7 @@ ZOO_ALWAYS_INLINE void PickFace(
   ZOO_UNROLL
   for (int f = 0; f < Count; ++f)
   {
-    const double* p = faces + kHullFaceValues * f;
-    const double* q = p + 6;
-    const bool first = x <= p[12];
-    const double iwf = first ? p[0] + p[1] * x : q[0] + q[1] * x;
-    const double swf = first ? p[2] + p[3] * x : q[2] + q[3] * x;
-    const double tf = Parallel ? (first ? p[4] + p[5] * x : q[4] + q[5] * x) : 0.0;
-    const bool take = f == 0 ||
-      (Parallel ? (Farthest ? tf > t : tf < t) : (Farthest ? iwf < invW : iwf > invW));
-    invW = take ? iwf : invW;
-    sw = take ? swf : sw;
-    t = take ? tf : t;
+    TakeFace<Parallel, Farthest>(faces + kHullFaceValues * f, x, f == 0, invW, sw, t);
   }
 }
 
