@@ -9,6 +9,7 @@ set(sources
   zooCellFans.cxx
   zooCellProjection.cxx
   zooCellRasterizer.cxx
+  zooConvexCells.cxx
   zooFanCompositor.cxx
   zooRowKernels.cxx)
 set(private_headers
@@ -16,6 +17,7 @@ set(private_headers
   zooCellProjection.h
   zooCompilerHints.h
   zooCellRasterizer.h
+  zooConvexCells.h
   zooFanCompositor.h
   zooImageBuffer.h
   zooPsiTable.h
@@ -25,11 +27,13 @@ set(private_headers
 
 # The software projection's row loops (zooRowKernels) select between lanes instead of branching
 # (every operand finite in every lane); compilers vectorize such loops only when floating-point
-# operations may be taken not to trap. The coverage tests (zooScreenEdges.h, in the rasterizer)
-# must round the same in every cell: no multiply and add fused into one there.
+# operations may be taken not to trap. The coverage tests (zooScreenEdges.h, in the rasterizer
+# and the convex cells' set-up) must round the same in every cell: no multiply and add fused into
+# one there.
 if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   set_source_files_properties(zooRowKernels.cxx PROPERTIES COMPILE_OPTIONS "-fno-trapping-math")
-  set_source_files_properties(zooCellRasterizer.cxx PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+  set_source_files_properties(zooCellRasterizer.cxx zooConvexCells.cxx
+    PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 endif ()
 
 vtk_module_add_module(ZooVolume::Rendering

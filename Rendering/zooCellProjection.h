@@ -29,7 +29,7 @@ struct RasterMesh
   const double* Scalars = nullptr;
   bool CellScalars = false;
   // Per cell, 1 where its faces, split into triangles as the projections split them, bound a
-  // convex solid (MarkConvexCells in zooCellRasterizer.h), which the software projection then
+  // convex solid (MarkConvexCells in zooConvexCells.h), which the software projection then
   // draws by its hull; nullptr: no cell but the tetrahedra is taken as convex.
   const unsigned char* Convex = nullptr;
 };

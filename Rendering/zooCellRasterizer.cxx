@@ -1,6 +1,7 @@
 #include "zooCellRasterizer.h"
 
 #include "zooCellTopology.h"
+#include "zooConvexCells.h"
 #include "zooRowKernels.h"
 #include "zooScreenEdges.h"
 #include "zooSegmentIntegral.h"
@@ -22,8 +23,6 @@ namespace zoo
 {
 namespace
 {
-constexpr int MaxCellPoints = 12;
-constexpr int MaxCellTriangles = 32; // 8 faces of up to 6 corners: at most 4 triangles each
 
 // A hint to fetch the cache line at p; the cells come in visibility order, so their types, ids,
 // scalars and projected corners are scattered over memory and each would otherwise be a miss.
@@ -277,6 +276,7 @@ private:
     RowCover Cover;               // the buffers above, as the samplers take them
     RowSegments Segments;
     CellIntegration Integration;  // the current cell's (kept here: its pieces are 0.7 kB)
+    ConvexCell Convex;            // the current convex cell's faces and silhouette (15 kB)
   };
 
   std::size_t Local(int i, int j) const
@@ -880,44 +880,10 @@ private:
     {
       return false;
     }
-    // The hull's edges: those with the other two corners strictly on one side; the inside is
-    // theirs.
-    static constexpr int Pairs[6][4] = { { 0, 1, 2, 3 }, { 0, 2, 1, 3 }, { 0, 3, 1, 2 },
-      { 1, 2, 0, 3 }, { 1, 3, 0, 2 }, { 2, 3, 0, 1 } };
     ScreenEdge hull[4];
     bool insideLeft[4];
     int hullCount = 0;
-    for (const auto& p : Pairs)
-    {
-      const ProjectedPoint& qi = *q[p[0]];
-      const ProjectedPoint& qj = *q[p[1]];
-      const double dx = qj.X - qi.X, dy = qj.Y - qi.Y;
-      const double sk = dx * (q[p[2]]->Y - qi.Y) - dy * (q[p[2]]->X - qi.X);
-      const double sl = dx * (q[p[3]]->Y - qi.Y) - dy * (q[p[3]]->X - qi.X);
-      if (sk == 0.0 || sl == 0.0 || !std::isfinite(sk) || !std::isfinite(sl))
-      {
-        return false;
-      }
-      if ((sk > 0.0) != (sl > 0.0))
-      {
-        continue; // a diagonal of the hull
-      }
-      if (hullCount == 4)
-      {
-        return false;
-      }
-      int u = p[0], v = p[1];
-      const bool flipped = ids[u] > ids[v]; // the fixed direction starts at the lower id
-      if (flipped)
-      {
-        std::swap(u, v);
-      }
-      hull[hullCount] = ScreenEdge::Between(u, v, *q[u], *q[v], box[2], box[3]);
-      hull[hullCount].BoundRows(box[2], box[3]);
-      insideLeft[hullCount] = (sk > 0.0) != flipped;
-      ++hullCount;
-    }
-    if (hullCount < 3)
+    if (!TetrahedronSilhouette(ids, q, box, hull, insideLeft, hullCount))
     {
       return false;
     }
@@ -971,182 +937,13 @@ private:
     const double* s, const int box[4], const CellIntegration& integration,
     RasterStatistics& stats)
   {
-    // A face turned one way: its triangles' planes (1/w, scalar/w and, parallel, the distance),
-    // and, for a quadrilateral, its diagonal and whether the first triangle is left of it.
-    struct HullFace
-    {
-      Plane2 Planes[2][3];
-      bool Quad;
-      bool FirstLeft;
-      ScreenEdge Diagonal;
-    };
-    // Per edge of the triangles (by its corners, lower index first): how many front and back
-    // triangles it bounds, and the third corner of its front one.
-    struct EdgeUse
-    {
-      signed char Front, Back, Third;
-    };
-    EdgeUse uses[MaxCellPoints][MaxCellPoints];
-    std::memset(uses, 0, sizeof(uses));
-    HullFace faces[2][MaxCellTriangles];
-    int faceCount[2] = { 0, 0 };
-    const bool parallel = this->View.Parallel;
-    const double* x = this->Mesh.Points;
-    for (int f = 0; f < table.NumberOfFaces; ++f)
-    {
-      const int* face = table.Faces[f];
-      const int m = table.FaceSize[f];
-      if (m > 4)
-      {
-        return false; // MarkConvexCells marks none
-      }
-      const int first = LowestCorner(ids, face, m);
-      Plane2 planes[2][3];
-      bool towards[2];
-      for (int k = 0; k + 2 < m; ++k)
-      {
-        // The triangles as ForEachFaceTriangle visits them: a fan from the lowest corner.
-        const int a = face[first], b = face[(first + k + 1) % m], c = face[(first + k + 2) % m];
-        const ProjectedPoint& qa = this->Projected[ids[a]];
-        const ProjectedPoint& qb = this->Projected[ids[b]];
-        const ProjectedPoint& qc = this->Projected[ids[c]];
-        const ScreenTriangle screen(qa.X, qa.Y, qb.X, qb.Y, qc.X, qc.Y);
-        if (!screen.Valid())
-        {
-          return false;
-        }
-        towards[k] = screen.Det > 0.0;
-        planes[k][0] = screen.Through(qa.InvW, qb.InvW, qc.InvW);
-        planes[k][1] = screen.Through(s[a] * qa.InvW, s[b] * qb.InvW, s[c] * qc.InvW);
-        if (parallel)
-        {
-          planes[k][2] = screen.Through(this->Measure(x + 3 * ids[a]),
-            this->Measure(x + 3 * ids[b]), this->Measure(x + 3 * ids[c]));
-        }
-        const int corner[3] = { a, b, c };
-        for (int e = 0; e < 3; ++e)
-        {
-          const int u = corner[e], v = corner[(e + 1) % 3];
-          EdgeUse& use = uses[std::min(u, v)][std::max(u, v)];
-          if (towards[k])
-          {
-            ++use.Front;
-            use.Third = static_cast<signed char>(corner[(e + 2) % 3]);
-          }
-          else
-          {
-            ++use.Back;
-          }
-        }
-      }
-      const bool quad = m == 4 && towards[0] == towards[1];
-      for (int k = 0; k + 2 < m; ++k)
-      {
-        if (quad && k == 1)
-        {
-          break;
-        }
-        const int side = towards[k] ? 0 : 1;
-        HullFace& hf = faces[side][faceCount[side]++];
-        hf.Quad = quad;
-        for (int t = 0; t < 2; ++t)
-        {
-          for (int v = 0; v < 3; ++v)
-          {
-            hf.Planes[t][v] = planes[quad ? t : k][v];
-          }
-        }
-        if (quad)
-        {
-          // The diagonal both triangles share, from the face's lowest corner to its opposite.
-          int from = face[first], to = face[(first + 2) % 4];
-          const int third = face[(first + 1) % 4]; // the first triangle's other corner
-          const ProjectedPoint& qi = this->Projected[ids[from]];
-          const ProjectedPoint& qj = this->Projected[ids[to]];
-          const ProjectedPoint& qk = this->Projected[ids[third]];
-          const double left = (qj.X - qi.X) * (qk.Y - qi.Y) - (qj.Y - qi.Y) * (qk.X - qi.X);
-          if (left == 0.0 || !std::isfinite(left))
-          {
-            return false;
-          }
-          const bool flipped = ids[from] > ids[to];
-          if (flipped)
-          {
-            std::swap(from, to);
-          }
-          hf.Diagonal = ScreenEdge::Between(
-            from, to, this->Projected[ids[from]], this->Projected[ids[to]], box[2], box[3]);
-          hf.Diagonal.BoundRows(box[2], box[3]);
-          hf.FirstLeft = (left > 0.0) != flipped;
-        }
-      }
-    }
-    if (faceCount[0] == 0 || faceCount[1] == 0)
+    ConvexCell& cell = ts.Convex;
+    if (!SetUpConvexCell(ids, table, s, this->Projected.data(), this->Mesh.Points,
+          this->View.Parallel ? &this->Measure : nullptr, box, cell))
     {
       return false;
     }
-    // The silhouette: the edges between a front and a back triangle, inside on the front one's
-    // side; every corner on it must have two of them, so that they close one loop.
-    ScreenEdge hull[MaxCellTriangles];
-    bool insideLeft[MaxCellTriangles];
-    int degree[MaxCellPoints] = {};
-    int hullCount = 0;
-    const int n = table.NumberOfPoints;
-    for (int u = 0; u < n; ++u)
-    {
-      for (int v = u + 1; v < n; ++v)
-      {
-        const EdgeUse& use = uses[u][v];
-        if (use.Front + use.Back == 0)
-        {
-          continue;
-        }
-        if (use.Front + use.Back != 2)
-        {
-          return false; // not a closed surface
-        }
-        if (use.Front != 1)
-        {
-          continue; // inside the silhouette
-        }
-        if (hullCount == MaxCellTriangles)
-        {
-          return false;
-        }
-        const ProjectedPoint& qi = this->Projected[ids[u]];
-        const ProjectedPoint& qj = this->Projected[ids[v]];
-        const ProjectedPoint& qk = this->Projected[ids[use.Third]];
-        const double side = (qj.X - qi.X) * (qk.Y - qi.Y) - (qj.Y - qi.Y) * (qk.X - qi.X);
-        if (side == 0.0 || !std::isfinite(side))
-        {
-          return false;
-        }
-        int from = u, to = v;
-        const bool flipped = ids[from] > ids[to]; // the fixed direction starts at the lower id
-        if (flipped)
-        {
-          std::swap(from, to);
-        }
-        hull[hullCount] = ScreenEdge::Between(
-          from, to, this->Projected[ids[from]], this->Projected[ids[to]], box[2], box[3]);
-        hull[hullCount].BoundRows(box[2], box[3]);
-        insideLeft[hullCount] = (side > 0.0) != flipped;
-        ++degree[u];
-        ++degree[v];
-        ++hullCount;
-      }
-    }
-    for (int v = 0; v < n; ++v)
-    {
-      if (degree[v] != 0 && degree[v] != 2)
-      {
-        return false;
-      }
-    }
-    if (hullCount < 3)
-    {
-      return false;
-    }
+    const int (&faceCount)[2] = cell.FaceCount;
     const int x0 = box[0], x1 = box[1];
     const bool byCrossings = x1 - x0 + 1 >= this->Settings.MinimumSpanWidth;
     const HullRowSampler sample = this->Kernels.Hull[this->Projection()];
@@ -1159,59 +956,13 @@ private:
     double rows[2][MaxCellTriangles][kHullFaceValues];
     for (int j = box[2]; j <= box[3]; ++j)
     {
-      const double y = j + 0.5;
       int lo, hi;
-      ConvexRowSpan(hull, insideLeft, hullCount, j, x0, x1, byCrossings, lo, hi);
+      ConvexRowSpan(cell.Hull, cell.InsideLeft, cell.HullCount, j, x0, x1, byCrossings, lo, hi);
       if (lo > hi)
       {
         continue;
       }
-      // Each face at this row: its triangles' planes, value = (C + Y y) + X x as Fill evaluates
-      // it, and the last pixel centre of the first (the one on the first side of the diagonal
-      // along the row).
-      for (int side = 0; side < 2; ++side)
-      {
-        for (int f = 0; f < faceCount[side]; ++f)
-        {
-          HullFace& hf = faces[side][f];
-          double* p = rows[side][f];
-          int prefix = 0; // which triangle holds the row's pixels up to `split`
-          double split = VTK_DOUBLE_MAX;
-          if (hf.Quad)
-          {
-            ScreenEdge& d = hf.Diagonal;
-            if (byCrossings)
-            {
-              d.AtRow(j, x0, x1);
-            }
-            else
-            {
-              // As AtRow: the test's value before the crossing, up to the last pixel having it
-              // (the test is monotone along the row).
-              d.First = d.DY == 0.0 ? d.Left(x0 + 0.5, y) : d.DY > 0.0;
-              d.K = x0 - 1;
-              while (d.K < x1 && d.Left(d.K + 1.5, y) == d.First)
-              {
-                ++d.K;
-              }
-            }
-            prefix = d.First == hf.FirstLeft ? 0 : 1;
-            split = d.K + 0.5;
-          }
-          for (int t = 0; t < 2; ++t)
-          {
-            const Plane2* fp = hf.Planes[t == 0 ? prefix : 1 - prefix];
-            double* q = p + 6 * t;
-            q[0] = fp[0].C + fp[0].Y * y;
-            q[1] = fp[0].X;
-            q[2] = fp[1].C + fp[1].Y * y;
-            q[3] = fp[1].X;
-            q[4] = parallel ? fp[2].C + fp[2].Y * y : 0.0;
-            q[5] = parallel ? fp[2].X : 0.0;
-          }
-          p[12] = split;
-        }
-      }
+      ConvexCellFacesAtRow(cell, j, x0, x1, byCrossings, this->View.Parallel, rows);
       const std::size_t at = this->Local(x0, j);
       const double deepest = unrolled
         ? unrolled(&rows[0][0][0], &rows[1][0][0], x0 + 0.5, this->Sampling, at,
@@ -1679,95 +1430,6 @@ private:
   SamplingFrame Sampling{}; // the planes above as the samplers read them (PrepareRows)
   std::atomic<bool> Aborted{ false };
 };
-}
-
-namespace
-{
-// Whether the cell with corners `ids` is convex as MarkConvexCells decides it.
-bool IsConvexCell(const double* points, const vtkIdType* ids, const CellFaceTable& table)
-{
-  const int n = table.NumberOfPoints;
-  const double* x[MaxCellPoints];
-  double lo[3] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
-  double hi[3] = { -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
-  for (int v = 0; v < n; ++v)
-  {
-    x[v] = points + 3 * ids[v];
-    for (int k = 0; k < 3; ++k)
-    {
-      lo[k] = std::min(lo[k], x[v][k]);
-      hi[k] = std::max(hi[k], x[v][k]);
-    }
-  }
-  const double size = std::max({ hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2] });
-  if (!(size > 0.0) || !std::isfinite(size))
-  {
-    return false;
-  }
-  bool convex = true;
-  for (int f = 0; f < table.NumberOfFaces && convex; ++f)
-  {
-    if (table.FaceSize[f] > 4)
-    {
-      return false; // DrawConvexCell takes faces of up to two triangles
-    }
-    ForEachFaceTriangle(ids, table, f, [&](int a, int b, int c) {
-      double ab[3], ac[3], normal[3];
-      Sub(x[b], x[a], ab);
-      Sub(x[c], x[a], ac);
-      Cross(ab, ac, normal);
-      // Heights against the tolerance squared: no square root per corner.
-      const double limit = ConvexityTolerance * size;
-      const double limit2 = limit * limit * Dot(normal, normal);
-      auto height = [&](int v) {
-        double d[3];
-        Sub(x[v], x[a], d);
-        return Dot(d, normal);
-      };
-      // The corners off the face, all strictly on one side (so that no other face lies in this
-      // plane, where the two would tie with different scalars) ...
-      bool above = false, below = false;
-      for (int i = 0; i < table.OffFaceSize[f]; ++i)
-      {
-        const double h = height(table.OffFace[f][i]);
-        const bool off = h * h > limit2;
-        above = above || !off || h > 0.0;
-        below = below || !off || h < 0.0;
-      }
-      // ... and the face's own other corner on that side, or within the tolerance.
-      for (int k = 0; k < table.FaceSize[f]; ++k)
-      {
-        const int v = table.Faces[f][k];
-        if (v == a || v == b || v == c)
-        {
-          continue;
-        }
-        const double h = height(v);
-        const bool off = h * h > limit2;
-        above = above || (off && h > 0.0);
-        below = below || (off && h < 0.0);
-      }
-      convex = convex && limit2 > 0.0 && above != below;
-    });
-  }
-  return convex;
-}
-}
-
-void MarkConvexCells(const RasterMesh& mesh, std::vector<unsigned char>& convex)
-{
-  convex.assign(static_cast<std::size_t>(mesh.NumberOfCells), 0);
-  vtkSMPTools::For(0, mesh.NumberOfCells, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType c = begin; c < end; ++c)
-    {
-      const int type = mesh.Types[c];
-      const CellFaceTable* table = type == VTK_TETRA ? nullptr : FaceTableOf(type);
-      if (table && mesh.Offsets[c + 1] - mesh.Offsets[c] == table->NumberOfPoints)
-      {
-        convex[c] = IsConvexCell(mesh.Points, mesh.Connectivity + mesh.Offsets[c], *table) ? 1 : 0;
-      }
-    }
-  });
 }
 
 ImageErrorBudget BudgetOf(const LinearTransferFunction& tf, double tolerance)

@@ -19,6 +19,7 @@
 #define zooCellRasterizer_h
 
 #include "zooCellProjection.h"
+#include "zooConvexCells.h" // For MarkConvexCells, which the caller runs
 #include "zooImageBuffer.h"
 
 #include <functional>
@@ -112,16 +113,6 @@ struct RasterWorkspace
   std::vector<ProjectedPoint> Projected;
 };
 
-// Marks the cells whose faces, each split into triangles as ForEachFaceTriangle splits it, bound
-// a convex solid that the software projection can draw by its hull: faces of at most four
-// corners, and for every triangle the corners off its face strictly on one side of its plane,
-// farther than ConvexityTolerance of the cell's size (its box's longest side; so no two faces
-// lie in one plane), and the face's own fourth corner on that side too or within the tolerance
-// of the plane (a planar face split into two triangles still counts, whichever side rounding
-// puts it). Tetrahedra are not tested (they are convex), nor cells without a face table (0).
-// Into `convex`, one value per cell (RasterMesh::Convex); the mesh's own Convex is not read.
-constexpr double ConvexityTolerance = 1e-12;
-void MarkConvexCells(const RasterMesh& mesh, std::vector<unsigned char>& convex);
 
 // Projects the cells `order[0..n)` (back to front, or front to back with
 // RasterSettings::OrderFrontToBack) and composites them into `rgba` (Width x Height x 4,
